@@ -1,0 +1,1 @@
+"""The artifact layer: envelope, per-kind models, reading, writing, validation."""

@@ -1,0 +1,54 @@
+"""``maintplan.paths``: planned, smoothed and time-parameterised motions with the paper's metrics."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import Field
+
+from maintplan_cli.artifacts.envelope import Envelope, Strict
+
+
+class Trajectory(Strict):
+    """Shaped like ROS trajectory_msgs/JointTrajectory (positions per point, time_from_start in s)."""
+
+    joint_names: list[str]
+    positions: list[list[float]]
+    velocities: list[list[float]] = Field(default_factory=list)
+    time_from_start: list[float]
+
+
+class PathMetrics(Strict):
+    length: float | None = Field(description="|p| of the smoothed path, m")
+    deviation: float | None = Field(description="|dp*| = length / straight-line distance")
+    smoothness: float | None = Field(description="kappa: total turning angle of the smoothed path, rad")
+    vertices: int = Field(description="|V|: expanded nodes (Greedy/A*) or tree nodes (RRTs)")
+    success: bool
+
+
+class PlannedPath(Strict):
+    name: str = Field(description="query name, e.g. 'leg:start->twist:screw_1' or 'pull:connector'")
+    kind: Literal["leg", "primitive", "query"] = "query"
+    primitive: str | None = None
+    planner: str
+    step: str = Field(description="min | max | adaptive | a fixed step")
+    space: Literal["cartesian", "joint"] = "cartesian"
+    start: list[float]
+    goal: list[float]
+    raw: list[list[float]] = Field(description="TCP positions [x, y, z], m, world frame")
+    smoothed: list[list[float]]
+    raw_joints: list[list[float]] | None = None
+    smoothed_joints: list[list[float]] | None = None
+    trajectory: Trajectory | None = None
+    metrics: PathMetrics
+
+
+class PathsData(Strict):
+    robot: str
+    map: str = Field(description="the map planned in, path relative to this artifact")
+    paths: list[PlannedPath]
+
+
+class Paths(Envelope[PathsData]):
+    kind: Literal["maintplan.paths"] = "maintplan.paths"
+    schema_version: Literal[1] = 1

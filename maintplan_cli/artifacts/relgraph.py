@@ -1,0 +1,61 @@
+"""``maintplan.relgraph``: the relation graph G_sdof with each component's disassembly space."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import Field
+
+from maintplan_cli.artifacts.arrays import EncodedArray
+from maintplan_cli.artifacts.assembly import AssemblyData, Feature
+from maintplan_cli.artifacts.common import SDoF
+from maintplan_cli.artifacts.envelope import Envelope, Strict
+
+
+class SpaceSummary(Strict):
+    n_allowed: int = Field(description="number of allowed directions of the direction set")
+    mean_direction: list[float] | None = Field(description="unit mean of the allowed directions (None if empty)")
+    half_angle: float | None = Field(description="cone half-angle about the mean, rad")
+    dimension: int = Field(ge=0, le=3, description="rank of the allowed set (0..3)")
+
+
+class DisassemblySpace(Strict):
+    indices: EncodedArray = Field(description="sorted int32 indices into data.directions of allowed directions")
+    extreme_rays: list[list[float]] = Field(description="exact unit extreme rays of the allowed cone")
+    summary: SpaceSummary
+
+
+class ComponentDoF(Strict):
+    id: str
+    sdof: SDoF
+    free_axes: list[str] = Field(description="which of +x -x +y -y +z -z lie in the disassembly space")
+    rotation_axis: list[float] | None = Field(default=None, description="free rotation axis for fits/rot")
+    space: DisassemblySpace
+
+
+class Edge(Strict):
+    a: str
+    b: str
+    features: list[Feature]
+    sdof: SDoF = Field(description="sdof of a when only this connection holds it")
+
+
+class VerifyComponent(Strict):
+    id: str
+    allowed_colliding: int
+    forbidden_free: int
+    passed: bool
+
+
+class RelGraphData(Strict):
+    assembly: AssemblyData = Field(description="the model the graph was computed from (derived for mesh folders)")
+    n_samples: int = Field(description="Marsaglia samples; the rest of directions are exact candidate rays")
+    directions: EncodedArray = Field(description="(n, 3) float64 unit direction set: samples then candidates")
+    components: list[ComponentDoF]
+    connections: list[Edge]
+    verify: list[VerifyComponent] | None = None
+
+
+class RelGraph(Envelope[RelGraphData]):
+    kind: Literal["maintplan.relgraph"] = "maintplan.relgraph"
+    schema_version: Literal[1] = 1

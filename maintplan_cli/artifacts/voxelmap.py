@@ -1,0 +1,33 @@
+"""``maintplan.voxelmap``: a probabilistic voxel map PVM (OctoMap's sensor model)."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import Field
+
+from maintplan_cli.artifacts.arrays import EncodedArray
+from maintplan_cli.artifacts.envelope import Envelope, Strict
+
+
+class SensorModel(Strict):
+    p_hit: float = Field(default=0.7, gt=0.5, lt=1)
+    p_miss: float = Field(default=0.4, gt=0, lt=0.5)
+    clamp_min: float = Field(default=0.1192, gt=0, lt=1)
+    clamp_max: float = Field(default=0.971, gt=0, lt=1)
+    occupied: float = Field(default=0.5, gt=0, lt=1, description="occupancy threshold")
+
+
+class VoxelMapData(Strict):
+    origin: list[float] = Field(description="world position of voxel [0,0,0]'s lower corner, m")
+    resolution: float = Field(gt=0, description="voxel edge, m")
+    shape: list[int] = Field(description="[nx, ny, nz], index order x, y, z")
+    sensor: SensorModel = Field(default_factory=SensorModel)
+    log_odds: EncodedArray = Field(description="(nx, ny, nz) float32 log-odds; NaN-free; unknown = exactly 0 and unseen")
+    known: EncodedArray = Field(description="(nx, ny, nz) bool, voxel observed at least once (or from CAD/import)")
+    counts: dict[str, int] = Field(default_factory=dict, description="occupied / free / unknown voxel counts")
+
+
+class VoxelMap(Envelope[VoxelMapData]):
+    kind: Literal["maintplan.voxelmap"] = "maintplan.voxelmap"
+    schema_version: Literal[1] = 1

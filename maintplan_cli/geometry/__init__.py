@@ -1,0 +1,1 @@
+"""Shared geometry: tolerances, poses and transforms, sphere sampling, mesh helpers."""

@@ -1,0 +1,128 @@
+"""Reading never trusts the file; writing is atomic and never over an input."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from maintplan_cli.artifacts.arrays import decode_array, encode_array
+from maintplan_cli.artifacts.io import check_inputs, read_artifact, refs, write_artifact
+from maintplan_cli.artifacts.mpset import MPSet
+from maintplan_cli.errors import ArtifactError, InputError
+from tests.artifacts.examples import EXAMPLES
+
+
+def _write(tmp_path, doc, name="a.json"):
+    p = tmp_path / name
+    p.write_text(json.dumps(doc) if name.endswith(".json") else doc)
+    return p
+
+
+def _doc(kind="maintplan.mpset"):
+    return EXAMPLES[kind]().model_dump(mode="json")
+
+
+def test_wrong_kind(tmp_path):
+    p = _write(tmp_path, _doc("maintplan.sequence"))
+    with pytest.raises(ArtifactError, match="expected 'maintplan.mpset'"):
+        read_artifact(p, MPSet)
+
+
+def test_newer_schema_version(tmp_path):
+    d = _doc()
+    d["schema_version"] = 2
+    with pytest.raises(ArtifactError, match="unsupported schema_version 2"):
+        read_artifact(_write(tmp_path, d))
+
+
+def test_missing_and_extra_fields_name_the_path(tmp_path):
+    d = _doc()
+    del d["data"]["primitives"][0]["tool"]
+    with pytest.raises(ArtifactError, match=r"data\.primitives\[0\]\.tool: Field required"):
+        read_artifact(_write(tmp_path, d))
+    d = _doc()
+    d["data"]["primitives"][0]["colour"] = "red"
+    with pytest.raises(ArtifactError, match=r"colour: Extra inputs"):
+        read_artifact(_write(tmp_path, d))
+
+
+def test_nan_rejected_in_json_and_yaml(tmp_path):
+    p = tmp_path / "a.json"
+    p.write_text(json.dumps(_doc()).replace('"force": 10.0', '"force": NaN'))
+    with pytest.raises(ArtifactError, match="NaN"):
+        read_artifact(p)
+    y = tmp_path / "a.yaml"
+    import yaml
+
+    d = _doc()
+    d["params"] = {"x": float("inf")}
+    y.write_text(yaml.safe_dump(d))
+    with pytest.raises(ArtifactError, match=r"params\.x: NaN or infinity"):
+        read_artifact(y)
+
+
+def test_truncated_and_invalid_yaml_give_line_col(tmp_path):
+    p = tmp_path / "a.json"
+    p.write_text(json.dumps(_doc())[:50])
+    with pytest.raises(ArtifactError, match=r"a\.json:1:\d+: invalid JSON"):
+        read_artifact(p)
+    y = tmp_path / "a.yaml"
+    y.write_text("kind: maintplan.mpset\ndata: [1, 2\n")
+    with pytest.raises(ArtifactError, match=r"a\.yaml:\d+:\d+: invalid YAML"):
+        read_artifact(y)
+
+
+def test_yaml_is_safe_and_refuses_duplicate_keys(tmp_path):
+    y = tmp_path / "a.yaml"
+    y.write_text("kind: !!python/object/apply:os.system ['true']\n")
+    with pytest.raises(ArtifactError, match="invalid YAML"):
+        read_artifact(y)
+    y.write_text("kind: maintplan.mpset\nkind: maintplan.mpset\n")
+    with pytest.raises(ArtifactError, match="duplicate key 'kind'"):
+        read_artifact(y)
+
+
+def test_missing_file(tmp_path):
+    with pytest.raises(InputError, match="no such file"):
+        read_artifact(tmp_path / "nope.json")
+
+
+def test_atomic_write_refuses_input_and_leaves_no_tmp(tmp_path):
+    src = tmp_path / "in.json"
+    write_artifact(src, EXAMPLES["maintplan.mpset"]())
+    art = EXAMPLES["maintplan.sequence"]().model_copy(update={"inputs": refs(src, src)})
+    with pytest.raises(InputError, match="refusing to overwrite"):
+        write_artifact(src, art)
+    assert read_artifact(src).kind == "maintplan.mpset"
+    assert [p.name for p in tmp_path.iterdir()] == ["in.json"]
+
+
+def test_check_inputs_detects_change(tmp_path):
+    src = tmp_path / "in.json"
+    write_artifact(src, EXAMPLES["maintplan.mpset"]())
+    out = tmp_path / "out.json"
+    art = EXAMPLES["maintplan.sequence"]().model_copy(update={"inputs": refs(out, src)})
+    write_artifact(out, art)
+    check_inputs(out, read_artifact(out).inputs)
+    src.write_text(src.read_text() + " ")
+    with pytest.raises(ArtifactError, match="changed since"):
+        check_inputs(out, read_artifact(out).inputs)
+
+
+@pytest.mark.parametrize("dtype", ["bool", "uint8", "int32", "float32", "float64"])
+def test_encoded_arrays_exact(dtype):
+    rng = np.random.default_rng(0)
+    a = (rng.random((5, 6, 7)) * 100).astype(dtype)
+    b = decode_array(encode_array(a))
+    assert b.dtype == a.dtype and b.shape == a.shape and np.array_equal(a, b)
+
+
+def test_corrupt_array_payload(tmp_path):
+    d = _doc("maintplan.voxelmap")
+    d["data"]["log_odds"]["shape"] = [4, 4, 5]
+    p = _write(tmp_path, d)
+    art = read_artifact(p)
+    with pytest.raises(ValueError, match="bytes"):
+        art.data.log_odds.to_numpy()
