@@ -168,6 +168,15 @@ def _paths():
     )
 
 
+def _runconfig():
+    from maintplan_cli.artifacts.runconfig import RunConfig
+
+    return RunConfig(
+        data={"name": "peg", "assembly": "assembly.yaml", "target": "peg", "scene": "scene.yaml", "seed": 0,
+              "stages": {"relgraph": {"options": {"samples": 2000}}, "pathplan": {"options": {"planner": "birrt"}}}}
+    )
+
+
 EXAMPLES = {
     "maintplan.assembly": _assembly,
     "maintplan.relgraph": _relgraph,
@@ -180,4 +189,5 @@ EXAMPLES = {
     "maintplan.voxelmap": _voxelmap,
     "maintplan.asdmap": _asdmap,
     "maintplan.paths": _paths,
+    "maintplan.runconfig": _runconfig,
 }
