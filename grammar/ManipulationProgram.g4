@@ -29,7 +29,7 @@ headerItem  : key=(ASSEMBLY | RELGRAPH | MPSET | BELIEFS | PATHS | SCENE) STRING
             ;
 
 declaration : TOOL name STRING? SEMI                                   # toolDecl
-            | POSE name ASSIGN vector (QUAT vector)? (IN name)? SEMI   # poseDecl
+            | POSE name ASSIGN vector (QUAT vector)? (IN frame)? SEMI  # poseDecl
             | PATH name ASSIGN STRING SEMI                             # pathDecl
             ;
 
@@ -67,6 +67,9 @@ block       : LBRACE statement* RBRACE ;
 vector      : LBRACK NUMBER (COMMA NUMBER)* RBRACK ;
 
 name        : ID | STRING ;
+
+// the reference frame F_R of a pose: the assembly frame or the world (robot base) frame
+frame       : ASSEMBLY | ID ;
 
 // ------------------------------------------------------------------ lexer
 PROGRAM  : 'program' ;

@@ -10,82 +10,84 @@ else:
 
 def serializedATN():
     return [
-        4,1,55,222,2,0,7,0,2,1,7,1,2,2,7,2,2,3,7,3,2,4,7,4,2,5,7,5,2,6,7,
+        4,1,55,226,2,0,7,0,2,1,7,1,2,2,7,2,2,3,7,3,2,4,7,4,2,5,7,5,2,6,7,
         6,2,7,7,7,2,8,7,8,2,9,7,9,2,10,7,10,2,11,7,11,2,12,7,12,2,13,7,13,
-        2,14,7,14,2,15,7,15,2,16,7,16,1,0,1,0,5,0,37,8,0,10,0,12,0,40,9,
-        0,1,0,5,0,43,8,0,10,0,12,0,46,9,0,1,0,1,0,1,1,1,1,1,1,1,1,5,1,54,
-        8,1,10,1,12,1,57,9,1,1,2,1,2,1,2,1,2,1,2,1,2,1,2,1,2,1,2,1,2,1,2,
-        1,2,1,2,1,2,5,2,73,8,2,10,2,12,2,76,9,2,1,2,1,2,3,2,80,8,2,1,3,1,
-        3,1,3,3,3,85,8,3,1,3,1,3,1,3,1,3,1,3,1,3,1,3,1,3,3,3,95,8,3,1,3,
-        1,3,3,3,99,8,3,1,3,1,3,1,3,1,3,1,3,1,3,1,3,1,3,3,3,109,8,3,1,4,1,
-        4,1,4,1,4,3,4,115,8,4,1,5,1,5,3,5,119,8,5,1,5,3,5,122,8,5,1,5,1,
-        5,3,5,126,8,5,1,5,1,5,5,5,130,8,5,10,5,12,5,133,9,5,1,5,3,5,136,
-        8,5,1,5,1,5,1,6,1,6,1,6,1,6,5,6,144,8,6,10,6,12,6,147,9,6,1,7,1,
-        7,3,7,151,8,7,1,7,1,7,3,7,155,8,7,1,7,1,7,3,7,159,8,7,1,8,1,8,1,
-        8,1,8,3,8,165,8,8,1,9,1,9,1,9,1,9,1,9,1,10,1,10,1,10,1,10,1,10,1,
-        11,1,11,1,11,1,11,1,11,1,11,1,11,1,11,1,11,1,11,1,11,3,11,188,8,
-        11,3,11,190,8,11,1,12,1,12,1,12,1,12,1,13,1,13,1,13,1,13,1,14,1,
-        14,5,14,202,8,14,10,14,12,14,205,9,14,1,14,1,14,1,15,1,15,1,15,1,
-        15,5,15,213,8,15,10,15,12,15,216,9,15,1,15,1,15,1,16,1,16,1,16,0,
-        0,17,0,2,4,6,8,10,12,14,16,18,20,22,24,26,28,30,32,0,5,1,0,2,7,1,
-        0,16,19,1,0,26,28,1,0,35,38,1,0,50,51,233,0,34,1,0,0,0,2,49,1,0,
-        0,0,4,79,1,0,0,0,6,108,1,0,0,0,8,114,1,0,0,0,10,116,1,0,0,0,12,139,
-        1,0,0,0,14,150,1,0,0,0,16,164,1,0,0,0,18,166,1,0,0,0,20,171,1,0,
-        0,0,22,176,1,0,0,0,24,191,1,0,0,0,26,195,1,0,0,0,28,199,1,0,0,0,
-        30,208,1,0,0,0,32,219,1,0,0,0,34,38,3,2,1,0,35,37,3,6,3,0,36,35,
-        1,0,0,0,37,40,1,0,0,0,38,36,1,0,0,0,38,39,1,0,0,0,39,44,1,0,0,0,
-        40,38,1,0,0,0,41,43,3,8,4,0,42,41,1,0,0,0,43,46,1,0,0,0,44,42,1,
-        0,0,0,44,45,1,0,0,0,45,47,1,0,0,0,46,44,1,0,0,0,47,48,5,0,0,1,48,
-        1,1,0,0,0,49,50,5,1,0,0,50,51,3,32,16,0,51,55,5,40,0,0,52,54,3,4,
-        2,0,53,52,1,0,0,0,54,57,1,0,0,0,55,53,1,0,0,0,55,56,1,0,0,0,56,3,
-        1,0,0,0,57,55,1,0,0,0,58,59,7,0,0,0,59,60,5,51,0,0,60,80,5,40,0,
-        0,61,62,5,8,0,0,62,63,5,51,0,0,63,80,5,40,0,0,64,65,5,9,0,0,65,66,
-        3,32,16,0,66,67,5,40,0,0,67,80,1,0,0,0,68,69,5,10,0,0,69,74,3,32,
-        16,0,70,71,5,42,0,0,71,73,3,32,16,0,72,70,1,0,0,0,73,76,1,0,0,0,
-        74,72,1,0,0,0,74,75,1,0,0,0,75,77,1,0,0,0,76,74,1,0,0,0,77,78,5,
-        40,0,0,78,80,1,0,0,0,79,58,1,0,0,0,79,61,1,0,0,0,79,64,1,0,0,0,79,
-        68,1,0,0,0,80,5,1,0,0,0,81,82,5,11,0,0,82,84,3,32,16,0,83,85,5,51,
-        0,0,84,83,1,0,0,0,84,85,1,0,0,0,85,86,1,0,0,0,86,87,5,40,0,0,87,
-        109,1,0,0,0,88,89,5,12,0,0,89,90,3,32,16,0,90,91,5,39,0,0,91,94,
-        3,30,15,0,92,93,5,14,0,0,93,95,3,30,15,0,94,92,1,0,0,0,94,95,1,0,
-        0,0,95,98,1,0,0,0,96,97,5,15,0,0,97,99,3,32,16,0,98,96,1,0,0,0,98,
-        99,1,0,0,0,99,100,1,0,0,0,100,101,5,40,0,0,101,109,1,0,0,0,102,103,
-        5,13,0,0,103,104,3,32,16,0,104,105,5,39,0,0,105,106,5,51,0,0,106,
-        107,5,40,0,0,107,109,1,0,0,0,108,81,1,0,0,0,108,88,1,0,0,0,108,102,
-        1,0,0,0,109,7,1,0,0,0,110,115,3,10,5,0,111,115,3,22,11,0,112,115,
-        3,24,12,0,113,115,3,26,13,0,114,110,1,0,0,0,114,111,1,0,0,0,114,
-        112,1,0,0,0,114,113,1,0,0,0,115,9,1,0,0,0,116,118,7,1,0,0,117,119,
-        3,32,16,0,118,117,1,0,0,0,118,119,1,0,0,0,119,121,1,0,0,0,120,122,
-        3,12,6,0,121,120,1,0,0,0,121,122,1,0,0,0,122,125,1,0,0,0,123,124,
-        5,21,0,0,124,126,3,32,16,0,125,123,1,0,0,0,125,126,1,0,0,0,126,127,
-        1,0,0,0,127,131,3,14,7,0,128,130,3,16,8,0,129,128,1,0,0,0,130,133,
-        1,0,0,0,131,129,1,0,0,0,131,132,1,0,0,0,132,135,1,0,0,0,133,131,
-        1,0,0,0,134,136,3,18,9,0,135,134,1,0,0,0,135,136,1,0,0,0,136,137,
-        1,0,0,0,137,138,5,40,0,0,138,11,1,0,0,0,139,140,5,20,0,0,140,145,
-        3,32,16,0,141,142,5,42,0,0,142,144,3,32,16,0,143,141,1,0,0,0,144,
-        147,1,0,0,0,145,143,1,0,0,0,145,146,1,0,0,0,146,13,1,0,0,0,147,145,
-        1,0,0,0,148,149,5,22,0,0,149,151,3,32,16,0,150,148,1,0,0,0,150,151,
-        1,0,0,0,151,154,1,0,0,0,152,153,5,23,0,0,153,155,3,32,16,0,154,152,
-        1,0,0,0,154,155,1,0,0,0,155,158,1,0,0,0,156,157,5,24,0,0,157,159,
-        3,32,16,0,158,156,1,0,0,0,158,159,1,0,0,0,159,15,1,0,0,0,160,161,
-        7,2,0,0,161,165,5,49,0,0,162,163,5,25,0,0,163,165,3,30,15,0,164,
-        160,1,0,0,0,164,162,1,0,0,0,165,17,1,0,0,0,166,167,5,41,0,0,167,
-        168,3,20,10,0,168,169,5,34,0,0,169,170,3,20,10,0,170,19,1,0,0,0,
-        171,172,3,32,16,0,172,173,5,43,0,0,173,174,3,32,16,0,174,175,5,44,
-        0,0,175,21,1,0,0,0,176,177,5,29,0,0,177,178,5,31,0,0,178,179,5,43,
-        0,0,179,180,3,32,16,0,180,181,5,44,0,0,181,182,7,3,0,0,182,183,5,
-        49,0,0,183,189,3,28,14,0,184,187,5,30,0,0,185,188,3,28,14,0,186,
-        188,3,22,11,0,187,185,1,0,0,0,187,186,1,0,0,0,188,190,1,0,0,0,189,
-        184,1,0,0,0,189,190,1,0,0,0,190,23,1,0,0,0,191,192,5,32,0,0,192,
-        193,5,49,0,0,193,194,3,28,14,0,194,25,1,0,0,0,195,196,5,33,0,0,196,
-        197,5,51,0,0,197,198,5,40,0,0,198,27,1,0,0,0,199,203,5,45,0,0,200,
-        202,3,8,4,0,201,200,1,0,0,0,202,205,1,0,0,0,203,201,1,0,0,0,203,
-        204,1,0,0,0,204,206,1,0,0,0,205,203,1,0,0,0,206,207,5,46,0,0,207,
-        29,1,0,0,0,208,209,5,47,0,0,209,214,5,49,0,0,210,211,5,42,0,0,211,
-        213,5,49,0,0,212,210,1,0,0,0,213,216,1,0,0,0,214,212,1,0,0,0,214,
-        215,1,0,0,0,215,217,1,0,0,0,216,214,1,0,0,0,217,218,5,48,0,0,218,
-        31,1,0,0,0,219,220,7,4,0,0,220,33,1,0,0,0,24,38,44,55,74,79,84,94,
-        98,108,114,118,121,125,131,135,145,150,154,158,164,187,189,203,214
+        2,14,7,14,2,15,7,15,2,16,7,16,2,17,7,17,1,0,1,0,5,0,39,8,0,10,0,
+        12,0,42,9,0,1,0,5,0,45,8,0,10,0,12,0,48,9,0,1,0,1,0,1,1,1,1,1,1,
+        1,1,5,1,56,8,1,10,1,12,1,59,9,1,1,2,1,2,1,2,1,2,1,2,1,2,1,2,1,2,
+        1,2,1,2,1,2,1,2,1,2,1,2,5,2,75,8,2,10,2,12,2,78,9,2,1,2,1,2,3,2,
+        82,8,2,1,3,1,3,1,3,3,3,87,8,3,1,3,1,3,1,3,1,3,1,3,1,3,1,3,1,3,3,
+        3,97,8,3,1,3,1,3,3,3,101,8,3,1,3,1,3,1,3,1,3,1,3,1,3,1,3,1,3,3,3,
+        111,8,3,1,4,1,4,1,4,1,4,3,4,117,8,4,1,5,1,5,3,5,121,8,5,1,5,3,5,
+        124,8,5,1,5,1,5,3,5,128,8,5,1,5,1,5,5,5,132,8,5,10,5,12,5,135,9,
+        5,1,5,3,5,138,8,5,1,5,1,5,1,6,1,6,1,6,1,6,5,6,146,8,6,10,6,12,6,
+        149,9,6,1,7,1,7,3,7,153,8,7,1,7,1,7,3,7,157,8,7,1,7,1,7,3,7,161,
+        8,7,1,8,1,8,1,8,1,8,3,8,167,8,8,1,9,1,9,1,9,1,9,1,9,1,10,1,10,1,
+        10,1,10,1,10,1,11,1,11,1,11,1,11,1,11,1,11,1,11,1,11,1,11,1,11,1,
+        11,3,11,190,8,11,3,11,192,8,11,1,12,1,12,1,12,1,12,1,13,1,13,1,13,
+        1,13,1,14,1,14,5,14,204,8,14,10,14,12,14,207,9,14,1,14,1,14,1,15,
+        1,15,1,15,1,15,5,15,215,8,15,10,15,12,15,218,9,15,1,15,1,15,1,16,
+        1,16,1,17,1,17,1,17,0,0,18,0,2,4,6,8,10,12,14,16,18,20,22,24,26,
+        28,30,32,34,0,6,1,0,2,7,1,0,16,19,1,0,26,28,1,0,35,38,1,0,50,51,
+        2,0,2,2,50,50,236,0,36,1,0,0,0,2,51,1,0,0,0,4,81,1,0,0,0,6,110,1,
+        0,0,0,8,116,1,0,0,0,10,118,1,0,0,0,12,141,1,0,0,0,14,152,1,0,0,0,
+        16,166,1,0,0,0,18,168,1,0,0,0,20,173,1,0,0,0,22,178,1,0,0,0,24,193,
+        1,0,0,0,26,197,1,0,0,0,28,201,1,0,0,0,30,210,1,0,0,0,32,221,1,0,
+        0,0,34,223,1,0,0,0,36,40,3,2,1,0,37,39,3,6,3,0,38,37,1,0,0,0,39,
+        42,1,0,0,0,40,38,1,0,0,0,40,41,1,0,0,0,41,46,1,0,0,0,42,40,1,0,0,
+        0,43,45,3,8,4,0,44,43,1,0,0,0,45,48,1,0,0,0,46,44,1,0,0,0,46,47,
+        1,0,0,0,47,49,1,0,0,0,48,46,1,0,0,0,49,50,5,0,0,1,50,1,1,0,0,0,51,
+        52,5,1,0,0,52,53,3,32,16,0,53,57,5,40,0,0,54,56,3,4,2,0,55,54,1,
+        0,0,0,56,59,1,0,0,0,57,55,1,0,0,0,57,58,1,0,0,0,58,3,1,0,0,0,59,
+        57,1,0,0,0,60,61,7,0,0,0,61,62,5,51,0,0,62,82,5,40,0,0,63,64,5,8,
+        0,0,64,65,5,51,0,0,65,82,5,40,0,0,66,67,5,9,0,0,67,68,3,32,16,0,
+        68,69,5,40,0,0,69,82,1,0,0,0,70,71,5,10,0,0,71,76,3,32,16,0,72,73,
+        5,42,0,0,73,75,3,32,16,0,74,72,1,0,0,0,75,78,1,0,0,0,76,74,1,0,0,
+        0,76,77,1,0,0,0,77,79,1,0,0,0,78,76,1,0,0,0,79,80,5,40,0,0,80,82,
+        1,0,0,0,81,60,1,0,0,0,81,63,1,0,0,0,81,66,1,0,0,0,81,70,1,0,0,0,
+        82,5,1,0,0,0,83,84,5,11,0,0,84,86,3,32,16,0,85,87,5,51,0,0,86,85,
+        1,0,0,0,86,87,1,0,0,0,87,88,1,0,0,0,88,89,5,40,0,0,89,111,1,0,0,
+        0,90,91,5,12,0,0,91,92,3,32,16,0,92,93,5,39,0,0,93,96,3,30,15,0,
+        94,95,5,14,0,0,95,97,3,30,15,0,96,94,1,0,0,0,96,97,1,0,0,0,97,100,
+        1,0,0,0,98,99,5,15,0,0,99,101,3,34,17,0,100,98,1,0,0,0,100,101,1,
+        0,0,0,101,102,1,0,0,0,102,103,5,40,0,0,103,111,1,0,0,0,104,105,5,
+        13,0,0,105,106,3,32,16,0,106,107,5,39,0,0,107,108,5,51,0,0,108,109,
+        5,40,0,0,109,111,1,0,0,0,110,83,1,0,0,0,110,90,1,0,0,0,110,104,1,
+        0,0,0,111,7,1,0,0,0,112,117,3,10,5,0,113,117,3,22,11,0,114,117,3,
+        24,12,0,115,117,3,26,13,0,116,112,1,0,0,0,116,113,1,0,0,0,116,114,
+        1,0,0,0,116,115,1,0,0,0,117,9,1,0,0,0,118,120,7,1,0,0,119,121,3,
+        32,16,0,120,119,1,0,0,0,120,121,1,0,0,0,121,123,1,0,0,0,122,124,
+        3,12,6,0,123,122,1,0,0,0,123,124,1,0,0,0,124,127,1,0,0,0,125,126,
+        5,21,0,0,126,128,3,32,16,0,127,125,1,0,0,0,127,128,1,0,0,0,128,129,
+        1,0,0,0,129,133,3,14,7,0,130,132,3,16,8,0,131,130,1,0,0,0,132,135,
+        1,0,0,0,133,131,1,0,0,0,133,134,1,0,0,0,134,137,1,0,0,0,135,133,
+        1,0,0,0,136,138,3,18,9,0,137,136,1,0,0,0,137,138,1,0,0,0,138,139,
+        1,0,0,0,139,140,5,40,0,0,140,11,1,0,0,0,141,142,5,20,0,0,142,147,
+        3,32,16,0,143,144,5,42,0,0,144,146,3,32,16,0,145,143,1,0,0,0,146,
+        149,1,0,0,0,147,145,1,0,0,0,147,148,1,0,0,0,148,13,1,0,0,0,149,147,
+        1,0,0,0,150,151,5,22,0,0,151,153,3,32,16,0,152,150,1,0,0,0,152,153,
+        1,0,0,0,153,156,1,0,0,0,154,155,5,23,0,0,155,157,3,32,16,0,156,154,
+        1,0,0,0,156,157,1,0,0,0,157,160,1,0,0,0,158,159,5,24,0,0,159,161,
+        3,32,16,0,160,158,1,0,0,0,160,161,1,0,0,0,161,15,1,0,0,0,162,163,
+        7,2,0,0,163,167,5,49,0,0,164,165,5,25,0,0,165,167,3,30,15,0,166,
+        162,1,0,0,0,166,164,1,0,0,0,167,17,1,0,0,0,168,169,5,41,0,0,169,
+        170,3,20,10,0,170,171,5,34,0,0,171,172,3,20,10,0,172,19,1,0,0,0,
+        173,174,3,32,16,0,174,175,5,43,0,0,175,176,3,32,16,0,176,177,5,44,
+        0,0,177,21,1,0,0,0,178,179,5,29,0,0,179,180,5,31,0,0,180,181,5,43,
+        0,0,181,182,3,32,16,0,182,183,5,44,0,0,183,184,7,3,0,0,184,185,5,
+        49,0,0,185,191,3,28,14,0,186,189,5,30,0,0,187,190,3,28,14,0,188,
+        190,3,22,11,0,189,187,1,0,0,0,189,188,1,0,0,0,190,192,1,0,0,0,191,
+        186,1,0,0,0,191,192,1,0,0,0,192,23,1,0,0,0,193,194,5,32,0,0,194,
+        195,5,49,0,0,195,196,3,28,14,0,196,25,1,0,0,0,197,198,5,33,0,0,198,
+        199,5,51,0,0,199,200,5,40,0,0,200,27,1,0,0,0,201,205,5,45,0,0,202,
+        204,3,8,4,0,203,202,1,0,0,0,204,207,1,0,0,0,205,203,1,0,0,0,205,
+        206,1,0,0,0,206,208,1,0,0,0,207,205,1,0,0,0,208,209,5,46,0,0,209,
+        29,1,0,0,0,210,211,5,47,0,0,211,216,5,49,0,0,212,213,5,42,0,0,213,
+        215,5,49,0,0,214,212,1,0,0,0,215,218,1,0,0,0,216,214,1,0,0,0,216,
+        217,1,0,0,0,217,219,1,0,0,0,218,216,1,0,0,0,219,220,5,48,0,0,220,
+        31,1,0,0,0,221,222,7,4,0,0,222,33,1,0,0,0,223,224,7,5,0,0,224,35,
+        1,0,0,0,24,40,46,57,76,81,86,96,100,110,116,120,123,127,133,137,
+        147,152,156,160,166,189,191,205,216
     ]
 
 class ManipulationProgramParser ( Parser ):
@@ -136,11 +138,12 @@ class ManipulationProgramParser ( Parser ):
     RULE_block = 14
     RULE_vector = 15
     RULE_name = 16
+    RULE_frame = 17
 
     ruleNames =  [ "program", "header", "headerItem", "declaration", "statement", 
                    "primitive", "carrying", "motion", "param", "transition", 
                    "sdofTerm", "guard", "retry", "abort", "block", "vector", 
-                   "name" ]
+                   "name", "frame" ]
 
     EOF = Token.EOF
     PROGRAM=1
@@ -255,29 +258,29 @@ class ManipulationProgramParser ( Parser ):
         self._la = 0 # Token type
         try:
             self.enterOuterAlt(localctx, 1)
-            self.state = 34
+            self.state = 36
             self.header()
-            self.state = 38
+            self.state = 40
             self._errHandler.sync(self)
             _la = self._input.LA(1)
             while (((_la) & ~0x3f) == 0 and ((1 << _la) & 14336) != 0):
-                self.state = 35
+                self.state = 37
                 self.declaration()
-                self.state = 40
+                self.state = 42
                 self._errHandler.sync(self)
                 _la = self._input.LA(1)
 
-            self.state = 44
+            self.state = 46
             self._errHandler.sync(self)
             _la = self._input.LA(1)
             while (((_la) & ~0x3f) == 0 and ((1 << _la) & 13422755840) != 0):
-                self.state = 41
+                self.state = 43
                 self.statement()
-                self.state = 46
+                self.state = 48
                 self._errHandler.sync(self)
                 _la = self._input.LA(1)
 
-            self.state = 47
+            self.state = 49
             self.match(ManipulationProgramParser.EOF)
         except RecognitionException as re:
             localctx.exception = re
@@ -331,19 +334,19 @@ class ManipulationProgramParser ( Parser ):
         self._la = 0 # Token type
         try:
             self.enterOuterAlt(localctx, 1)
-            self.state = 49
-            self.match(ManipulationProgramParser.PROGRAM)
-            self.state = 50
-            self.name()
             self.state = 51
+            self.match(ManipulationProgramParser.PROGRAM)
+            self.state = 52
+            self.name()
+            self.state = 53
             self.match(ManipulationProgramParser.SEMI)
-            self.state = 55
+            self.state = 57
             self._errHandler.sync(self)
             _la = self._input.LA(1)
             while (((_la) & ~0x3f) == 0 and ((1 << _la) & 2044) != 0):
-                self.state = 52
+                self.state = 54
                 self.headerItem()
-                self.state = 57
+                self.state = 59
                 self._errHandler.sync(self)
                 _la = self._input.LA(1)
 
@@ -481,13 +484,13 @@ class ManipulationProgramParser ( Parser ):
         self.enterRule(localctx, 4, self.RULE_headerItem)
         self._la = 0 # Token type
         try:
-            self.state = 79
+            self.state = 81
             self._errHandler.sync(self)
             token = self._input.LA(1)
             if token in [2, 3, 4, 5, 6, 7]:
                 localctx = ManipulationProgramParser.FileItemContext(self, localctx)
                 self.enterOuterAlt(localctx, 1)
-                self.state = 58
+                self.state = 60
                 localctx.key = self._input.LT(1)
                 _la = self._input.LA(1)
                 if not((((_la) & ~0x3f) == 0 and ((1 << _la) & 252) != 0)):
@@ -495,51 +498,51 @@ class ManipulationProgramParser ( Parser ):
                 else:
                     self._errHandler.reportMatch(self)
                     self.consume()
-                self.state = 59
+                self.state = 61
                 self.match(ManipulationProgramParser.STRING)
-                self.state = 60
+                self.state = 62
                 self.match(ManipulationProgramParser.SEMI)
                 pass
             elif token in [8]:
                 localctx = ManipulationProgramParser.RobotItemContext(self, localctx)
                 self.enterOuterAlt(localctx, 2)
-                self.state = 61
-                self.match(ManipulationProgramParser.ROBOT)
-                self.state = 62
-                self.match(ManipulationProgramParser.STRING)
                 self.state = 63
+                self.match(ManipulationProgramParser.ROBOT)
+                self.state = 64
+                self.match(ManipulationProgramParser.STRING)
+                self.state = 65
                 self.match(ManipulationProgramParser.SEMI)
                 pass
             elif token in [9]:
                 localctx = ManipulationProgramParser.TargetItemContext(self, localctx)
                 self.enterOuterAlt(localctx, 3)
-                self.state = 64
-                self.match(ManipulationProgramParser.TARGET)
-                self.state = 65
-                self.name()
                 self.state = 66
+                self.match(ManipulationProgramParser.TARGET)
+                self.state = 67
+                self.name()
+                self.state = 68
                 self.match(ManipulationProgramParser.SEMI)
                 pass
             elif token in [10]:
                 localctx = ManipulationProgramParser.UnitsItemContext(self, localctx)
                 self.enterOuterAlt(localctx, 4)
-                self.state = 68
+                self.state = 70
                 self.match(ManipulationProgramParser.UNITS)
-                self.state = 69
+                self.state = 71
                 self.name()
-                self.state = 74
+                self.state = 76
                 self._errHandler.sync(self)
                 _la = self._input.LA(1)
                 while _la==42:
-                    self.state = 70
+                    self.state = 72
                     self.match(ManipulationProgramParser.COMMA)
-                    self.state = 71
+                    self.state = 73
                     self.name()
-                    self.state = 76
+                    self.state = 78
                     self._errHandler.sync(self)
                     _la = self._input.LA(1)
 
-                self.state = 77
+                self.state = 79
                 self.match(ManipulationProgramParser.SEMI)
                 pass
             else:
@@ -627,11 +630,8 @@ class ManipulationProgramParser ( Parser ):
 
         def POSE(self):
             return self.getToken(ManipulationProgramParser.POSE, 0)
-        def name(self, i:int=None):
-            if i is None:
-                return self.getTypedRuleContexts(ManipulationProgramParser.NameContext)
-            else:
-                return self.getTypedRuleContext(ManipulationProgramParser.NameContext,i)
+        def name(self):
+            return self.getTypedRuleContext(ManipulationProgramParser.NameContext,0)
 
         def ASSIGN(self):
             return self.getToken(ManipulationProgramParser.ASSIGN, 0)
@@ -647,6 +647,9 @@ class ManipulationProgramParser ( Parser ):
             return self.getToken(ManipulationProgramParser.QUAT, 0)
         def IN(self):
             return self.getToken(ManipulationProgramParser.IN, 0)
+        def frame(self):
+            return self.getTypedRuleContext(ManipulationProgramParser.FrameContext,0)
+
 
         def accept(self, visitor:ParseTreeVisitor):
             if hasattr( visitor, "visitPoseDecl" ):
@@ -662,73 +665,73 @@ class ManipulationProgramParser ( Parser ):
         self.enterRule(localctx, 6, self.RULE_declaration)
         self._la = 0 # Token type
         try:
-            self.state = 108
+            self.state = 110
             self._errHandler.sync(self)
             token = self._input.LA(1)
             if token in [11]:
                 localctx = ManipulationProgramParser.ToolDeclContext(self, localctx)
                 self.enterOuterAlt(localctx, 1)
-                self.state = 81
+                self.state = 83
                 self.match(ManipulationProgramParser.TOOL)
-                self.state = 82
-                self.name()
                 self.state = 84
+                self.name()
+                self.state = 86
                 self._errHandler.sync(self)
                 _la = self._input.LA(1)
                 if _la==51:
-                    self.state = 83
+                    self.state = 85
                     self.match(ManipulationProgramParser.STRING)
 
 
-                self.state = 86
+                self.state = 88
                 self.match(ManipulationProgramParser.SEMI)
                 pass
             elif token in [12]:
                 localctx = ManipulationProgramParser.PoseDeclContext(self, localctx)
                 self.enterOuterAlt(localctx, 2)
-                self.state = 88
-                self.match(ManipulationProgramParser.POSE)
-                self.state = 89
-                self.name()
                 self.state = 90
-                self.match(ManipulationProgramParser.ASSIGN)
+                self.match(ManipulationProgramParser.POSE)
                 self.state = 91
+                self.name()
+                self.state = 92
+                self.match(ManipulationProgramParser.ASSIGN)
+                self.state = 93
                 self.vector()
-                self.state = 94
+                self.state = 96
                 self._errHandler.sync(self)
                 _la = self._input.LA(1)
                 if _la==14:
-                    self.state = 92
+                    self.state = 94
                     self.match(ManipulationProgramParser.QUAT)
-                    self.state = 93
+                    self.state = 95
                     self.vector()
 
 
-                self.state = 98
+                self.state = 100
                 self._errHandler.sync(self)
                 _la = self._input.LA(1)
                 if _la==15:
-                    self.state = 96
+                    self.state = 98
                     self.match(ManipulationProgramParser.IN)
-                    self.state = 97
-                    self.name()
+                    self.state = 99
+                    self.frame()
 
 
-                self.state = 100
+                self.state = 102
                 self.match(ManipulationProgramParser.SEMI)
                 pass
             elif token in [13]:
                 localctx = ManipulationProgramParser.PathDeclContext(self, localctx)
                 self.enterOuterAlt(localctx, 3)
-                self.state = 102
-                self.match(ManipulationProgramParser.PATH)
-                self.state = 103
-                self.name()
                 self.state = 104
-                self.match(ManipulationProgramParser.ASSIGN)
+                self.match(ManipulationProgramParser.PATH)
                 self.state = 105
-                self.match(ManipulationProgramParser.STRING)
+                self.name()
                 self.state = 106
+                self.match(ManipulationProgramParser.ASSIGN)
+                self.state = 107
+                self.match(ManipulationProgramParser.STRING)
+                self.state = 108
                 self.match(ManipulationProgramParser.SEMI)
                 pass
             else:
@@ -783,27 +786,27 @@ class ManipulationProgramParser ( Parser ):
         localctx = ManipulationProgramParser.StatementContext(self, self._ctx, self.state)
         self.enterRule(localctx, 8, self.RULE_statement)
         try:
-            self.state = 114
+            self.state = 116
             self._errHandler.sync(self)
             token = self._input.LA(1)
             if token in [16, 17, 18, 19]:
                 self.enterOuterAlt(localctx, 1)
-                self.state = 110
+                self.state = 112
                 self.primitive()
                 pass
             elif token in [29]:
                 self.enterOuterAlt(localctx, 2)
-                self.state = 111
+                self.state = 113
                 self.guard()
                 pass
             elif token in [32]:
                 self.enterOuterAlt(localctx, 3)
-                self.state = 112
+                self.state = 114
                 self.retry()
                 pass
             elif token in [33]:
                 self.enterOuterAlt(localctx, 4)
-                self.state = 113
+                self.state = 115
                 self.abort()
                 pass
             else:
@@ -889,7 +892,7 @@ class ManipulationProgramParser ( Parser ):
         self._la = 0 # Token type
         try:
             self.enterOuterAlt(localctx, 1)
-            self.state = 116
+            self.state = 118
             localctx.op = self._input.LT(1)
             _la = self._input.LA(1)
             if not((((_la) & ~0x3f) == 0 and ((1 << _la) & 983040) != 0)):
@@ -897,53 +900,53 @@ class ManipulationProgramParser ( Parser ):
             else:
                 self._errHandler.reportMatch(self)
                 self.consume()
-            self.state = 118
+            self.state = 120
             self._errHandler.sync(self)
             _la = self._input.LA(1)
             if _la==50 or _la==51:
-                self.state = 117
+                self.state = 119
                 self.name()
 
 
-            self.state = 121
+            self.state = 123
             self._errHandler.sync(self)
             _la = self._input.LA(1)
             if _la==20:
-                self.state = 120
+                self.state = 122
                 self.carrying()
 
 
-            self.state = 125
+            self.state = 127
             self._errHandler.sync(self)
             _la = self._input.LA(1)
             if _la==21:
-                self.state = 123
+                self.state = 125
                 self.match(ManipulationProgramParser.WITH)
-                self.state = 124
+                self.state = 126
                 self.name()
 
 
-            self.state = 127
+            self.state = 129
             self.motion()
-            self.state = 131
+            self.state = 133
             self._errHandler.sync(self)
             _la = self._input.LA(1)
             while (((_la) & ~0x3f) == 0 and ((1 << _la) & 503316480) != 0):
-                self.state = 128
+                self.state = 130
                 self.param()
-                self.state = 133
+                self.state = 135
                 self._errHandler.sync(self)
                 _la = self._input.LA(1)
 
-            self.state = 135
+            self.state = 137
             self._errHandler.sync(self)
             _la = self._input.LA(1)
             if _la==41:
-                self.state = 134
+                self.state = 136
                 self.transition()
 
 
-            self.state = 137
+            self.state = 139
             self.match(ManipulationProgramParser.SEMI)
         except RecognitionException as re:
             localctx.exception = re
@@ -996,19 +999,19 @@ class ManipulationProgramParser ( Parser ):
         self._la = 0 # Token type
         try:
             self.enterOuterAlt(localctx, 1)
-            self.state = 139
+            self.state = 141
             self.match(ManipulationProgramParser.CARRYING)
-            self.state = 140
+            self.state = 142
             self.name()
-            self.state = 145
+            self.state = 147
             self._errHandler.sync(self)
             _la = self._input.LA(1)
             while _la==42:
-                self.state = 141
+                self.state = 143
                 self.match(ManipulationProgramParser.COMMA)
-                self.state = 142
+                self.state = 144
                 self.name()
-                self.state = 147
+                self.state = 149
                 self._errHandler.sync(self)
                 _la = self._input.LA(1)
 
@@ -1063,33 +1066,33 @@ class ManipulationProgramParser ( Parser ):
         self._la = 0 # Token type
         try:
             self.enterOuterAlt(localctx, 1)
-            self.state = 150
+            self.state = 152
             self._errHandler.sync(self)
             _la = self._input.LA(1)
             if _la==22:
-                self.state = 148
+                self.state = 150
                 self.match(ManipulationProgramParser.FROM)
-                self.state = 149
+                self.state = 151
                 self.name()
 
 
-            self.state = 154
+            self.state = 156
             self._errHandler.sync(self)
             _la = self._input.LA(1)
             if _la==23:
-                self.state = 152
+                self.state = 154
                 self.match(ManipulationProgramParser.TO)
-                self.state = 153
+                self.state = 155
                 self.name()
 
 
-            self.state = 158
+            self.state = 160
             self._errHandler.sync(self)
             _la = self._input.LA(1)
             if _la==24:
-                self.state = 156
+                self.state = 158
                 self.match(ManipulationProgramParser.VIA)
-                self.state = 157
+                self.state = 159
                 self.name()
 
 
@@ -1168,13 +1171,13 @@ class ManipulationProgramParser ( Parser ):
         self.enterRule(localctx, 16, self.RULE_param)
         self._la = 0 # Token type
         try:
-            self.state = 164
+            self.state = 166
             self._errHandler.sync(self)
             token = self._input.LA(1)
             if token in [26, 27, 28]:
                 localctx = ManipulationProgramParser.ScalarParamContext(self, localctx)
                 self.enterOuterAlt(localctx, 1)
-                self.state = 160
+                self.state = 162
                 localctx.kind = self._input.LT(1)
                 _la = self._input.LA(1)
                 if not((((_la) & ~0x3f) == 0 and ((1 << _la) & 469762048) != 0)):
@@ -1182,15 +1185,15 @@ class ManipulationProgramParser ( Parser ):
                 else:
                     self._errHandler.reportMatch(self)
                     self.consume()
-                self.state = 161
+                self.state = 163
                 self.match(ManipulationProgramParser.NUMBER)
                 pass
             elif token in [25]:
                 localctx = ManipulationProgramParser.AlongParamContext(self, localctx)
                 self.enterOuterAlt(localctx, 2)
-                self.state = 162
+                self.state = 164
                 self.match(ManipulationProgramParser.ALONG)
-                self.state = 163
+                self.state = 165
                 self.vector()
                 pass
             else:
@@ -1243,13 +1246,13 @@ class ManipulationProgramParser ( Parser ):
         self.enterRule(localctx, 18, self.RULE_transition)
         try:
             self.enterOuterAlt(localctx, 1)
-            self.state = 166
-            self.match(ManipulationProgramParser.COLON)
-            self.state = 167
-            self.sdofTerm()
             self.state = 168
-            self.match(ManipulationProgramParser.ARROW)
+            self.match(ManipulationProgramParser.COLON)
             self.state = 169
+            self.sdofTerm()
+            self.state = 170
+            self.match(ManipulationProgramParser.ARROW)
+            self.state = 171
             self.sdofTerm()
         except RecognitionException as re:
             localctx.exception = re
@@ -1298,13 +1301,13 @@ class ManipulationProgramParser ( Parser ):
         self.enterRule(localctx, 20, self.RULE_sdofTerm)
         try:
             self.enterOuterAlt(localctx, 1)
-            self.state = 171
-            self.name()
-            self.state = 172
-            self.match(ManipulationProgramParser.LPAREN)
             self.state = 173
             self.name()
             self.state = 174
+            self.match(ManipulationProgramParser.LPAREN)
+            self.state = 175
+            self.name()
+            self.state = 176
             self.match(ManipulationProgramParser.RPAREN)
         except RecognitionException as re:
             localctx.exception = re
@@ -1387,17 +1390,17 @@ class ManipulationProgramParser ( Parser ):
         self._la = 0 # Token type
         try:
             self.enterOuterAlt(localctx, 1)
-            self.state = 176
-            self.match(ManipulationProgramParser.IF)
-            self.state = 177
-            self.match(ManipulationProgramParser.BELIEF)
             self.state = 178
-            self.match(ManipulationProgramParser.LPAREN)
+            self.match(ManipulationProgramParser.IF)
             self.state = 179
-            self.name()
+            self.match(ManipulationProgramParser.BELIEF)
             self.state = 180
-            self.match(ManipulationProgramParser.RPAREN)
+            self.match(ManipulationProgramParser.LPAREN)
             self.state = 181
+            self.name()
+            self.state = 182
+            self.match(ManipulationProgramParser.RPAREN)
+            self.state = 183
             localctx.cmp = self._input.LT(1)
             _la = self._input.LA(1)
             if not((((_la) & ~0x3f) == 0 and ((1 << _la) & 515396075520) != 0)):
@@ -1405,25 +1408,25 @@ class ManipulationProgramParser ( Parser ):
             else:
                 self._errHandler.reportMatch(self)
                 self.consume()
-            self.state = 182
+            self.state = 184
             self.match(ManipulationProgramParser.NUMBER)
-            self.state = 183
+            self.state = 185
             self.block()
-            self.state = 189
+            self.state = 191
             self._errHandler.sync(self)
             _la = self._input.LA(1)
             if _la==30:
-                self.state = 184
+                self.state = 186
                 self.match(ManipulationProgramParser.ELSE)
-                self.state = 187
+                self.state = 189
                 self._errHandler.sync(self)
                 token = self._input.LA(1)
                 if token in [45]:
-                    self.state = 185
+                    self.state = 187
                     self.block()
                     pass
                 elif token in [29]:
-                    self.state = 186
+                    self.state = 188
                     self.guard()
                     pass
                 else:
@@ -1475,11 +1478,11 @@ class ManipulationProgramParser ( Parser ):
         self.enterRule(localctx, 24, self.RULE_retry)
         try:
             self.enterOuterAlt(localctx, 1)
-            self.state = 191
-            self.match(ManipulationProgramParser.RETRY)
-            self.state = 192
-            self.match(ManipulationProgramParser.NUMBER)
             self.state = 193
+            self.match(ManipulationProgramParser.RETRY)
+            self.state = 194
+            self.match(ManipulationProgramParser.NUMBER)
+            self.state = 195
             self.block()
         except RecognitionException as re:
             localctx.exception = re
@@ -1524,11 +1527,11 @@ class ManipulationProgramParser ( Parser ):
         self.enterRule(localctx, 26, self.RULE_abort)
         try:
             self.enterOuterAlt(localctx, 1)
-            self.state = 195
-            self.match(ManipulationProgramParser.ABORT)
-            self.state = 196
-            self.match(ManipulationProgramParser.STRING)
             self.state = 197
+            self.match(ManipulationProgramParser.ABORT)
+            self.state = 198
+            self.match(ManipulationProgramParser.STRING)
+            self.state = 199
             self.match(ManipulationProgramParser.SEMI)
         except RecognitionException as re:
             localctx.exception = re
@@ -1578,19 +1581,19 @@ class ManipulationProgramParser ( Parser ):
         self._la = 0 # Token type
         try:
             self.enterOuterAlt(localctx, 1)
-            self.state = 199
+            self.state = 201
             self.match(ManipulationProgramParser.LBRACE)
-            self.state = 203
+            self.state = 205
             self._errHandler.sync(self)
             _la = self._input.LA(1)
             while (((_la) & ~0x3f) == 0 and ((1 << _la) & 13422755840) != 0):
-                self.state = 200
+                self.state = 202
                 self.statement()
-                self.state = 205
+                self.state = 207
                 self._errHandler.sync(self)
                 _la = self._input.LA(1)
 
-            self.state = 206
+            self.state = 208
             self.match(ManipulationProgramParser.RBRACE)
         except RecognitionException as re:
             localctx.exception = re
@@ -1645,23 +1648,23 @@ class ManipulationProgramParser ( Parser ):
         self._la = 0 # Token type
         try:
             self.enterOuterAlt(localctx, 1)
-            self.state = 208
+            self.state = 210
             self.match(ManipulationProgramParser.LBRACK)
-            self.state = 209
+            self.state = 211
             self.match(ManipulationProgramParser.NUMBER)
-            self.state = 214
+            self.state = 216
             self._errHandler.sync(self)
             _la = self._input.LA(1)
             while _la==42:
-                self.state = 210
+                self.state = 212
                 self.match(ManipulationProgramParser.COMMA)
-                self.state = 211
+                self.state = 213
                 self.match(ManipulationProgramParser.NUMBER)
-                self.state = 216
+                self.state = 218
                 self._errHandler.sync(self)
                 _la = self._input.LA(1)
 
-            self.state = 217
+            self.state = 219
             self.match(ManipulationProgramParser.RBRACK)
         except RecognitionException as re:
             localctx.exception = re
@@ -1704,9 +1707,57 @@ class ManipulationProgramParser ( Parser ):
         self._la = 0 # Token type
         try:
             self.enterOuterAlt(localctx, 1)
-            self.state = 219
+            self.state = 221
             _la = self._input.LA(1)
             if not(_la==50 or _la==51):
+                self._errHandler.recoverInline(self)
+            else:
+                self._errHandler.reportMatch(self)
+                self.consume()
+        except RecognitionException as re:
+            localctx.exception = re
+            self._errHandler.reportError(self, re)
+            self._errHandler.recover(self, re)
+        finally:
+            self.exitRule()
+        return localctx
+
+
+    class FrameContext(ParserRuleContext):
+        __slots__ = 'parser'
+
+        def __init__(self, parser, parent:ParserRuleContext=None, invokingState:int=-1):
+            super().__init__(parent, invokingState)
+            self.parser = parser
+
+        def ASSEMBLY(self):
+            return self.getToken(ManipulationProgramParser.ASSEMBLY, 0)
+
+        def ID(self):
+            return self.getToken(ManipulationProgramParser.ID, 0)
+
+        def getRuleIndex(self):
+            return ManipulationProgramParser.RULE_frame
+
+        def accept(self, visitor:ParseTreeVisitor):
+            if hasattr( visitor, "visitFrame" ):
+                return visitor.visitFrame(self)
+            else:
+                return visitor.visitChildren(self)
+
+
+
+
+    def frame(self):
+
+        localctx = ManipulationProgramParser.FrameContext(self, self._ctx, self.state)
+        self.enterRule(localctx, 34, self.RULE_frame)
+        self._la = 0 # Token type
+        try:
+            self.enterOuterAlt(localctx, 1)
+            self.state = 223
+            _la = self._input.LA(1)
+            if not(_la==2 or _la==50):
                 self._errHandler.recoverInline(self)
             else:
                 self._errHandler.reportMatch(self)

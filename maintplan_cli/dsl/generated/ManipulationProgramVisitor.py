@@ -124,5 +124,10 @@ class ManipulationProgramVisitor(ParseTreeVisitor):
         return self.visitChildren(ctx)
 
 
+    # Visit a parse tree produced by ManipulationProgramParser#frame.
+    def visitFrame(self, ctx:ManipulationProgramParser.FrameContext):
+        return self.visitChildren(ctx)
+
+
 
 del ManipulationProgramParser
