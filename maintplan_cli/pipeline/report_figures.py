@@ -1,0 +1,160 @@
+"""The report's pictures: matplotlib (Agg) figures returned as base64 PNG data URIs.
+
+Rendered views rather than a JavaScript viewer, so the page needs no script, no
+network and no WebGL, and looks the same in every browser and in a headless test.
+All layouts are seeded or analytic, so the same artifacts give the same pictures.
+"""
+
+from __future__ import annotations
+
+import base64
+import io
+from typing import Any
+
+import numpy as np
+
+SDOF_COLOURS = {"fix": "#7f7f7f", "lin": "#1f77b4", "rot": "#9467bd", "fits": "#2ca02c", "agpp": "#ff7f0e",
+                "free": "#d62728"}
+
+
+def _plt():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def to_data_uri(fig: Any, dpi: int = 90) -> str:
+    plt = _plt()
+    buf = io.BytesIO()
+    # metadata without the software version/date keeps the PNG bytes reproducible
+    fig.savefig(buf, format="png", dpi=dpi, bbox_inches="tight", metadata={"Software": None})
+    plt.close(fig)
+    return "data:image/png;base64," + base64.b64encode(buf.getvalue()).decode("ascii")
+
+
+def relation_graph(components: list[Any], connections: list[Any]) -> str:
+    """The relation graph G_sdof: nodes coloured by sdof, edges labelled by their SSRs (paper Fig. 3)."""
+    import networkx as nx
+
+    plt = _plt()
+    g = nx.Graph()
+    sdof = {c.id: c.sdof for c in components}
+    g.add_nodes_from(sdof)
+    for e in connections:
+        g.add_edge(e.a, e.b, label="+".join(sorted({f.ssr[:4] for f in e.features})))
+    pos = nx.kamada_kawai_layout(g) if len(g) > 2 else nx.circular_layout(g)
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    nx.draw_networkx_edges(g, pos, ax=ax, edge_color="#999999")
+    nx.draw_networkx_edge_labels(g, pos, ax=ax, edge_labels=nx.get_edge_attributes(g, "label"), font_size=7)
+    nx.draw_networkx_nodes(g, pos, ax=ax, node_color=[SDOF_COLOURS.get(sdof[n], "#333") for n in g],
+                           node_size=650, alpha=0.9)
+    nx.draw_networkx_labels(g, pos, ax=ax, labels={n: f"{n}\n{sdof[n]}" for n in g}, font_size=7)
+    ax.set_axis_off()
+    handles = [plt.Line2D([], [], marker="o", ls="", color=c, label=s) for s, c in SDOF_COLOURS.items()]
+    ax.legend(handles=handles, loc="lower left", fontsize=7, ncol=6, frameon=False)
+    return to_data_uri(fig)
+
+
+def beliefs(components: list[Any], p_trust: float | None) -> str:
+    """Belief bel(C_i) after every frame (Eq. 6-7), one line per component."""
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(6.4, 3.0))
+    for c in components:
+        ax.plot(range(1, len(c.probability) + 1), c.probability, marker=".", lw=1, label=c.id)
+    if p_trust is not None:
+        ax.axhline(p_trust, color="k", ls="--", lw=0.8, label="P_trust")
+    ax.set_xlabel("frame")
+    ax.set_ylabel("belief")
+    ax.set_ylim(0, 1.02)
+    ax.legend(fontsize=6, ncol=4, loc="lower right")
+    return to_data_uri(fig)
+
+
+def asd_leaves(leaves: list[Any]) -> str:
+    """The ASD subdivision (Algorithm 2) projected on x-y and x-z, coloured by stepsize (paper Fig. 7-8)."""
+    plt = _plt()
+    from matplotlib.collections import PatchCollection
+    from matplotlib.patches import Rectangle
+
+    steps = np.array([lf.step for lf in leaves])
+    norm = plt.Normalize(steps.min(), steps.max() if steps.max() > steps.min() else steps.min() * 1.001)
+    cmap = plt.get_cmap("viridis")
+    fig, axes = plt.subplots(1, 2, figsize=(8.0, 3.6))
+    for ax, (i, j), name in zip(axes, ((0, 1), (0, 2)), ("x-y", "x-z")):
+        # draw coarse cells first so the fine ones stay visible on top
+        order = sorted(range(len(leaves)), key=lambda k: -leaves[k].step)
+        rects = [Rectangle((leaves[k].min[i], leaves[k].min[j]), leaves[k].max[i] - leaves[k].min[i],
+                           leaves[k].max[j] - leaves[k].min[j]) for k in order]
+        pc = PatchCollection(rects, facecolor=cmap(norm(steps[order])), edgecolor="k", linewidth=0.3, alpha=0.6)
+        ax.add_collection(pc)
+        lo = np.min([lf.min for lf in leaves], axis=0)
+        hi = np.max([lf.max for lf in leaves], axis=0)
+        ax.set_xlim(lo[i], hi[i])
+        ax.set_ylim(lo[j], hi[j])
+        ax.set_aspect("equal")
+        ax.set_title(f"leaves projected on {name}", fontsize=8)
+        ax.set_xlabel("xyz"[i] + " (m)")
+        ax.set_ylabel("xyz"[j] + " (m)")
+    sm = plt.cm.ScalarMappable(norm=norm, cmap=cmap)
+    fig.colorbar(sm, ax=axes, label="stepsize (m)", shrink=0.8)
+    return to_data_uri(fig)
+
+
+def occupied_points(voxelmap: Any, limit: int = 4000) -> np.ndarray:
+    """(k, 3) centres of occupied voxels, evenly subsampled to at most ``limit``, world frame, m."""
+    d = voxelmap.data
+    lo = d.log_odds.to_numpy()
+    occ = np.argwhere(lo > np.log(d.sensor.occupied / (1 - d.sensor.occupied)))
+    if len(occ) > limit:
+        occ = occ[np.linspace(0, len(occ) - 1, limit).astype(int)]
+    return np.asarray(d.origin) + (occ + 0.5) * d.resolution
+
+
+def paths_3d(paths: list[Any], obstacles: np.ndarray | None) -> str:
+    """Three rendered views of the smoothed paths among the occupied voxels (paper Fig. 9-10)."""
+    plt = _plt()
+    fig = plt.figure(figsize=(10.5, 3.8))
+    views = ((28, -60, "perspective"), (90, -90, "top (x-y)"), (0, -90, "front (x-z)"))
+    colours = plt.get_cmap("tab10")
+    for k, (elev, azim, title) in enumerate(views):
+        ax = fig.add_subplot(1, 3, k + 1, projection="3d")
+        if obstacles is not None and len(obstacles):
+            ax.scatter(obstacles[:, 0], obstacles[:, 1], obstacles[:, 2], s=1.5, c="#b0b0b0", alpha=0.35,
+                       depthshade=False)
+        for i, p in enumerate(paths):
+            pts = np.asarray(p.smoothed if p.smoothed else p.raw, dtype=float)
+            if len(pts) == 0:
+                continue
+            c = colours(i % 10)
+            ax.plot(pts[:, 0], pts[:, 1], pts[:, 2], color=c, lw=1.6)
+            ax.scatter(*pts[0], color=c, s=12, marker="o")
+            ax.scatter(*pts[-1], color=c, s=16, marker="^")
+        ax.view_init(elev=elev, azim=azim)
+        ax.set_title(title, fontsize=8)
+        ax.tick_params(labelsize=6)
+    return to_data_uri(fig)
+
+
+def histogram(values: list[float], xlabel: str, title: str) -> str:
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(5.0, 3.0))
+    if values:
+        ax.hist(values, bins=min(30, max(5, len(values) // 5)), color="#1f77b4")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel("jobs")
+    ax.set_title(title, fontsize=9)
+    return to_data_uri(fig)
+
+
+def bars(labels: list[str], values: list[float], ylabel: str, title: str) -> str:
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(5.0, 3.0))
+    ax.bar(labels, values, color="#2ca02c")
+    ax.set_ylabel(ylabel)
+    ax.set_ylim(0, max([1.0, *values]) * 1.05)
+    ax.set_title(title, fontsize=9)
+    ax.tick_params(axis="x", labelrotation=30, labelsize=7)
+    return to_data_uri(fig)
