@@ -27,11 +27,15 @@ class ASDParams(Strict):
 
 
 class ASDMapData(Strict):
-    voxelmap: str = Field(description="the voxel map divided, path relative to this artifact")
+    voxelmap: str = Field(description="the voxel map divided, path relative to this artifact (its sha256 is in inputs)")
     rho_global: float = Field(ge=0, le=1, description="Eq. (11)")
     params: ASDParams
     s_min: float = Field(description="s_max * 0.5^max_depth")
-    leaves: list[Leaf]
+    leaves: list[Leaf] = Field(description="depth-first (preorder), children by (x, y, z) halves with x slowest")
+    origin: list[float] | None = Field(default=None, description="the voxel map's origin, m (so the lookup needs no map)")
+    resolution: float | None = Field(default=None, gt=0, description="the voxel map's voxel edge, m")
+    shape: list[int] | None = Field(default=None, description="the voxel map's [nx, ny, nz]")
+    leaves_per_depth: list[int] = Field(default_factory=list, description="number of leaves of depth 0, 1, ...")
 
 
 class ASDMap(Envelope[ASDMapData]):

@@ -1,0 +1,64 @@
+"""Compiled kernel of the adaptive space division: voxel counts per cell of a rectilinear grid.
+
+Kept apart so a faster implementation can replace it (DESIGN.md, kernels in named modules).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+
+@njit(cache=True, nogil=True)
+def block_counts(occ: np.ndarray, bx: np.ndarray, by: np.ndarray, bz: np.ndarray, out: np.ndarray) -> None:  # pragma: no cover - compiled
+    """Add the occupied voxels of every rectilinear cell to ``out``.
+
+    Parameters
+    ----------
+    occ : (nx, ny, nz) uint8
+        1 where occupied, 0 elsewhere (a bool array viewed as uint8).
+    bx, by, bz : (mx + 1,), (my + 1,), (mz + 1,) int64
+        Strictly increasing cell boundaries along each axis, from 0 to n.
+    out : (mx, my, mz) int64
+        Accumulator, zero on entry.
+
+    Notes
+    -----
+    One pass over the map; the innermost loop sums a contiguous run of z voxels, which
+    the compiler vectorises, so the cost is that of reading the map once.
+    """
+    mx = bx.shape[0] - 1
+    my = by.shape[0] - 1
+    mz = bz.shape[0] - 1
+    for ci in range(mx):
+        for i in range(bx[ci], bx[ci + 1]):
+            for cj in range(my):
+                for j in range(by[cj], by[cj + 1]):
+                    row = occ[i, j]
+                    for ck in range(mz):
+                        s = 0
+                        for k in range(bz[ck], bz[ck + 1]):
+                            s += row[k]
+                        out[ci, cj, ck] += s
+
+
+@njit(cache=True, nogil=True)
+def paint_boxes(lut: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> int:  # pragma: no cover - compiled
+    """Write leaf ids into the lookup grid; returns how many cells were painted twice.
+
+    Parameters
+    ----------
+    lut : (mx, my, mz) int32
+        -1 on entry; leaf id per cell of the rectilinear lookup grid on exit.
+    lo, hi : (n, 3) int64
+        Half-open cell ranges of leaf ``i`` in the lookup grid.
+    """
+    overlaps = 0
+    for n in range(lo.shape[0]):
+        for i in range(lo[n, 0], hi[n, 0]):
+            for j in range(lo[n, 1], hi[n, 1]):
+                for k in range(lo[n, 2], hi[n, 2]):
+                    if lut[i, j, k] >= 0:
+                        overlaps += 1
+                    lut[i, j, k] = n
+    return overlaps
