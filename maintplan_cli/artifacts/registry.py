@@ -15,6 +15,7 @@ KINDS: dict[str, str] = {
     "maintplan.assembly": "maintplan_cli.artifacts.assembly:Assembly",
     "maintplan.relgraph": "maintplan_cli.artifacts.relgraph:RelGraph",
     "maintplan.mpset": "maintplan_cli.artifacts.mpset:MPSet",
+    "maintplan.kb": "maintplan_cli.artifacts.kb:KB",
     "maintplan.detections": "maintplan_cli.artifacts.detections:Detections",
     "maintplan.beliefs": "maintplan_cli.artifacts.beliefs:Beliefs",
     "maintplan.sequence": "maintplan_cli.artifacts.sequence:Sequence",
