@@ -59,6 +59,14 @@ def _relgraph():
     )
 
 
+def _kb():
+    from maintplan_cli.artifacts.io import read_artifact
+    from maintplan_cli.artifacts.kb import KB
+    from maintplan_cli.mp_plan.kb import DEFAULT_KB_PATH
+
+    return read_artifact(DEFAULT_KB_PATH, KB)
+
+
 def _mpset():
     from maintplan_cli.artifacts.mpset import MPSet
 
@@ -181,6 +189,7 @@ EXAMPLES = {
     "maintplan.assembly": _assembly,
     "maintplan.relgraph": _relgraph,
     "maintplan.mpset": _mpset,
+    "maintplan.kb": _kb,
     "maintplan.detections": _detections,
     "maintplan.beliefs": _beliefs,
     "maintplan.sequence": _sequence,
