@@ -24,6 +24,7 @@ KINDS: dict[str, str] = {
     "maintplan.voxelmap": "maintplan_cli.artifacts.voxelmap:VoxelMap",
     "maintplan.asdmap": "maintplan_cli.artifacts.asdmap:ASDMap",
     "maintplan.paths": "maintplan_cli.artifacts.paths:Paths",
+    "maintplan.trace": "maintplan_cli.artifacts.trace:Trace",
     "maintplan.runconfig": "maintplan_cli.artifacts.runconfig:RunConfig",
 }
 

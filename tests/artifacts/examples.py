@@ -185,6 +185,19 @@ def _runconfig():
     )
 
 
+def _trace():
+    from maintplan_cli.artifacts.trace import Trace
+
+    return Trace(
+        data={
+            "program": "program.mpl", "skills": "skills.yaml", "dry_run": False, "outcome": "completed",
+            "steps": [{"index": 0, "line": 9, "kind": "primitive", "statement": "pull peg with gr.2f ...",
+                       "primitive": "pull:peg",
+                       "skills": [{"skill": "retract", "params": {"goal": [0, 0, 0.07], "force": 10.0}}]}],
+        }
+    )
+
+
 EXAMPLES = {
     "maintplan.assembly": _assembly,
     "maintplan.relgraph": _relgraph,
@@ -199,4 +212,5 @@ EXAMPLES = {
     "maintplan.asdmap": _asdmap,
     "maintplan.paths": _paths,
     "maintplan.runconfig": _runconfig,
+    "maintplan.trace": _trace,
 }
