@@ -8,6 +8,7 @@ in). For ``b`` the analysis uses ``-e``.
 
 from __future__ import annotations
 
+import math
 from typing import Literal
 
 from pydantic import Field, field_validator, model_validator
@@ -34,6 +35,13 @@ class Feature(Strict):
     def _three(cls, v: list[float]) -> list[float]:
         if len(v) != 3:
             raise ValueError("expected [x, y, z]")
+        return v
+
+    @field_validator("origin", "axis")
+    @classmethod
+    def _finite(cls, v: list[float]) -> list[float]:
+        if not all(math.isfinite(c) for c in v):
+            raise ValueError("non-finite coordinate (write finite numbers)")
         return v
 
     @field_validator("axis")

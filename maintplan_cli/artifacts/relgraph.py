@@ -29,7 +29,9 @@ class ComponentDoF(Strict):
     id: str
     sdof: SDoF
     free_axes: list[str] = Field(description="which of +x -x +y -y +z -z lie in the disassembly space")
-    rotation_axis: list[float] | None = Field(default=None, description="free rotation axis for fits/rot")
+    rotation_axis: list[float] | None = Field(default=None, description="free rotation axis for fits/rot (unit)")
+    rotation_origin: list[float] | None = Field(default=None, description="a point on the rotation axis, m")
+    neighbours: list[str] = Field(default_factory=list, description="ids of the components it is connected to")
     space: DisassemblySpace
 
 
@@ -42,9 +44,11 @@ class Edge(Strict):
 
 class VerifyComponent(Strict):
     id: str
-    allowed_colliding: int
-    forbidden_free: int
+    allowed_colliding: int = Field(description="allowed directions along which a short move collides")
+    forbidden_free: int = Field(description="forbidden directions along which a short move is free")
     passed: bool
+    free_axes: list[str] | None = Field(default=None, description="axes free in the collision sweep")
+    n_tested: int | None = Field(default=None, description="directions tested")
 
 
 class RelGraphData(Strict):

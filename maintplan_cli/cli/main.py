@@ -18,6 +18,7 @@ from maintplan_cli import __version__
 COMMAND_MODULES = [
     "validate",
     "schema",
+    "relgraph",
     "run",
 ]
 

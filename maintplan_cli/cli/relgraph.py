@@ -1,0 +1,78 @@
+"""``maintplan relgraph MODEL|DIR -o relgraph.json``: Algorithm 1 (SDA) -> G_sdof."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+
+from maintplan_cli.cli.common import (
+    FormatOpt,
+    JsonOpt,
+    OutputOpt,
+    QuietOpt,
+    check_format,
+    emit_summary,
+    info,
+    user_errors,
+    warn,
+)
+
+
+def register(app: typer.Typer) -> None:
+    @app.command("relgraph")
+    def relgraph_cmd(
+        model: Annotated[
+            Path, typer.Argument(help="Relational model (assembly.yaml/.json) or a folder of part meshes.")
+        ],
+        output: OutputOpt,
+        samples: Annotated[int, typer.Option("--samples", "-n", min=1, help="Marsaglia sphere samples n.")] = 10_000,
+        seed: Annotated[int, typer.Option("--seed", help="Random seed (recorded in params).")] = 0,
+        unit: Annotated[
+            Optional[str], typer.Option("--unit", help="Mesh-folder unit: mm|cm|m (default: guessed, with a warning).")
+        ] = None,
+        fmt: FormatOpt = None,
+        quiet: QuietOpt = False,
+        json_: JsonOpt = False,
+    ) -> None:
+        """Compute every component's disassembly space and sdof (paper §III.A.1, Algorithm 1)."""
+        with user_errors(quiet):
+            check_format(fmt)
+            if unit is not None and unit not in ("mm", "cm", "m"):
+                raise typer.BadParameter(f"{unit!r} is not one of mm, cm, m", param_hint="--unit")
+            import numpy as np
+
+            from maintplan_cli.artifacts.io import refs, write_artifact
+            from maintplan_cli.artifacts.relgraph import RelGraph
+            from maintplan_cli.relgraph.io import load_model
+            from maintplan_cli.relgraph.sda import build_relation_graph
+
+            timing = {}
+            t0 = time.perf_counter()
+            loaded = load_model(model, unit=unit, warn=warn)
+            timing["load_s"] = time.perf_counter() - t0
+            rng = np.random.default_rng(seed)
+            t1 = time.perf_counter()
+            data = build_relation_graph(loaded.assembly, n_samples=samples, rng=rng)
+            timing["sda_s"] = time.perf_counter() - t1
+            params = {"seed": seed, "n_samples": samples}
+            if loaded.from_meshes:
+                params["unit"] = loaded.unit
+                params["unit_to_m"] = loaded.assembly.unit_to_m
+            out = RelGraph(data=data, inputs=refs(output, *loaded.input_files), params=params, timing=timing)
+            write_artifact(output, out, fmt=fmt)
+            counts: dict[str, int] = {}
+            for c in data.components:
+                counts[c.sdof] = counts.get(c.sdof, 0) + 1
+            info(
+                f"[green]ok[/] {len(data.components)} components, {len(data.connections)} connections: "
+                + ", ".join(f"{k} {v}" for k, v in sorted(counts.items()))
+            )
+            summary = {
+                "output": str(output),
+                "components": {c.id: c.sdof for c in data.components},
+                "connections": len(data.connections),
+            }
+            emit_summary(json_, summary, output)

@@ -1,0 +1,107 @@
+"""Mesh helpers: primitives in assembled pose, booleans, loading with unit conversion.
+
+Everything is in metres once loaded (``DESIGN.md``: SI at the edge). Loading errors
+become one-line ``InputError`` messages that name the file.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from maintplan_cli.errors import InputError
+
+#: facets of a cylinder: 48 keeps the chord error of a 4 mm screw under 2 µm (well
+#: under the 10 µm distance tolerance) while a whole sample assembly stays small.
+CYLINDER_SECTIONS = 48
+
+UNITS = {"mm": 1e-3, "cm": 1e-2, "m": 1.0}
+
+MESH_SUFFIXES = (".stl", ".obj", ".glb", ".gltf", ".ply", ".off")
+
+
+def box(lo, hi):
+    """Axis-aligned box between corners ``lo`` and ``hi`` (m)."""
+    import trimesh
+
+    return trimesh.creation.box(bounds=np.array([lo, hi], dtype=float))
+
+
+def cylinder_z(x: float, y: float, z0: float, z1: float, r: float, sections: int = CYLINDER_SECTIONS):
+    """Solid cylinder of radius ``r`` along +z from ``z0`` to ``z1`` through (x, y)."""
+    import trimesh
+
+    T = np.eye(4)
+    T[:3, 3] = [x, y, 0.5 * (z0 + z1)]
+    return trimesh.creation.cylinder(radius=r, height=z1 - z0, sections=sections, transform=T)
+
+
+def tube_z(x: float, y: float, z0: float, z1: float, r_in: float, r_out: float, sections: int = CYLINDER_SECTIONS):
+    """Hollow tube (annulus) along +z from ``z0`` to ``z1``."""
+    import trimesh
+
+    T = np.eye(4)
+    T[:3, 3] = [x, y, 0.5 * (z0 + z1)]
+    return trimesh.creation.annulus(r_min=r_in, r_max=r_out, height=z1 - z0, sections=sections, transform=T)
+
+
+def union(*meshes):
+    """Boolean union (manifold engine)."""
+    import trimesh
+
+    if len(meshes) == 1:
+        return meshes[0]
+    return trimesh.boolean.union(list(meshes), engine="manifold")
+
+
+def difference(a, *cutters):
+    """``a`` minus every cutter (manifold engine)."""
+    import trimesh
+
+    return trimesh.boolean.difference([a, *cutters], engine="manifold")
+
+
+def load_mesh(path: str | Path, scale: float = 1.0, where: str | None = None):
+    """Load one mesh file as a single ``trimesh.Trimesh`` scaled to metres.
+
+    Scenes (GLB/OBJ with several objects) are flattened in their own frames. Raises
+    InputError naming the file when it does not load or holds no triangles.
+    """
+    import trimesh
+
+    p = Path(path)
+    label = where or str(p)
+    if not p.is_file():
+        raise InputError(f"{label}: mesh file not found (check the path; mesh paths are relative to the model)")
+    try:
+        loaded = trimesh.load(str(p), force="mesh", process=False)
+    except Exception as exc:  # any parser error of any format
+        msg = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        raise InputError(f"{label}: mesh does not load ({msg}); export it again as STL/OBJ/PLY/GLB") from None
+    if not isinstance(loaded, trimesh.Trimesh) or len(loaded.faces) == 0:
+        raise InputError(f"{label}: mesh is empty (no triangles); export the part again")
+    if not np.all(np.isfinite(loaded.vertices)):
+        raise InputError(f"{label}: mesh has non-finite vertex coordinates")
+    mesh = trimesh.Trimesh(vertices=np.asarray(loaded.vertices, dtype=float) * scale, faces=loaded.faces, process=True)
+    return mesh
+
+
+def posed(mesh, pose_matrix: np.ndarray | None):
+    """A copy of ``mesh`` moved by the (4, 4) pose (None: unchanged)."""
+    if pose_matrix is None:
+        return mesh
+    m = mesh.copy()
+    m.apply_transform(pose_matrix)
+    return m
+
+
+def guess_unit(extent: float) -> str:
+    """The unit a largest-extent value most likely uses: > 5 -> mm, else m.
+
+    A part whose bounding box spans 25 units is ~25 mm, not 25 m (robot cells hold
+    parts from 1 mm to ~2 m).
+    """
+    if extent > 5.0:
+        return "mm"
+    return "m"

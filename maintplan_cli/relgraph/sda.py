@@ -1,0 +1,269 @@
+"""Algorithm 1: Sampling-based DoF Analysis (SDA), Eq. (1), and the relation graph G_sdof.
+
+Public entry points (pure, no IO):
+
+* :func:`build_relation_graph` -- Algorithm 1 on a relational model; returns ``RelGraphData``.
+* :func:`analyze_components` -- the cheap re-query the manipulation planner calls after
+  every primitive: recompute some components of a (modified) assembly over an existing
+  direction set.
+* :func:`make_direction_set` -- Marsaglia samples followed by the exact candidate rays.
+
+Feature convention: a connection's features are written for component ``a``; the axis
+or normal ``e`` points away from ``b`` (a direction ``a`` may leave in); ``b`` uses ``-e``.
+A connection removed from the model (a part taken away) simply stops constraining its
+neighbours; a twisted-out screw is modelled by turning its ``screwed`` feature into a
+``concentric`` one on the same axis, or by dropping that connection.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from maintplan_cli.artifacts.arrays import encode_array
+from maintplan_cli.artifacts.assembly import AssemblyData
+from maintplan_cli.artifacts.common import AXES
+from maintplan_cli.artifacts.relgraph import ComponentDoF, DisassemblySpace, Edge, RelGraphData, SpaceSummary
+from maintplan_cli.geometry.sphere import AXIS_RAYS, marsaglia_sphere, normalize_rows, ray_keys, unique_rays
+from maintplan_cli.geometry.tol import DEFAULT, Tolerances
+from maintplan_cli.relgraph import classify as cl
+from maintplan_cli.relgraph.subspace import AXIS, HALFSPACE, NONE, SubSpace, axis_mask, get_sub_space, halfspaces_mask
+
+DEFAULT_SAMPLES = 10_000
+
+
+@dataclass
+class _Constraints:
+    """The sub-spaces acting on one component (its side of every active connection)."""
+
+    subspaces: list[SubSpace] = field(default_factory=list)
+    neighbours: list[str] = field(default_factory=list)
+
+    def normals(self) -> np.ndarray:
+        hs = [s.e for s in self.subspaces if s.kind == HALFSPACE]
+        return np.array(hs, dtype=np.float64).reshape(-1, 3)
+
+    def axes(self) -> list[SubSpace]:
+        return [s for s in self.subspaces if s.kind == AXIS]
+
+    def screwed(self) -> list[SubSpace]:
+        return [s for s in self.subspaces if s.kind == NONE]
+
+
+def _unit(v, where: str) -> np.ndarray:
+    e = np.asarray(v, dtype=np.float64)
+    n = float(np.linalg.norm(e))
+    if not np.isfinite(n) or n <= 0:
+        raise ValueError(f"{where}: zero or non-finite axis")
+    return e / n
+
+
+def _constraints(assembly: AssemblyData, skip: set[int] | None = None) -> dict[str, _Constraints]:
+    """getSubSpace for every feature of every connection, from both ends."""
+    out = {c.id: _Constraints() for c in assembly.components}
+    for ci, con in enumerate(assembly.connections):
+        if skip and ci in skip:
+            continue
+        for fi, f in enumerate(con.features):
+            e = _unit(f.axis, f"connections[{ci}].features[{fi}].axis")
+            for cid, sign in ((con.a, 1.0), (con.b, -1.0)):
+                out[cid].subspaces.append(get_sub_space(f.ssr, f.fg, f.origin, e, blind=f.blind, sign=sign))
+        out[con.a].neighbours.append(con.b)
+        out[con.b].neighbours.append(con.a)
+    return out
+
+
+def candidate_rays(cons: _Constraints) -> np.ndarray:
+    """Exact candidate rays of one component: the six axes, every feature axis/normal
+    with both signs and the cross products of every pair of its half-space normals.
+
+    Returns
+    -------
+    rays : (k, 3) float64, unit vectors (may repeat)
+    """
+    parts = [AXIS_RAYS]
+    if cons.subspaces:
+        e = np.array([s.e for s in cons.subspaces], dtype=np.float64)
+        parts += [e, -e]
+    normals = cons.normals()
+    if len(normals) >= 2:
+        i, j = np.triu_indices(len(normals), k=1)
+        cr = np.cross(normals[i], normals[j])
+        norm = np.linalg.norm(cr, axis=1)
+        ok = norm > 1e-9
+        cr = cr[ok] / norm[ok, None]
+        parts += [cr, -cr]
+    return normalize_rows(np.concatenate(parts))
+
+
+class DirectionIndex:
+    """A stored direction set ``(N, 3)``: ``n_samples`` Marsaglia samples, then exact rays.
+
+    Looks exact rays up by value so re-queries report indices into the stored set.
+    """
+
+    def __init__(self, directions: np.ndarray, n_samples: int):
+        self.directions = np.asarray(directions, dtype=np.float64)
+        self.n_samples = int(n_samples)
+        self.samples = self.directions[: self.n_samples]
+        keys = ray_keys(self.directions[self.n_samples :])
+        self._lookup = {tuple(k): self.n_samples + i for i, k in enumerate(keys)}
+
+    def indices_of(self, rays: np.ndarray) -> np.ndarray:
+        """Stored indices of exact ``rays`` (k, 3); rays not in the set get -1."""
+        return np.array([self._lookup.get(tuple(k), -1) for k in ray_keys(rays)], dtype=np.int64)
+
+
+def make_direction_set(
+    assembly: AssemblyData, *, n_samples: int = DEFAULT_SAMPLES, rng: np.random.Generator
+) -> DirectionIndex:
+    """S = marsagliaSphere(n) followed by the union of every component's candidate rays."""
+    samples = marsaglia_sphere(n_samples, rng)
+    cons = _constraints(assembly)
+    cands = [candidate_rays(c) for c in cons.values()]
+    uniq, _ = unique_rays(np.concatenate([AXIS_RAYS, *cands]))
+    return DirectionIndex(np.concatenate([samples, uniq]), n_samples)
+
+
+def _space(
+    cons: _Constraints, index: DirectionIndex, tol: Tolerances, full: bool = True
+) -> tuple[ComponentDoF | None, str]:
+    """Eq. (1) for one component: intersect its sub-spaces over the direction set."""
+    rays = candidate_rays(cons)
+    normals = cons.normals()
+    axes = cons.axes()
+    screwed = cons.screwed()
+    if screwed:  # no translation at all
+        s_mask = np.zeros(index.n_samples, dtype=bool)
+        r_mask = np.zeros(len(rays), dtype=bool)
+    else:
+        r_mask = halfspaces_mask(rays, normals, tol)
+        for s in axes:
+            r_mask &= axis_mask(rays, s.e, s.both_ways, tol)
+        if axes:  # an axis has measure zero: no random sample lies on it
+            s_mask = np.zeros(index.n_samples, dtype=bool)
+        else:
+            s_mask = halfspaces_mask(index.samples, normals, tol)
+    ok_rays = rays[r_mask]
+    # one row per distinct ray (the candidate list repeats e.g. the coordinate axes)
+    ok_rays, _ = unique_rays(ok_rays)
+    allowed = np.concatenate([index.samples[s_mask], ok_rays]) if s_mask.any() else ok_rays
+    dim = cl.dimension(allowed)
+    conc = [(s.e, s.origin) for s in axes]
+    scr = [(s.e, s.origin) for s in screwed]
+    sdof, rot_axis, rot_origin = cl.classify(dim, ok_rays, conc, scr, bool(cons.subspaces), tol)
+    if not full:
+        return None, sdof
+    idx = np.concatenate([np.flatnonzero(s_mask), index.indices_of(ok_rays)])
+    idx = np.unique(idx[idx >= 0]).astype(np.int32)
+    n_allowed, mean, half = cl.summarize(allowed)
+    ext = cl.extreme_rays(ok_rays, dim, normals, len(axes), tol)
+    axis_keys = {tuple(k) for k in ray_keys(ok_rays)}
+    free_axes = [name for name, k in zip(AXES, ray_keys(AXIS_RAYS)) if tuple(k) in axis_keys]
+    space = DisassemblySpace(
+        indices=encode_array(idx),
+        extreme_rays=[[float(x) for x in r] for r in ext],
+        summary=SpaceSummary(n_allowed=n_allowed, mean_direction=mean, half_angle=half, dimension=dim),
+    )
+    dof = ComponentDoF(
+        id="",
+        sdof=sdof,
+        free_axes=free_axes,
+        rotation_axis=None if rot_axis is None else [float(x) for x in rot_axis],
+        rotation_origin=None if rot_origin is None else [float(x) for x in rot_origin],
+        neighbours=sorted(set(cons.neighbours)),
+        space=space,
+    )
+    return dof, sdof
+
+
+def analyze_components(
+    assembly: AssemblyData,
+    directions: DirectionIndex | np.ndarray,
+    ids: list[str] | None = None,
+    *,
+    n_samples: int | None = None,
+    tol: Tolerances = DEFAULT,
+) -> dict[str, ComponentDoF]:
+    """Re-query: the disassembly space and sdof of ``ids`` (default all) over a stored set.
+
+    Parameters
+    ----------
+    assembly : the current model (connections of removed parts dropped, twisted screws'
+        ``screwed`` features turned ``concentric`` or dropped)
+    directions : a :class:`DirectionIndex`, or the ``(N, 3)`` array of ``RelGraphData.directions``
+        together with ``n_samples``
+    ids : components to analyse; unknown ids raise KeyError
+
+    Returns
+    -------
+    dict id -> ComponentDoF, in the order of ``ids``
+    """
+    if not isinstance(directions, DirectionIndex):
+        if n_samples is None:
+            raise ValueError("n_samples is required with a plain direction array")
+        directions = DirectionIndex(directions, n_samples)
+    cons = _constraints(assembly)
+    out = {}
+    for cid in ids if ids is not None else list(cons):
+        dof, _ = _space(cons[cid], directions, tol)
+        out[cid] = dof.model_copy(update={"id": cid})
+    return out
+
+
+def build_relation_graph(
+    assembly: AssemblyData,
+    *,
+    n_samples: int = DEFAULT_SAMPLES,
+    rng: np.random.Generator,
+    tol: Tolerances = DEFAULT,
+) -> RelGraphData:
+    """Algorithm 1 (SDA): disassembly spaces <W_D,C> and the relation graph G_sdof.
+
+    Parameters
+    ----------
+    assembly : the relational model G_SSR(C, SSR)
+    n_samples : Marsaglia samples n (paper: 10,000)
+    rng : generator from ``--seed``
+    tol : angular/distance tolerances
+
+    Returns
+    -------
+    RelGraphData with one ComponentDoF per component (Eq. 1 over all its connections) and
+    one Edge per connection whose ``sdof`` is that of ``a`` held by this connection alone.
+
+    Notes
+    -----
+    The direction set is S plus the exact candidate rays (every feature axis and normal
+    with both signs, cross products of pairs of half-space normals, the six coordinate
+    axes), so measure-zero spaces (an axis, the fan left by a slot) are represented.
+    Each component's Eq. (1) is one boolean mask over the samples per half-space
+    (vectorised, O(n) per feature) and an exact test of its own candidate rays.
+    """
+    index = make_direction_set(assembly, n_samples=n_samples, rng=rng)
+    cons = _constraints(assembly)
+    comps = []
+    for c in assembly.components:
+        dof, _ = _space(cons[c.id], index, tol)
+        comps.append(dof.model_copy(update={"id": c.id}))
+    edges = []
+    for ci, con in enumerate(assembly.connections):
+        single = _Constraints()
+        for f in con.features:
+            e = _unit(f.axis, f"connections[{ci}].axis")
+            single.subspaces.append(get_sub_space(f.ssr, f.fg, f.origin, e, blind=f.blind, sign=1.0))
+        _, sdof = _space(single, index, tol, full=False)
+        edges.append(Edge(a=con.a, b=con.b, features=con.features, sdof=sdof))
+    return RelGraphData(
+        assembly=assembly,
+        n_samples=n_samples,
+        directions=encode_array(index.directions),
+        components=comps,
+        connections=edges,
+    )
+
+
+def directions_of(data: RelGraphData) -> DirectionIndex:
+    """The stored direction set of a relation graph, ready for :func:`analyze_components`."""
+    return DirectionIndex(data.directions.to_numpy(), data.n_samples)
