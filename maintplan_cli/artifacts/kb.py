@@ -26,7 +26,7 @@ from pydantic import Field, field_validator, model_validator
 from maintplan_cli.artifacts.common import Op, SDoF
 from maintplan_cli.artifacts.envelope import Envelope, Strict
 
-Effect = Literal["remove", "unscrew", "none"]
+Effect = Literal["remove", "unscrew"]
 
 
 class Transition(Strict):
@@ -36,7 +36,7 @@ class Transition(Strict):
     op: Op = Field(description="the manipulation primitive chosen for it")
     effect: Effect = Field(
         description="what the primitive does to the relational model: remove = the component leaves and its "
-        "connections are dropped; unscrew = its screwed features become concentric; none = no model change"
+        "connections are dropped; unscrew = its screwed features become concentric"
     )
     post: SDoF = Field(description="sdof_{k+1}(C) the rule expects (the planner re-queries and records the result)")
     when_type: list[str] | None = Field(
@@ -102,6 +102,7 @@ class Motion(Strict):
         default=False, description="agpp: take the nearest allowed principal axis instead of the cone's centre"
     )
     default_size: float = Field(default=0.02, gt=0, description="box edge assumed for a component without mesh, m")
+    default_pitch: float = Field(default=0.001, gt=0, description="thread pitch assumed for twist without thread, m")
     fcl_shrink: float = Field(
         default=1e-4, ge=0, description="inward offset of the moving mesh in the fcl check so sliding contacts pass, m"
     )

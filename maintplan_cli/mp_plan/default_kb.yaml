@@ -10,7 +10,7 @@ data:
   #   post(C) <= op[tool, sdof(C)]
   # effect: what the primitive does to the relational model before the planner asks the
   #   relation analysis again: remove = the component leaves (its connections are dropped);
-  #   unscrew = its screwed features are rewritten as concentric ones; none = no change.
+  #   unscrew = its screwed features are rewritten as concentric ones.
   # post: the sdof the rule expects; the re-queried one is recorded in the plan.
   # when_type (optional): the rule only applies to these component types; a rule with
   #   when_type wins over the generic one for the same sdof.
@@ -19,6 +19,7 @@ data:
     - {sdof: fits, op: pull, effect: remove, post: free}
     - {sdof: lin, op: pull, effect: remove, post: free}
     - {sdof: agpp, op: pull, effect: remove, post: free}
+    - {sdof: free, op: pull, effect: remove, post: free}   # a loose target is still taken away
 
   # sdofs that have no primitive on purpose: the planner removes what blocks the component.
   blocked: [fix]
@@ -89,6 +90,7 @@ data:
     margin: 0.01            # m past the point where the bounds clear the neighbours
     prefer_axis_aligned: false
     default_size: 0.02      # m, box assumed around a component without mesh or extents
+    default_pitch: 0.001    # m per turn for a twist without a known thread
     fcl_shrink: 0.0001      # m, so sliding contacts do not count as collisions
 
   anchors:

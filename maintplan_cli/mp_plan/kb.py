@@ -136,7 +136,7 @@ def check_no_loops(data: KBData, source: str) -> None:
     """
     edges: dict[str, set[str]] = {}
     for i, t in enumerate(data.transitions):
-        if t.post == t.sdof:
+        if t.post == t.sdof and t.effect != "remove":
             raise InputError(
                 f"{source}: data.transitions[{i}]: rules loop: {t.sdof} -{t.op}-> {t.post} "
                 "leaves the state unchanged (give a different post)"
