@@ -20,6 +20,7 @@ COMMAND_MODULES = [
     "schema",
     "relgraph",
     "run",
+    "batch",
 ]
 
 app = typer.Typer(

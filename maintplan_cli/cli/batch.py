@@ -1,0 +1,150 @@
+"""``maintplan batch DATASET_DIR -o RESULTS_DIR``: the chosen stages over a whole dataset."""
+
+from __future__ import annotations
+
+import os
+import shlex
+import sys
+import time
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+
+from maintplan_cli.cli.common import JsonOpt, QuietOpt, SeedOpt, emit_summary, info, user_errors
+
+
+def _stages(text: str) -> list[str]:
+    from maintplan_cli.errors import UsageError
+    from maintplan_cli.pipeline.stages import CHAIN, STAGE_BY_NAME
+
+    names = [s.strip() for s in text.split(",") if s.strip()]
+    for n in names:
+        if n not in STAGE_BY_NAME:
+            raise UsageError(f"--stages: unknown stage {n!r} (one of {', '.join(STAGE_BY_NAME)})")
+    for n in names:
+        for up in STAGE_BY_NAME[n].needs:
+            if up not in names:
+                raise UsageError(f"--stages: {n} needs {up} (add it: --stages {','.join([up, *names])})")
+    return [s.name for s in CHAIN if s.name in names]
+
+
+def register(app: typer.Typer) -> None:
+    @app.command("batch")
+    def batch_cmd(
+        dataset: Annotated[Path, typer.Argument(help="Dataset folder: one sub-folder per assembly (model or meshes).")],
+        output: Annotated[Optional[Path], typer.Option("-o", "--output", help="Results folder.")] = None,
+        stages: Annotated[str, typer.Option("--stages", help="Comma-separated stages to run.")] = "relgraph,mp-plan",
+        config: Annotated[
+            Optional[Path], typer.Option("--config", help="Dataset-wide batch.yaml (default: DATASET/batch.yaml).")
+        ] = None,
+        workers: Annotated[int, typer.Option("--workers", min=1, help="Local worker processes.")] = os.cpu_count() or 1,
+        scheduler: Annotated[
+            Optional[str], typer.Option("--scheduler", help="Dask scheduler ADDRESS, or 'local' for a loopback cluster.")
+        ] = None,
+        job_timeout: Annotated[
+            Optional[float], typer.Option("--job-timeout", min=0.001, help="Seconds per job; past it the job fails.")
+        ] = None,
+        resume: Annotated[bool, typer.Option("--resume", help="Reuse results of jobs whose inputs are unchanged.")] = False,
+        job: Annotated[Optional[list[str]], typer.Option("--job", help="Run only this job (repeatable).")] = None,
+        print_commands: Annotated[
+            bool, typer.Option("--print-commands", help="Print one shell command per job (GNU parallel, make) and exit.")
+        ] = False,
+        generate: Annotated[
+            Optional[int], typer.Option("--generate", min=1, help="First write N generated assemblies into DATASET.")
+        ] = None,
+        html: Annotated[bool, typer.Option("--html/--no-html", help="Write summary.html with plots.")] = True,
+        seed: SeedOpt = 0,
+        quiet: QuietOpt = False,
+        json_: JsonOpt = False,
+    ) -> None:
+        """Run the stages for every assembly and target of a dataset; results.jsonl, results.csv, summary.html.
+
+        A job is one assembly (relgraph once, then the target stages for each target; by default every
+        component is a target). A job that fails, crashes or passes --job-timeout is recorded and the batch
+        goes on. Rows depend only on the data, the options and --seed, never on --workers or the engine.
+        """
+        with user_errors(quiet):
+            from maintplan_cli.errors import UsageError
+            from maintplan_cli.pipeline import batch as engine
+            from maintplan_cli.pipeline.batch_results import summary_table, write_results
+            from maintplan_cli.pipeline.dataset import discover
+            from maintplan_cli.pipeline.dataset import generate as gen
+
+            chosen = _stages(stages)
+            if generate is not None:
+                made = gen(dataset, generate, seed)
+                info(f"generated {len(made)} assemblies in {dataset}")
+                if output is None and not print_commands:
+                    emit_summary(json_, {"generated": len(made), "dataset": str(dataset)})
+                    return
+            if output is None:
+                raise UsageError("-o/--output: give the results folder")
+            entries, skipped = discover(dataset, config)
+            if job:
+                unknown = sorted(set(job) - {e.name for e in entries})
+                if unknown:
+                    raise UsageError(f"--job {unknown[0]}: no such assembly in {dataset}")
+                entries = [e for e in entries if e.name in set(job)]
+            output.mkdir(parents=True, exist_ok=True)
+            tasks = engine.make_tasks(entries, chosen, seed, output.resolve())
+            if print_commands:
+                base = ["maintplan", "batch", str(dataset), "-o", str(output), "--stages", ",".join(chosen),
+                        "--seed", str(seed), "--resume", "--quiet"]
+                if config:
+                    base += ["--config", str(config)]
+                if job_timeout:
+                    base += ["--job-timeout", f"{job_timeout:g}"]
+                for t in tasks:
+                    sys.stdout.write(" ".join(shlex.quote(x) for x in [*base, "--workers", "1", "--job", t["name"]])
+                                     + "\n")
+                return
+            results: dict[str, dict] = {}
+            todo = []
+            for t in tasks:
+                prev = engine.previous_result(t) if resume else None
+                if prev is not None:
+                    results[t["name"]] = prev
+                else:
+                    todo.append(t)
+            if skipped:
+                info(f"skipped {len(skipped)} folders: " + ", ".join(f"{n} ({why})" for n, why in skipped[:5]))
+            info(f"{len(tasks)} jobs ({len(tasks) - len(todo)} already done), "
+                 f"{sum(len(t['targets']) for t in tasks)} rows, stages {','.join(chosen)}")
+            t0 = time.perf_counter()
+            from maintplan_cli.cli.common import progress
+
+            with progress(quiet) as bar:
+                task_id = bar.add_task("batch", total=len(todo))
+
+                def on_result(task, result, failure):
+                    if result is None:
+                        result = engine.failed_result(task, failure or "failed")
+                    results[task["name"]] = result
+                    bar.advance(task_id)
+
+                if not todo:
+                    pass
+                elif scheduler:
+                    from maintplan_cli.pipeline.dask_engine import run_dask
+
+                    run_dask(todo, scheduler, workers=workers, timeout=job_timeout, on_result=on_result)
+                else:
+                    from maintplan_cli.pipeline.pool import run_pool
+
+                    run_pool(todo, "maintplan_cli.pipeline.batch:run_task", workers=workers, timeout=job_timeout,
+                             on_result=on_result)
+            wall = time.perf_counter() - t0
+            ordered = [results[t["name"]] for t in tasks if t["name"] in results]
+            if job:
+                info(f"{len(ordered)} job results in {output}/jobs (collect them with: maintplan batch {dataset} "
+                     f"-o {output} --resume)")
+                emit_summary(json_, {"jobs": len(ordered), "wall": wall})
+                return
+            summary = write_results(output, ordered, chosen, skipped, wall, html=html)
+            if not quiet:
+                from rich.console import Console
+
+                Console(file=sys.stderr, highlight=False).print(summary_table(summary))
+                info(f"results in {output}/results.jsonl, results.csv" + (", summary.html" if html else ""))
+            emit_summary(json_, summary)

@@ -1,0 +1,125 @@
+"""A local process pool that survives its jobs: per-job timeouts, crashed workers replaced.
+
+``concurrent.futures`` cannot kill one hung job, and a worker that dies (segfault,
+``os._exit``, out of memory) breaks the whole executor. Here every worker is a
+``multiprocessing`` process with its own pipe; the parent waits on the pipes and the
+process sentinels together, kills a worker whose job exceeds the timeout, records the
+job as failed and starts a fresh worker. Workers are started with ``spawn`` (no fork
+of a parent that runs threads, e.g. rich's progress refresh).
+"""
+
+from __future__ import annotations
+
+import importlib
+import multiprocessing as mp
+import time
+from collections.abc import Callable, Iterable
+from multiprocessing.connection import wait
+from typing import Any
+
+
+def _worker(conn: Any, fn_path: str) -> None:
+    module, _, name = fn_path.partition(":")
+    fn = getattr(importlib.import_module(module), name)
+    while True:
+        try:
+            task = conn.recv()
+        except (EOFError, OSError):
+            return
+        if task is None:
+            return
+        try:
+            conn.send(("ok", fn(task)))
+        except BaseException as exc:  # noqa: BLE001 - the job failed; the worker lives on
+            import traceback
+
+            conn.send(("error", f"{type(exc).__name__}: {exc}".splitlines()[0], traceback.format_exc()))
+
+
+class _Slot:
+    def __init__(self, ctx: Any, fn_path: str) -> None:
+        self.conn, child = ctx.Pipe()
+        self.proc = ctx.Process(target=_worker, args=(child, fn_path), daemon=True)
+        self.proc.start()
+        child.close()
+        self.task: dict[str, Any] | None = None
+        self.started = 0.0
+
+    def kill(self) -> None:
+        if self.proc.is_alive():
+            self.proc.kill()
+        self.proc.join(1.0)
+        self.conn.close()
+
+
+def run_pool(
+    tasks: Iterable[dict[str, Any]],
+    fn_path: str,
+    *,
+    workers: int,
+    timeout: float | None,
+    on_result: Callable[[dict[str, Any], dict[str, Any] | None, str | None], None],
+) -> None:
+    """Run ``fn(task)`` for every task on ``workers`` processes.
+
+    ``on_result(task, result, failure)`` is called in the parent as each job ends, with
+    the function's return value, or ``result=None`` and a one-line failure reason
+    ("timeout after 5 s", "worker died (exit -11)", "ValueError: ...").
+    """
+    ctx = mp.get_context("spawn")
+    pending = list(tasks)
+    pending.reverse()  # pop() from the end keeps the given order
+    slots = [_Slot(ctx, fn_path) for _ in range(max(1, min(workers, len(pending))))] if pending else []
+    try:
+        while pending or any(s.task is not None for s in slots):
+            for i, s in enumerate(slots):
+                if s.task is None and pending:
+                    if not s.proc.is_alive():
+                        s.kill()
+                        slots[i] = s = _Slot(ctx, fn_path)
+                    s.task, s.started = pending.pop(), time.monotonic()
+                    s.conn.send(s.task)
+            busy = [s for s in slots if s.task is not None]
+            if not busy:
+                break
+            wait_for = None
+            if timeout is not None:
+                wait_for = max(0.0, min(s.started + timeout for s in busy) - time.monotonic())
+            ready = set(wait([s.conn for s in busy] + [s.proc.sentinel for s in busy], timeout=wait_for))
+            now = time.monotonic()
+            for i, s in enumerate(slots):
+                if s.task is None:
+                    continue
+                task = s.task
+                if s.conn in ready:
+                    try:
+                        msg = s.conn.recv()
+                    except (EOFError, OSError):
+                        msg = None
+                    if msg is not None:
+                        s.task = None
+                        if msg[0] == "ok":
+                            on_result(task, msg[1], None)
+                        else:
+                            on_result(task, None, f"raised {msg[1]}")
+                        continue
+                if s.conn in ready or s.proc.sentinel in ready:
+                    s.proc.join(1.0)
+                    code = s.proc.exitcode
+                    s.kill()
+                    slots[i] = _Slot(ctx, fn_path)
+                    on_result(task, None, f"worker died (exit {code})")
+                elif timeout is not None and now - s.started >= timeout:
+                    s.kill()
+                    slots[i] = _Slot(ctx, fn_path)
+                    on_result(task, None, f"timeout after {timeout:g} s")
+    finally:
+        for s in slots:
+            try:
+                if s.proc.is_alive() and s.task is None:
+                    s.conn.send(None)
+            except (OSError, BrokenPipeError):
+                pass
+        for s in slots:
+            s.proc.join(0.5)
+            s.kill()
