@@ -19,6 +19,7 @@ COMMAND_MODULES = [
     "validate",
     "schema",
     "relgraph",
+    "compile_dsl",
     "run",
     "batch",
 ]

@@ -15,8 +15,8 @@ from dataclasses import dataclass
 from antlr4 import CommonTokenStream, InputStream, Token
 from antlr4.atn.PredictionMode import PredictionMode
 from antlr4.error.ErrorListener import ErrorListener
-from antlr4.error.ErrorStrategy import BailErrorStrategy, DefaultErrorStrategy
 from antlr4.error.Errors import ParseCancellationException
+from antlr4.error.ErrorStrategy import BailErrorStrategy, DefaultErrorStrategy
 
 from maintplan_cli.dsl.build import build_program
 from maintplan_cli.dsl.generated.ManipulationProgramLexer import ManipulationProgramLexer

@@ -1,0 +1,100 @@
+"""``--dry-run MAP``: replay a program's poses and paths against a voxel map and a robot.
+
+The one place where the DSL meets the path planner's models: the map is read with
+the mapping stage's :class:`~maintplan_cli.mapping.grid.VoxelGrid`, its clearance
+field and the robot's kinematics and validity check come from ``pathplan``
+(:func:`~maintplan_cli.pathplan.robots.load_robot`, IK, the compiled two-stage
+sphere/box check). A TCP point is *unreachable* when it lies outside the map or no IK
+solution within the joint limits reaches it, in *collision* when the robot (a sphere
+of radius R for ``sphere:R``, the arm's spheres and boxes otherwise) overlaps an
+occupied (or unknown) voxel.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from maintplan_cli.errors import InputError
+
+
+@dataclass
+class Verdict:
+    status: str  # ok | collision | unreachable
+    index: int = -1  # first failing point
+    detail: str = ""
+    checked: int = 0
+
+
+def densify(points: np.ndarray, spacing: float) -> np.ndarray:
+    """Insert points so that consecutive ones are at most ``spacing`` apart (m)."""
+    pts = np.atleast_2d(np.asarray(points, dtype=float))
+    if len(pts) < 2:
+        return pts
+    out = [pts[:1]]
+    for a, b in zip(pts[:-1], pts[1:]):
+        k = max(1, int(np.ceil(np.linalg.norm(b - a) / spacing)))
+        t = np.linspace(0.0, 1.0, k + 1)[1:, None]
+        out.append(a + t * (b - a))
+    return np.vstack(out)
+
+
+class Replayer:
+    """Checks TCP point sequences (world frame, m) against one map and one robot."""
+
+    def __init__(self, map_path, robot_spec: str, base: np.ndarray | None = None, unknown: str = "occupied") -> None:
+        from maintplan_cli.mapping.grid import VoxelGrid
+        from maintplan_cli.pathplan.robots import load_robot
+        from maintplan_cli.pathplan.world import build_map
+
+        grid = VoxelGrid.load(map_path)
+        self.pmap = build_map(grid.occupied(unknown), grid.origin, grid.resolution, source=str(map_path))
+        self.robot = load_robot(robot_spec, base=base)
+        self.spacing = 0.5 * grid.resolution
+        self.q = None  # warm start of the arm's IK: the previous configuration
+
+    def check(self, points, *, contact: bool = False) -> Verdict:
+        """Replay ``points`` (densified); ``contact`` skips collisions (the tool touches the part)."""
+        pts = densify(points, self.spacing)
+        lo, hi = self.pmap.bounds
+        inside = np.all((pts >= lo) & (pts < hi), axis=1)
+        if not inside.all():
+            i = int(np.argmin(inside))
+            return Verdict("unreachable", i, f"TCP {np.round(pts[i], 4).tolist()} is outside the map", i)
+        if self.robot.is_point:
+            if contact:
+                return Verdict("ok", checked=len(pts))
+            clear = self.pmap.clearance(pts)
+            bad = clear <= self.robot.radius
+            if bad.any():
+                i = int(np.argmax(bad))
+                return Verdict("collision", i, f"TCP {np.round(pts[i], 4).tolist()} is {max(clear[i], 0):.4f} m from "
+                               f"an obstacle (robot radius {self.robot.radius:g} m)", i)
+            return Verdict("ok", checked=len(pts))
+        Q = []
+        for i, p in enumerate(pts):
+            T = np.eye(4)
+            T[:3, 3] = p
+            try:
+                q = self.robot.ik(T, self.q, orientation=False)
+            except InputError:
+                return Verdict("unreachable", i, f"no IK solution reaches TCP {np.round(p, 4).tolist()}", i)
+            self.q = q
+            Q.append(q)
+        if contact:
+            return Verdict("ok", checked=len(pts))
+        from maintplan_cli.pathplan.kernels_robot import valid_batch
+        from maintplan_cli.pathplan.model import env_tuple, robot_model
+
+        ok = valid_batch(np.asarray(Q, dtype=float), robot_model(self.robot), env_tuple(self.pmap))
+        ok = np.asarray(ok, dtype=bool)
+        if not ok.all():
+            i = int(np.argmin(ok))
+            return Verdict("collision", i, f"the arm collides at TCP {np.round(pts[i], 4).tolist()}", i)
+        return Verdict("ok", checked=len(pts))
+
+
+def make_replayer(map_path, robot_spec: str, base: np.ndarray | None = None) -> Replayer:
+    """The dry-run checker for ``map_path`` (a ``maintplan.voxelmap``) and a robot spec."""
+    return Replayer(map_path, robot_spec, base)
