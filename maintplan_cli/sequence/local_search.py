@@ -1,0 +1,122 @@
+"""Anytime heuristics: nearest neighbour and an iterated SOP-3-exchange local search.
+
+Both respect precedences by construction. The local search runs in deterministic chunks of
+kicks (the chunk sizes do not depend on the clock), so two runs with the same seed give the
+same order unless the time limit cuts them after a different number of chunks.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from maintplan_cli.sequence.problem import Problem
+
+# kick: a double bridge over at most KICK_LEN + 2 consecutive positions (tuned on TSPLIB SOP
+# instances at 1 s: 10-30 did best); back to the best path after RESTART_AFTER * n rejected kicks
+KICK_LEN = 30
+RESTART_AFTER = 10
+
+
+@dataclass
+class Heuristic:
+    """Result of a heuristic: best path (node indices), its cost and the work done."""
+
+    path: np.ndarray
+    cost: float
+    kicks: int = 0
+    restarts: int = 0
+
+
+def solve_sequence_nn(problem: Problem) -> tuple[np.ndarray, float]:
+    """Nearest neighbour (the paper's NN): from node 0 always the cheapest available node.
+
+    "Available" means all its predecessors are done, so the order is precedence-feasible.
+    O(n^2) time.
+
+    Returns
+    -------
+    order : (n,) int64, node indices from 0 to n-1
+    cost : float, path cost (>= ``problem.big`` when it had to take a forbidden arc)
+    """
+    from maintplan_cli.sequence import kernels_ls as K
+
+    ptr, idx = problem.pred_lists()
+    p = K.nearest_neighbour(problem.costs, ptr, idx, 0, 1, -1)
+    return p, float(K.path_cost(problem.costs, p))
+
+
+def solve_sequence_ls(
+    problem: Problem,
+    *,
+    time_limit: float = 1.0,
+    rng: np.random.Generator | None = None,
+    initial: np.ndarray | None = None,
+    max_kicks: int | None = None,
+    target: float | None = None,
+) -> Heuristic:
+    """Iterated local search with path-preserving 3-exchange (SOP-3-exchange), seeded by NN.
+
+    Parameters
+    ----------
+    problem : Problem
+    time_limit : float
+        Wall-clock budget, s; checked between chunks of kicks (a chunk is sized to take a
+        small fraction of it).
+    rng : numpy.random.Generator
+        Source of the kernel seeds.
+    initial : (n,) int, optional
+        Feasible start path (else nearest neighbour).
+    max_kicks : int, optional
+        Stop after this many kicks (a deterministic budget).
+    target : float, optional
+        Stop as soon as this cost (a proved lower bound) is reached.
+
+    Notes
+    -----
+    A kick replaces a random window of 3-10 consecutive nodes by a random
+    precedence-feasible order of them; a 3-exchange search around the window (and every
+    16 kicks over the whole path) then repairs it; the new path is kept when it is not
+    worse. After ``40 n`` kicks without improvement the search restarts from the best.
+    """
+    from maintplan_cli.sequence import kernels_ls as K
+
+    t0 = time.perf_counter()
+    rng = rng or np.random.default_rng(0)
+    ptr, idx = problem.pred_lists()
+    c = problem.costs
+    n = problem.n
+    if initial is None:
+        initial, _ = solve_sequence_nn(problem)
+    cur = np.array(initial, dtype=np.int64)
+    best = cur.copy()
+    best_cost = float(K.path_cost(c, best))
+    if n <= 3:
+        return Heuristic(best, best_cost)
+    kicks_done = 0
+    chunk = 8
+    deadline = t0 + time_limit
+    while True:
+        if target is not None and best_cost <= target + 1e-9:
+            break
+        if max_kicks is not None:
+            chunk = min(chunk, max_kicks - kicks_done)
+            if chunk <= 0:
+                break
+        seed = int(rng.integers(0, 2**31 - 1))
+        ts = time.perf_counter()
+        _, best_cost = K.iterated_local_search(c, cur, best, ptr, idx, chunk, seed, KICK_LEN, RESTART_AFTER * n)
+        best_cost = float(best_cost)
+        kicks_done += chunk
+        now = time.perf_counter()
+        per_kick = (now - ts) / max(chunk, 1)
+        chunk = min(2 * chunk, 256)
+        if max_kicks is None:
+            # near the deadline the chunk shrinks so the limit is kept within a few percent
+            while chunk > 1 and now + 1.2 * per_kick * chunk > deadline:
+                chunk //= 2
+            if now + 1.2 * per_kick * chunk > deadline:
+                break
+    return Heuristic(best, best_cost, kicks=kicks_done)
