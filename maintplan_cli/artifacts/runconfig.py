@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import Field, field_validator, model_validator
+from pydantic import Field, model_validator
 
 from maintplan_cli.artifacts.envelope import Envelope, Strict
 
@@ -35,6 +35,24 @@ class ReportConfig(Strict):
     glb: bool = Field(default=True, description="write scene.glb")
 
 
+class StagesConfig(Strict):
+    """Per-stage settings, keyed by the stage's command name; an unknown key is an error."""
+
+    relgraph: StageConfig | None = None
+    mp_plan: StageConfig | None = Field(default=None, alias="mp-plan")
+    simulate: StageConfig | None = None
+    fuse: StageConfig | None = None
+    sequence: StageConfig | None = None
+    voxelize: StageConfig | None = None
+    asd: StageConfig | None = None
+    pathplan: StageConfig | None = None
+    compile_dsl: StageConfig | None = Field(default=None, alias="compile-dsl")
+
+    def get(self, stage: str) -> StageConfig | None:
+        """The settings of ``stage`` (command name, e.g. ``mp-plan``), or None."""
+        return getattr(self, stage.replace("-", "_"), None)
+
+
 class RunConfigData(Strict):
     name: str = Field(default="run", description="a label for the run (report title)")
     assembly: str = Field(description="assembly model (YAML/JSON) or a folder of meshes, relative to this file")
@@ -44,16 +62,8 @@ class RunConfigData(Strict):
     kb: str | None = Field(default=None, description="knowledge base for mp-plan (default: the packaged one)")
     detections: str | None = Field(default=None, description="detection frames; when absent the simulator makes them")
     seed: int = Field(default=0, description="one seed for the whole run (each stage gets it)")
-    stages: dict[str, StageConfig] = Field(default_factory=dict, description="per-stage options, keyed by command")
+    stages: StagesConfig = Field(default_factory=StagesConfig, description="per-stage options, keyed by command")
     report: ReportConfig = Field(default_factory=ReportConfig)
-
-    @field_validator("stages")
-    @classmethod
-    def _known_stages(cls, v: dict[str, StageConfig]) -> dict[str, StageConfig]:
-        for key in v:
-            if key not in STAGES:
-                raise ValueError(f"unknown stage {key!r} (known: {', '.join(STAGES)})")
-        return v
 
     @model_validator(mode="after")
     def _detections_or_simulator(self) -> RunConfigData:
