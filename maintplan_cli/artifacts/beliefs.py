@@ -1,4 +1,14 @@
-"""``maintplan.beliefs``: the belief table and the visible / accessible primitives (Eq. 6-7)."""
+"""``maintplan.beliefs``: the belief table and the visible / accessible primitives (Eq. 6-7, Fig. 4).
+
+``visible`` is MP_vis and ``accessible`` MP_acc (subset of MP_vis), both judged at the
+disassembly state in which each primitive runs: the components removed by the
+primitives it requires (plus the extra ``precedences``) are taken away first. A
+primitive outside them is listed in ``excluded`` with the reason and the components
+that hide or block it. ``precedences`` are the extra ``before -> after`` orderings
+that free such primitives (``sequence`` must respect them together with each
+primitive's ``requires``); an exclusion they resolve has ``resolved: true`` and its
+primitive is in ``visible``/``accessible``.
+"""
 
 from __future__ import annotations
 
@@ -7,6 +17,7 @@ from typing import Literal
 from pydantic import Field
 
 from maintplan_cli.artifacts.envelope import Envelope, Strict
+from maintplan_cli.artifacts.mpset import SymbolicPose
 from maintplan_cli.geometry.poses import Pose
 
 
@@ -14,10 +25,18 @@ class ComponentBelief(Strict):
     id: str
     probability: list[float] = Field(description="bel after every frame, as a probability")
     log_odds: list[float] = Field(description="the same in log-odds")
-    state: Literal["accepted", "rejected", "uncertain"]
+    state: Literal["accepted", "rejected", "uncertain"] = Field(
+        description="from the belief after the last frame: accepted >= p_trust, rejected <= p_reject"
+    )
     p_trust: float
     pose_source: Literal["cad", "fused"]
     pose: Pose = Field(description="pose to use downstream, assembly frame")
+    prior: float = Field(default=0.5, description="bel(C_i^-), also the initial belief")
+    updates: int = Field(default=0, ge=0, description="frames that updated this belief (detections and misses)")
+    first_accepted: int | None = Field(default=None, description="index of the first frame with bel >= p_trust")
+    pose_offset: list[float] | None = Field(
+        default=None, description="[position m, angle rad] of the fused detections' mean from the CAD pose"
+    )
 
 
 class Exclusion(Strict):
@@ -25,11 +44,18 @@ class Exclusion(Strict):
     reason: Literal["not_accepted", "occluded", "unreachable", "tool_collision"]
     blockers: list[str] = Field(default_factory=list, description="components that hide or block it")
     detail: str = ""
+    resolved: bool = Field(
+        default=False, description="the extra precedences free it (it is then in visible/accessible)"
+    )
+    removed: list[str] = Field(
+        default_factory=list, description="components taken away in the disassembly state where it was judged"
+    )
 
 
 class Precedence(Strict):
     before: str = Field(description="primitive id that must run first")
     after: str
+    reason: str = Field(default="", description="why: e.g. 'block hides screw_1'")
 
 
 class BeliefsData(Strict):
@@ -38,6 +64,18 @@ class BeliefsData(Strict):
     accessible: list[str]
     excluded: list[Exclusion] = Field(default_factory=list)
     precedences: list[Precedence] = Field(default_factory=list, description="extra precedences for sequence")
+    times: list[float] = Field(default_factory=list, description="time stamp of every frame, s")
+    unknown_components: dict[str, int] = Field(
+        default_factory=dict, description="detections of components not in the assembly: count per id (ignored)"
+    )
+    primitive_poses: dict[str, SymbolicPose] = Field(
+        default_factory=dict,
+        description="symbolic poses moved with a fused component pose (assembly frame); primitives not listed "
+        "keep the mpset's pose",
+    )
+    checks: dict[str, str] = Field(
+        default_factory=dict, description="how visibility and accessibility were judged (camera, robot, tools)"
+    )
 
 
 class Beliefs(Envelope[BeliefsData]):

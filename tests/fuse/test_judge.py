@@ -1,0 +1,90 @@
+"""Visibility and accessibility at each primitive's disassembly state (Fig. 4)."""
+
+from __future__ import annotations
+
+from maintplan_cli.fuse import FuseOptions, fuse_beliefs
+from maintplan_cli.fuse.visibility import visibility_table
+from tests.fuse import scenes as S
+
+
+def run(mp, meshes, camera, **kw):
+    ids = list(meshes)
+    return fuse_beliefs(mp, S.seen_by_all(ids), components=ids, meshes=meshes, camera=camera, **kw)
+
+
+def test_visibility_table_names_the_hiding_component():
+    meshes = {"base": S.BASE, "block": S.BLOCK, "cover": S.COVER}
+    table = visibility_table(meshes, S.TOP)
+    ok, frac, blockers = table.judge("block", {"base", "cover"}, 0.1)
+    assert not ok and frac == 0.0 and blockers == ["cover"]
+    ok, frac, _ = table.judge("block", {"base"}, 0.1)
+    assert ok and frac == 1.0
+    # the base is partly hidden by the block and the cover from above, never by itself
+    ok, frac, blockers = table.judge("base", {"block", "cover"}, 0.1)
+    assert ok and 0.3 < frac < 0.95 and blockers[0] == "cover"
+
+
+def test_occluded_component_leaves_mp_vis_when_the_plan_cannot_remove_the_cover():
+    meshes = {"base": S.BASE, "block": S.BLOCK, "cover": S.COVER}
+    res = run(S.mpset(S.prim("block")), meshes, S.TOP)
+    assert res.data.visible == [] and res.data.accessible == []
+    (exc,) = res.unresolved
+    assert exc.primitive == "pull:block" and exc.reason == "occluded" and exc.blockers == ["cover"]
+    assert "not removed by the plan: cover" in exc.detail
+
+
+def test_occlusion_by_a_removable_component_becomes_an_extra_precedence():
+    meshes = {"base": S.BASE, "block": S.BLOCK, "cover": S.COVER}
+    mp = S.mpset(S.prim("block"), S.prim("cover", approach=(0, 0, 0.09)))
+    res = run(mp, meshes, S.TOP)
+    assert res.unresolved == []
+    assert [(p.before, p.after) for p in res.data.precedences] == [("pull:cover", "pull:block")]
+    assert set(res.data.visible) == {"pull:block", "pull:cover"}
+    (exc,) = res.data.excluded
+    assert exc.resolved and exc.reason == "occluded" and exc.blockers == ["cover"]
+
+
+def test_component_visible_at_its_disassembly_state():
+    """The cover is removed by a primitive the block's pull requires: no extra precedence needed."""
+    meshes = {"base": S.BASE, "block": S.BLOCK, "cover": S.COVER}
+    mp = S.mpset(S.prim("cover", approach=(0, 0, 0.09)), S.prim("block", requires=["pull:cover"]))
+    res = run(mp, meshes, S.TOP)
+    assert res.data.visible == ["pull:cover", "pull:block"] and res.data.precedences == []
+    assert res.data.excluded == []
+
+
+def test_colliding_tool_leaves_mp_acc_but_stays_in_mp_vis():
+    meshes = {"base": S.BASE, "block": S.BLOCK, "bar": S.BAR}
+    res = run(S.mpset(S.prim("block")), meshes, S.SIDE)
+    assert res.data.visible == ["pull:block"]
+    assert res.data.accessible == []
+    (exc,) = res.unresolved
+    assert exc.reason == "tool_collision" and exc.blockers == ["bar"]
+    # a slim screwdriver envelope passes beside the bar
+    res = run(S.mpset(S.prim("block", op="twist", tool="sd", pre="rot")), meshes, S.SIDE)
+    assert res.data.accessible == ["twist:block"]
+
+
+def test_tool_collision_resolved_by_removing_the_overhang_first():
+    meshes = {"base": S.BASE, "block": S.BLOCK, "bar": S.BAR}
+    mp = S.mpset(S.prim("block"), S.prim("bar", approach=(-0.0325, 0, 0.08)))
+    res = run(mp, meshes, S.SIDE)
+    assert res.unresolved == []
+    assert res.data.accessible == ["pull:block", "pull:bar"]
+    assert [(p.before, p.after) for p in res.data.precedences] == [("pull:bar", "pull:block")]
+
+
+def test_not_accepted_component_is_excluded_and_rejected_one_hides_nothing():
+    from maintplan_cli.artifacts.detections import DetectionsData
+
+    meshes = {"base": S.BASE, "block": S.BLOCK, "cover": S.COVER}
+    frames = [{"t": 0.1 * k, "detections": [{"component": "block", "p": 0.9}, {"component": "base", "p": 0.9},
+                                            {"component": "cover", "p": 0.1}]} for k in range(5)]
+    det = DetectionsData.model_validate({"frames": frames})
+    mp = S.mpset(S.prim("block"), S.prim("cover", approach=(0, 0, 0.09)))
+    res = fuse_beliefs(mp, det, components=list(meshes), meshes=meshes, camera=S.TOP, options=FuseOptions())
+    states = {b.id: b.state for b in res.data.components}
+    assert states == {"base": "accepted", "block": "accepted", "cover": "rejected"}
+    assert res.data.visible == ["pull:block"]  # the cover is not there, so it hides nothing
+    (exc,) = res.unresolved
+    assert exc.primitive == "pull:cover" and exc.reason == "not_accepted"
