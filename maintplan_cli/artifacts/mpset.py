@@ -8,6 +8,7 @@ from pydantic import Field
 
 from maintplan_cli.artifacts.common import Op, SDoF
 from maintplan_cli.artifacts.envelope import Envelope, Strict
+from maintplan_cli.artifacts.kb import ToolSpec
 
 
 class SymbolicPose(Strict):
@@ -33,12 +34,30 @@ class Primitive(Strict):
     torque: float | None = Field(default=None, description="symbolic torque, N m")
     requires: list[str] = Field(default_factory=list, description="ids of primitives that must come before")
     members: list[str] | None = Field(default=None, description="components moved together (sub-assembly)")
+    thread: str | None = Field(default=None, description="thread of the component (twist), e.g. M4")
+    check: Literal["fcl", "fcl-colliding", "bounds", "axis"] = Field(
+        default="bounds",
+        description="how the direction was checked: fcl = swept to infinity free of every present mesh; "
+        "fcl-colliding = every allowed direction collides (absolute space smaller than relative); "
+        "bounds = bounding boxes only (no meshes); axis = twist about the screw axis",
+    )
+    text: str | None = Field(default=None, description="the paper's notation, e.g. fits(screw_1) <= twist[sd.M4, rot(screw_1)]")
 
 
 class MPSetData(Strict):
     target: str
     mode: Literal["disassemble", "reassemble"] = "disassemble"
-    primitives: list[Primitive]
+    primitives: list[Primitive] = Field(description="in a valid order (a linear extension of requires)")
+    kb: str | None = Field(default=None, description="name of the knowledge base used")
+    tools: dict[str, ToolSpec] = Field(
+        default_factory=dict, description="spec of every tool the primitives use (envelope for fuse's accessibility)"
+    )
+    tool_change: dict[str, dict[str, float]] = Field(
+        default_factory=dict, description="changeover time from -> to between the used tools, s (for sequence)"
+    )
+    isolated: list[str] | None = Field(
+        default=None, description="the sub-assembly C_da was taken out with, when the plan went on inside it"
+    )
 
 
 class MPSet(Envelope[MPSetData]):

@@ -19,6 +19,7 @@ COMMAND_MODULES = [
     "validate",
     "schema",
     "relgraph",
+    "mp_plan",
     "compile_dsl",
     "run",
     "batch",

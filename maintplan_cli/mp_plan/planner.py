@@ -123,7 +123,7 @@ class Planner:
         t = self.kb.transition(comp, ans.sdof)
         if t is None:
             return False
-        thread = self._thread(comp)
+        thread = self._thread(comp) if (t.op == "twist" or "thread" in comp.attributes) else None
         tool = self.kb.tool(comp, t.op, thread)
         if tool is None:
             raise InputError(

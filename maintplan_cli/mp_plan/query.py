@@ -75,6 +75,7 @@ class Answer:
     rotation_axis: np.ndarray | None
     rotation_origin: np.ndarray | None
     active: list[str]  # present neighbours
+    normals: np.ndarray | None = None  # (h, 3) active half-space normals
 
 
 def rewrite_unscrewed(f: Feature) -> Feature:
@@ -202,9 +203,10 @@ class RelationQuery:
             return ans
         rmask = np.ones(len(rays), dtype=bool)
         smask: np.ndarray | None = None
-        conc, scr = [], []
+        conc, scr, normals = [], [], []
         for k, u in act:
             m = self.side_masks(cid, k, u)
+            normals += m.normals
             rmask &= m.rays
             if m.samples is not None:
                 smask = m.samples.copy() if smask is None else (smask & m.samples)
@@ -221,7 +223,7 @@ class RelationQuery:
             allowed = ok_rays
         dim = cl.dimension(allowed)
         sdof, rax, rorg = cl.classify(dim, ok_rays, conc, scr, True, self.tol)
-        ans = Answer(sdof, ok_rays, smask, rax, rorg, partners)
+        ans = Answer(sdof, ok_rays, smask, rax, rorg, partners, np.array(normals).reshape(-1, 3))
         self._cache[key] = ans
         return ans
 
@@ -233,7 +235,7 @@ class RelationQuery:
         rays = rays[np.sort(first)]
         rmask = np.ones(len(rays), dtype=bool)
         smask = np.ones(self.n_samples, dtype=bool)
-        partners, conc, scr = set(), [], []
+        partners, conc, scr, normals = set(), [], [], []
         for m in sorted(inside):
             for k, u in self._active(m, state):
                 s = self.sides[m][k]
@@ -255,6 +257,7 @@ class RelationQuery:
                     smask &= sm.samples
                 conc += sm.axes
                 scr += sm.screwed
+                normals += sm.normals
         if not partners:
             return Answer("free", rays, None, None, None, [])
         ok_rays = rays[rmask]
@@ -264,7 +267,8 @@ class RelationQuery:
         sdof, rax, rorg = cl.classify(dim, ok_rays, conc if dim == 1 else [], scr, True, self.tol)
         if scr and dim == 0:
             sdof = "fix"
-        return Answer(sdof, ok_rays, smask if smask.any() else None, rax, rorg, sorted(partners))
+        return Answer(sdof, ok_rays, smask if smask.any() else None, rax, rorg, sorted(partners),
+                      np.array(normals).reshape(-1, 3))
 
     # ------------------------------------------------------------------ who blocks what
     def blocker_sets(self, cid: str, state: State) -> list[frozenset[str]]:
@@ -328,3 +332,23 @@ def axis_name(e: np.ndarray, both: bool = False) -> str:
             return ("±" + name[1]) if both else name
     v = "[" + ", ".join(f"{x:.2f}" for x in e) + "]"
     return ("±" + v) if both else v
+
+
+def side_allows(query: RelationQuery, cid: str, partner: str, unscrewed: set[str], d: np.ndarray) -> bool:
+    """Does ``partner``'s relation to ``cid`` allow the direction ``d`` (unit)?"""
+    ok = True
+    for s in query.sides[cid]:
+        if s.partner != partner:
+            continue
+        u = s.screwed and (cid in unscrewed or partner in unscrewed)
+        for f in s.features:
+            ff = rewrite_unscrewed(f) if u else f
+            e = np.asarray(ff.axis, dtype=np.float64)
+            sub = get_sub_space(ff.ssr, ff.fg, ff.origin, e / np.linalg.norm(e), blind=ff.blind, sign=s.sign)
+            if sub.kind == HALFSPACE:
+                ok &= bool(halfspaces_mask(d[None, :], sub.e[None, :], query.tol)[0])
+            elif sub.kind == AXIS:
+                ok &= bool(axis_mask(d[None, :], sub.e, sub.both_ways, query.tol)[0])
+            else:
+                ok = False
+    return ok
