@@ -227,7 +227,13 @@ class Planner:
             frontier = grown
 
     def _remove_group(self, x: str, br: Branch, stack: tuple[str, ...]) -> Branch | None:
+        """Remove a movable connected group containing x as one primitive.
+
+        A group that holds C_da is only taken out from C_da's own level (not while
+        C_da waits for a blocker), so the plan goes on inside it from C_da."""
         for g in self._groups(x, br.state):
+            if self.target in g and x != self.target:
+                continue
             members = sorted(g)
             ans = self.q.group_query(members, br.state)
             name = "+".join(members)

@@ -158,7 +158,7 @@ def candidate_directions(query: RelationQuery, ans, *, prefer_axis: bool) -> lis
     samples = query.samples[ans.sample_mask] if ans.sample_mask is not None else np.zeros((0, 3))
     if ans.sdof == "free":
         return [np.array([0.0, 0.0, 1.0])] + [a for a in AXIS_RAYS if a[2] < 1]
-    if len(samples) == 0:  # lin, fits or a planar fan: the exact rays
+    if ans.sdof != "agpp":  # lin, fits: the exact axis rays
         return [r for r in rays]
     mean = cone_centre(ans.normals, samples, rays)
     allowed_axes = [a for a in AXIS_RAYS if any(float(a @ r) > 1 - 1e-9 for r in rays)]
@@ -188,7 +188,7 @@ def choose_motion(geom: Geometry, query: RelationQuery, cids: list[str], ans, pr
     cands = candidate_directions(query, ans, prefer_axis=prefer_axis)
     neigh = sorted({p for c in cids for p in query.neighbours[c]} & set(present) - set(cids))
     dist = [geom.clearance(cids, d, neigh) for d in cands]
-    if ans.sample_mask is None:  # exact rays: leave soonest first
+    if ans.sdof != "agpp":  # an axis: of its two ways, the one that leaves soonest
         order = sorted(range(len(cands)), key=lambda i: (round(dist[i], 9), i))
         cands, dist = [cands[i] for i in order], [dist[i] for i in order]
     if geom.can_check(cids):

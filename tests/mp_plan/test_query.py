@@ -1,0 +1,62 @@
+"""The planner's re-query agrees with relgraph's analyze_components on rebuilt models."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from maintplan_cli.mp_plan.query import RelationQuery, State, rewrite_unscrewed
+from maintplan_cli.relgraph.sda import analyze_components, directions_of
+
+
+def rebuilt(asm, state: State):
+    """The modified model written out: removed parts' connections dropped, twisted screws concentric."""
+    cons = []
+    for c in asm.connections:
+        if c.a in state.removed or c.b in state.removed:
+            continue
+        if c.a in state.unscrewed or c.b in state.unscrewed:
+            c = c.model_copy(update={"features": [rewrite_unscrewed(f) for f in c.features]})
+        cons.append(c)
+    return asm.model_copy(update={"connections": cons})
+
+
+@pytest.mark.parametrize("name", ["puzzle", "screwed_block", "valve"])
+def test_requery_matches_relgraph(sample_graphs, name):
+    rg = sample_graphs[name]
+    q = RelationQuery(rg.assembly, rg.directions.to_numpy(), rg.n_samples)
+    index = directions_of(rg)
+    ids = [c.id for c in rg.assembly.components]
+    rng = np.random.default_rng(1)
+    states = [State()]
+    for _ in range(12):
+        removed = {i for i in ids if rng.random() < 0.3}
+        unscrewed = {i for i in ids if i.startswith("screw") and rng.random() < 0.5}
+        states.append(State(removed, unscrewed))
+    for st in states:
+        ref = analyze_components(rebuilt(rg.assembly, st), index)
+        for cid in ids:
+            if cid in st.removed:
+                continue
+            ans = q.query(cid, st)
+            assert ans.sdof == ref[cid].sdof, (cid, st)
+            if ref[cid].rotation_axis is not None:
+                assert np.allclose(ans.rotation_axis, ref[cid].rotation_axis)
+
+
+def test_initial_state_is_the_relation_graph(sample_graphs):
+    rg = sample_graphs["valve"]
+    q = RelationQuery(rg.assembly, rg.directions.to_numpy(), rg.n_samples)
+    assert {c.id: q.query(c.id, State()).sdof for c in rg.assembly.components} == {c.id: c.sdof for c in rg.components}
+
+
+def test_blocker_sets_of_valve(sample_graphs):
+    rg = sample_graphs["valve"]
+    q = RelationQuery(rg.assembly, rg.directions.to_numpy(), rg.n_samples)
+    sets = q.blocker_sets("valve", State())
+    assert frozenset({"airhose_1", "airhose_3", "connector", "screw_1", "screw_2", "screw_3"}) in sets
+    assert all("airhose_2" not in s for s in sets)
+    # every set frees the valve, and none contains another
+    for s in sets:
+        assert q.query("valve", State(), extra_removed=tuple(s)).sdof != "fix"
+        assert not any(o < s for o in sets)
