@@ -115,7 +115,16 @@ class _Checker:
             elif isinstance(d, ast.PathDecl):
                 self.path_decl(d)
 
+    def finite(self, values, loc: ast.Loc, what: str) -> bool:
+        if all(math.isfinite(v) for v in values):
+            return True
+        self.err(loc, f"{what}: number out of range (write a finite value)")
+        return False
+
     def pose_decl(self, d: ast.PoseDecl) -> None:
+        self.finite(d.position.values, d.position.loc, f"pose {d.name.text!r}")
+        if d.quaternion is not None and not self.finite(d.quaternion.values, d.quaternion.loc, f"pose {d.name.text!r}"):
+            return
         if len(d.position.values) != 3:
             self.err(d.position.loc, f"pose {d.name.text!r}: position needs 3 numbers [x, y, z], got {len(d.position.values)}")
         q = d.quaternion
@@ -170,7 +179,7 @@ class _Checker:
         elif name.text not in self.ctx.beliefs:
             self.err(name.loc, f"no belief for {name.text!r} in {self.p.header.value('beliefs')}"
                      f"{_hint(name.text, self.ctx.beliefs)}", len(name.text))
-        if not 0.0 <= g.threshold <= 1.0:
+        if not 0.0 <= g.threshold <= 1.0:  # also rejects NaN and infinity
             self.err(g.threshold_loc, f"belief threshold {g.threshold:g} is not a probability in [0, 1]")
         after = self.statements(g.then, dict(state), depth + 1)
         if g.orelse is not None:
@@ -202,11 +211,15 @@ class _Checker:
                 self.err(n.loc, f"undefined pose {n.text!r}{_hint(n.text, poses)}", len(n.text))
         if p.via is not None and p.via.text not in self.p.path_refs():
             self.err(p.via.loc, f"undefined path {p.via.text!r}{_hint(p.via.text, self.p.path_refs())}", len(p.via.text))
-        for key in ("force", "torque"):
+        for key in ("force", "torque", "rotate"):
             v = getattr(p, key)
-            if v is not None and v < 0:
+            if v is not None and not math.isfinite(v):
+                self.err(p.params[key], f"{key}: number out of range (write a finite value)")
+            elif v is not None and v < 0 and key != "rotate":
                 self.err(p.params[key], f"{key} must be >= 0 (a magnitude; the direction is the motion's)")
-        if p.along is not None and (len(p.along.values) != 3 or not any(abs(v) > 0 for v in p.along.values)):
+        if p.along is not None and not self.finite(p.along.values, p.along.loc, "along"):
+            pass
+        elif p.along is not None and (len(p.along.values) != 3 or not any(abs(v) > 0 for v in p.along.values)):
             self.err(p.along.loc, "along needs a non-zero direction [x, y, z]")
         if p.transition is not None:
             self.transition(p, state)
@@ -226,9 +239,10 @@ class _Checker:
                 ok = False
             elif comp is None:
                 self.component(c)
-        if not ok:
-            return
         comp = comp or t.pre_component.text
+        if not ok:
+            state[comp] = t.post.text if t.post.text in ast.SDOFS else None  # do not cascade
+            return
         if t.pre.text == t.post.text:
             self.err(t.pre.loc, f"transition {t.pre.text} -> {t.post.text} changes nothing", len(t.pre.text))
         if t.pre.text == "fix":

@@ -24,7 +24,7 @@ KIND_OF = {
 }
 MESH_SUFFIXES = (".stl", ".obj", ".ply", ".off", ".glb", ".gltf", ".step", ".stp", ".3mf", ".dae")
 
-_CACHE: dict[tuple[str, int, int], object] = {}
+_CACHE: dict[tuple[str, str, int, int], object] = {}
 
 
 def load_reference(path: Path, key: str):
@@ -47,7 +47,7 @@ def load_reference(path: Path, key: str):
             raise InputError("folder holds no mesh files")
         return stems
     st = path.stat()
-    ck = (str(path.resolve()), st.st_size, st.st_mtime_ns)
+    ck = (key, str(path.resolve()), st.st_size, st.st_mtime_ns)
     if ck in _CACHE:
         return _CACHE[ck]
     from maintplan_cli.artifacts import registry

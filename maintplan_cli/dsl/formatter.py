@@ -37,6 +37,8 @@ def number(x: float) -> str:
     x = float(x)
     if x == 0:
         return "0"
+    if x != x or x in (float("inf"), float("-inf")):  # only from literals like 1e999 (the checker rejects them)
+        return "1e999" if x > 0 else "-1e999" if x < 0 else "0"
     text = repr(x)
     return text[:-2] if text.endswith(".0") else text
 

@@ -112,7 +112,7 @@ class Interpreter:
             step["checked_points"] = verdict.checked
             if verdict.status != "ok":
                 step["status"], step["detail"] = verdict.status, verdict.detail
-                what = st.primitive_id or "move"
+                what = st.primitive_id or ("move to " + st.to.text if st.to is not None else "move")
                 raise _Stop("failed", f"line {st.loc.line}: {what}: {verdict.status}: {verdict.detail}", st.loc.line)
         if len(pts):
             self.tcp = pts[-1]
