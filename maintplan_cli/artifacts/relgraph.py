@@ -49,6 +49,9 @@ class VerifyComponent(Strict):
     passed: bool
     free_axes: list[str] | None = Field(default=None, description="axes free in the collision sweep")
     n_tested: int | None = Field(default=None, description="directions tested")
+    blocked_far: int | None = Field(
+        default=None, description="allowed directions free for the short move but blocked further out (absolute DoF)"
+    )
 
 
 class RelGraphData(Strict):

@@ -33,6 +33,15 @@ def register(app: typer.Typer) -> None:
         unit: Annotated[
             Optional[str], typer.Option("--unit", help="Mesh-folder unit: mm|cm|m (default: guessed, with a warning).")
         ] = None,
+        emit_model: Annotated[
+            Optional[Path], typer.Option("--emit-model", help="Mesh folder: also write the derived assembly model.")
+        ] = None,
+        verify: Annotated[
+            bool, typer.Option("--verify", help="Check every component's space with a python-fcl translation sweep.")
+        ] = False,
+        plot: Annotated[
+            Optional[Path], typer.Option("--plot", help="Write one PNG per component (sphere + allowed region).")
+        ] = None,
         fmt: FormatOpt = None,
         quiet: QuietOpt = False,
         json_: JsonOpt = False,
@@ -53,16 +62,40 @@ def register(app: typer.Typer) -> None:
             t0 = time.perf_counter()
             loaded = load_model(model, unit=unit, warn=warn)
             timing["load_s"] = time.perf_counter() - t0
+            if emit_model is not None:
+                if not loaded.from_meshes:
+                    from maintplan_cli.errors import UsageError
+
+                    raise UsageError("--emit-model needs a mesh folder as input (the model is already given)")
+                from maintplan_cli.relgraph.io import write_model
+
+                write_model(emit_model, loaded, fmt=fmt)
+                info(f"wrote derived model {emit_model}")
             rng = np.random.default_rng(seed)
             t1 = time.perf_counter()
             data = build_relation_graph(loaded.assembly, n_samples=samples, rng=rng)
             timing["sda_s"] = time.perf_counter() - t1
-            params = {"seed": seed, "n_samples": samples}
+            if verify:
+                from maintplan_cli.relgraph.verify import verify_relation_graph
+
+                if not loaded.meshes:
+                    from maintplan_cli.errors import InputError
+
+                    raise InputError(f"{model}: --verify needs meshes, and no component names one (add mesh: files)")
+                t2 = time.perf_counter()
+                data = data.model_copy(update={"verify": verify_relation_graph(data, loaded.meshes)})
+                timing["verify_s"] = time.perf_counter() - t2
+            params = {"seed": seed, "n_samples": samples, "verify": verify}
             if loaded.from_meshes:
                 params["unit"] = loaded.unit
                 params["unit_to_m"] = loaded.assembly.unit_to_m
             out = RelGraph(data=data, inputs=refs(output, *loaded.input_files), params=params, timing=timing)
             write_artifact(output, out, fmt=fmt)
+            if plot is not None:
+                from maintplan_cli.relgraph.plots import plot_spaces
+
+                written = plot_spaces(data, plot)
+                info(f"wrote {len(written)} plots to {plot}")
             counts: dict[str, int] = {}
             for c in data.components:
                 counts[c.sdof] = counts.get(c.sdof, 0) + 1
@@ -75,4 +108,11 @@ def register(app: typer.Typer) -> None:
                 "components": {c.id: c.sdof for c in data.components},
                 "connections": len(data.connections),
             }
+            if data.verify is not None:
+                failed = [v.id for v in data.verify if not v.passed]
+                summary["verify_passed"] = not failed
+                if failed:
+                    warn(f"verify: {len(failed)} component(s) disagree with the collision sweep: {', '.join(failed)}")
+                else:
+                    info(f"verify: all {len(data.verify)} meshed components agree with the collision sweep")
             emit_summary(json_, summary, output)

@@ -1,7 +1,9 @@
-"""Inputs of the relgraph stage: a relational model file (or, later, a mesh folder).
+"""Inputs of the relgraph stage: a relational model file or a folder of part meshes.
 
 ``load_model`` returns the model plus, on demand, each component's mesh in the
-assembly frame (metres), resolved relative to the model file.
+assembly frame (metres), resolved relative to the model file. For a folder, the
+top-level mesh files are the parts (id = file stem) and the model is derived by
+``relgraph.contacts.extract_assembly``.
 """
 
 from __future__ import annotations
@@ -62,10 +64,79 @@ def load_model(path: Path, *, unit: str | None = None, warn: Callable[[str], Non
 
     p = Path(path)
     if p.is_dir():
-        raise InputError(f"{p}: is a folder; give its assembly.yaml (mesh-folder input is not available yet)")
+        return load_mesh_folder(p, unit=unit, warn=warn)
     art = read_artifact(p, Assembly)
     files = [p]
     for c in art.data.components:
         if c.mesh is not None and (p.parent / c.mesh).is_file():
             files.append(p.parent / c.mesh)
     return LoadedModel(assembly=art.data, base_dir=p.parent, input_files=files)
+
+
+def mesh_files(folder: Path) -> list[Path]:
+    """The folder's top-level part meshes, sorted by name (STEP is not read)."""
+    from maintplan_cli.geometry.meshes import MESH_SUFFIXES
+
+    return sorted(f for f in folder.iterdir() if f.is_file() and f.suffix.lower() in MESH_SUFFIXES)
+
+
+def load_mesh_folder(
+    folder: Path, *, unit: str | None = None, warn: Callable[[str], None] | None = None, rng=None
+) -> LoadedModel:
+    """Load every part mesh of ``folder`` and derive the relational model from contacts."""
+    import numpy as np
+
+    from maintplan_cli.geometry.meshes import UNITS, guess_unit, load_mesh
+    from maintplan_cli.relgraph.contacts import extract_assembly
+
+    files = mesh_files(folder)
+    steps = [f for f in folder.iterdir() if f.suffix.lower() in (".step", ".stp")]
+    if not files:
+        hint = " (STEP files need converting to STL/OBJ/GLB first)" if steps else ""
+        raise InputError(f"{folder}: no STL/OBJ/GLB/PLY part meshes at the top level{hint}")
+    stems = [f.stem for f in files]
+    dup = sorted({s for s in stems if stems.count(s) > 1})
+    if dup:
+        raise InputError(f"{folder}: two mesh files share the part id {dup[0]!r} (rename one)")
+    raw = {f.stem: load_mesh(f, 1.0, where=str(f)) for f in files}
+    extent = max(float(np.max(m.extents)) for m in raw.values())
+    if unit is None:
+        unit = guess_unit(extent)
+        if warn is not None and (extent > 5.0 or 0.5 < extent <= 5.0):
+            warn(
+                f"{folder}: no --unit given; the largest part spans {extent:.4g} units, "
+                f"read as {unit} (pass --unit mm|cm|m to be sure)"
+            )
+    scale = UNITS[unit]
+    meshes = {k: m.copy() for k, m in raw.items()}
+    for m in meshes.values():
+        m.apply_scale(scale)
+    asm = extract_assembly(
+        meshes,
+        name=folder.resolve().name,
+        unit_to_m=scale,
+        mesh_paths={f.stem: f.name for f in files},
+        rng=rng,
+    )
+    loaded = LoadedModel(assembly=asm, base_dir=folder, from_meshes=True, unit=unit, input_files=list(files))
+    loaded._meshes = meshes
+    return loaded
+
+
+def write_model(path: Path, loaded: LoadedModel, fmt: str | None = None) -> None:
+    """``--emit-model``: the derived model with mesh paths relative to ``path``."""
+    import os
+
+    from maintplan_cli.artifacts.assembly import Assembly
+    from maintplan_cli.artifacts.io import refs, write_artifact
+
+    out_dir = Path(path).resolve().parent
+    comps = []
+    for c in loaded.assembly.components:
+        if c.mesh is not None:
+            rel = os.path.relpath((loaded.base_dir / c.mesh).resolve(), out_dir)
+            c = c.model_copy(update={"mesh": Path(rel).as_posix()})
+        comps.append(c)
+    data = loaded.assembly.model_copy(update={"components": comps})
+    art = Assembly(data=data, inputs=refs(path, *loaded.input_files), params={"unit": loaded.unit})
+    write_artifact(path, art, fmt=fmt)

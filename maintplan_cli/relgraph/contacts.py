@@ -1,0 +1,345 @@
+"""Contacts from meshes: derive the relational model G_SSR from parts in assembled pose.
+
+Pipeline (:func:`extract_assembly`):
+
+1. **Broad phase**: axis-aligned bounding boxes inflated by the contact gap; only
+   overlapping pairs go on (a sort-and-sweep over x, then a vectorised y/z test),
+   never all pairs of faces.
+2. **Contact samples**: every part is sampled once (``surface.sample_part``); a sample
+   of part A touches B when B's nearest sample lies within reach, faces it
+   (``n_A . n_B <= -cos 30 deg``) and its point-to-plane distance is at most the radial
+   clearance tolerance (the shared peg-in-hole has 0.056 mm).
+3. **Planar congruent contacts**: touching samples on planar faces, grouped by normal;
+   a group whose area (samples x area per sample) reaches ``Tolerances.contact_area``
+   is a ``congruent plane`` with ``axis = -n_A`` (A leaves away from B).
+4. **Curved contacts**: touching samples on curved faces, split into spatially
+   connected patches, each fitted with a rotation axis. A patch that wraps the axis
+   (largest angular gap < 120 deg) is ``concentric`` when its normals are radial
+   (cylinder: pin in hole, shaft in bore), ``screwed`` when its normals tilt both ways
+   along the axis (thread flanks), a blind ``concentric`` for a one-sided cone (a
+   seat). Other curved patches become ``congruent point`` contacts per normal bin.
+5. **Screwed by name**: for a part named or typed screw/bolt, its coaxial concentric
+   contact nearest its tip becomes ``screwed``; a nut's concentric contact too.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+
+import numpy as np
+
+from maintplan_cli.artifacts.assembly import AssemblyData
+from maintplan_cli.geometry.tol import DEFAULT, Tolerances
+from maintplan_cli.relgraph.surface import (
+    PartSurface,
+    canonical_axis,
+    fit_rotation_axis,
+    refine_cylinder,
+    sample_part,
+    snap_direction,
+)
+
+#: opposed normals: faces in contact point at each other within 30 deg.
+OPPOSED_COS = math.cos(math.radians(30.0))
+#: normals of one planar contact group agree within 3 deg.
+PLANE_COS = math.cos(math.radians(3.0))
+#: a patch counts as wrapping its axis when no angular gap exceeds 120 deg.
+WRAP_GAP = math.radians(120.0)
+#: radial normals: |n . axis| below sin 10 deg for 90 % of the samples.
+RADIAL_SIN = math.sin(math.radians(10.0))
+#: thread flanks: at least 15 % of samples tilted over sin 15 deg each way.
+FLANK_SIN = math.sin(math.radians(15.0))
+#: normal bins of the fallback point contacts.
+BIN_COS = math.cos(math.radians(25.0))
+
+SCREW_WORDS = re.compile(r"(screw|bolt)", re.IGNORECASE)
+NUT_WORDS = re.compile(r"nut", re.IGNORECASE)
+
+
+def part_type(cid: str) -> str:
+    """``screw`` / ``nut`` / ``part`` from a file stem."""
+    if SCREW_WORDS.search(cid):
+        return "screw"
+    if NUT_WORDS.search(cid):
+        return "nut"
+    return "part"
+
+
+def broad_phase(bounds: np.ndarray, margin: float) -> list[tuple[int, int]]:
+    """Pairs of boxes overlapping after inflation by ``margin`` (sort-and-sweep on x).
+
+    Parameters
+    ----------
+    bounds : (N, 2, 3) float, lower/upper corners, m
+    """
+    lo = bounds[:, 0] - margin
+    hi = bounds[:, 1] + margin
+    order = np.argsort(lo[:, 0], kind="stable")
+    pairs = []
+    for pos, i in enumerate(order):
+        # candidates whose x-interval starts before i's ends
+        rest = order[pos + 1 :]
+        rest = rest[lo[rest, 0] <= hi[i, 0]]
+        if len(rest) == 0:
+            continue
+        ok = np.all((lo[rest, 1:] <= hi[i, 1:]) & (hi[rest, 1:] >= lo[i, 1:]), axis=1)
+        for j in rest[ok]:
+            pairs.append((int(min(i, j)), int(max(i, j))))
+    return sorted(pairs)
+
+
+def _touching(A: PartSurface, B: PartSurface, gap: float) -> np.ndarray:
+    """Indices of A's samples in contact with B (see module step 2)."""
+    lo, hi = B.bounds[0] - gap - B.spacing, B.bounds[1] + gap + B.spacing
+    cand = np.flatnonzero(np.all((A.points >= lo) & (A.points <= hi), axis=1))
+    if len(cand) == 0:
+        return cand
+    reach = 2.0 * max(A.spacing, B.spacing) + gap
+    dist, j = B.tree.query(A.points[cand], k=3, distance_upper_bound=reach)
+    keep = np.zeros(len(cand), dtype=bool)
+    for col in range(j.shape[1]):
+        jj = j[:, col]
+        valid = np.isfinite(dist[:, col])
+        if not valid.any():
+            continue
+        jv = np.where(valid, jj, 0)
+        nb = B.normals[jv]
+        opposed = np.einsum("ij,ij->i", A.normals[cand], nb) <= -OPPOSED_COS
+        plane_d = np.abs(np.einsum("ij,ij->i", A.points[cand] - B.points[jv], nb))
+        keep |= valid & opposed & (plane_d <= gap)
+    return cand[keep]
+
+
+def _greedy_bins(normals: np.ndarray, cos_t: float) -> np.ndarray:
+    """Label samples by greedy normal clustering (first unlabelled sample seeds a bin)."""
+    labels = np.full(len(normals), -1, dtype=np.int64)
+    k = 0
+    while True:
+        free = np.flatnonzero(labels < 0)
+        if len(free) == 0:
+            return labels
+        seed = normals[free[0]]
+        hit = free[normals[free] @ seed >= cos_t]
+        labels[hit] = k
+        k += 1
+
+
+def _patches(points: np.ndarray, radius: float) -> np.ndarray:
+    """Connected components of the radius graph of ``points``."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+    from scipy.spatial import cKDTree
+
+    pairs = cKDTree(points).query_pairs(radius, output_type="ndarray")
+    n = len(points)
+    g = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n)) if len(pairs) else None
+    if g is None:
+        return np.arange(n)
+    return connected_components(g, directed=False)[1]
+
+
+def _r(v) -> list[float]:
+    return [round(float(x), 9) + 0.0 for x in v]
+
+
+def pair_features(A: PartSurface, B: PartSurface, tol: Tolerances = DEFAULT) -> list[dict]:
+    """Features of the connection (a = A, b = B), as dicts of the ``Feature`` model."""
+    gap = tol.radial_clearance + 2 * tol.distance
+    idx = _touching(A, B, gap)
+    feats: list[dict] = []
+    if len(idx) == 0:
+        return feats
+    min_n = max(3, int(math.ceil(tol.contact_area / A.area_per_sample)))
+    flat, curved = idx[~A.curved[idx]], idx[A.curved[idx]]
+    labels = _greedy_bins(A.normals[flat], PLANE_COS)
+    for k in range(labels.max() + 1 if len(flat) else 0):
+        sel = flat[labels == k]
+        if len(sel) < min_n:
+            continue
+        n = snap_direction(A.normals[sel].mean(axis=0))
+        area = len(sel) * A.area_per_sample
+        o = A.points[sel].mean(axis=0)
+        feats.append({"ssr": "congruent", "fg": "plane", "origin": _r(o), "axis": _r(-n), "extent": math.sqrt(area)})
+    if len(curved) >= min_n:
+        comp = _patches(A.points[curved], 3.0 * A.spacing)
+        for k in np.unique(comp):
+            sel = curved[comp == k]
+            if len(sel) < min_n:
+                continue
+            feats += _curved_features(A, sel, tol, min_n)
+    return feats
+
+
+def _curved_features(A: PartSurface, sel: np.ndarray, tol: Tolerances, min_n: int) -> list[dict]:
+    pts, nrm = A.points[sel], A.normals[sel]
+    fit = fit_rotation_axis(pts, nrm)
+    if fit is not None:
+        fit_tol = max(0.05 * fit.radius, 5 * tol.radial_clearance)
+        if fit.residual <= fit_tol and fit.max_gap < WRAP_GAP:
+            if np.percentile(np.abs(fit.axial), 90) <= RADIAL_SIN:
+                fit = refine_cylinder(pts, nrm, fit)
+            axis = canonical_axis(fit.axis)
+            t = nrm @ axis
+            along = (pts - fit.point) @ axis
+            origin = fit.point + axis * float(np.median(along))
+            extent = float(np.ptp(along))
+            base = {"origin": _r(origin), "radius": round(fit.radius, 9), "extent": round(extent, 9)}
+            if np.percentile(np.abs(t), 90) <= RADIAL_SIN:
+                fg = "line" if extent >= fit.radius else "circle"
+                return [{"ssr": "concentric", "fg": fg, "axis": _r(axis), **base}]
+            if np.mean(t > FLANK_SIN) >= 0.15 and np.mean(t < -FLANK_SIN) >= 0.15:
+                return [{"ssr": "screwed", "fg": "line", "axis": _r(axis), **base}]
+            s = 1.0 if float(np.mean(t)) > 0 else -1.0
+            return [{"ssr": "concentric", "fg": "circle", "axis": _r(-s * axis), "blind": True, **base}]
+    out = []
+    labels = _greedy_bins(nrm, BIN_COS)
+    for k in range(labels.max() + 1):
+        m = labels == k
+        if m.sum() < min_n:
+            continue
+        n = snap_direction(nrm[m].mean(axis=0))
+        out.append({"ssr": "congruent", "fg": "point", "origin": _r(pts[m].mean(axis=0)), "axis": _r(-n)})
+    return out
+
+
+def merge_axes(connections: list[dict], angle: float = math.radians(1.0), dist: float = 5e-4) -> None:
+    """Make nearly coaxial axis features exactly coaxial (in place).
+
+    Two fits of one screw (in the part's hole and in the base's thread) differ by the
+    sampling noise; the sdof rules compare axes with the strict angular tolerance, so
+    axes within ``angle`` and ``dist`` of each other are replaced by their mean line.
+    """
+    refs = [
+        (ci, fi)
+        for ci, con in enumerate(connections)
+        for fi, f in enumerate(con["features"])
+        if f["ssr"] in ("concentric", "screwed")
+    ]
+    if len(refs) < 2:
+        return
+    axes = np.array([connections[ci]["features"][fi]["axis"] for ci, fi in refs], dtype=float)
+    pts = np.array([connections[ci]["features"][fi]["origin"] for ci, fi in refs], dtype=float)
+    group = list(range(len(refs)))
+
+    def root(i):
+        while group[i] != i:
+            group[i] = group[group[i]]
+            i = group[i]
+        return i
+
+    cos_t = math.cos(angle)
+    for i in range(len(refs)):
+        for j in range(i + 1, len(refs)):
+            if abs(float(axes[i] @ axes[j])) < cos_t:
+                continue
+            off = pts[j] - pts[i]
+            if np.linalg.norm(np.cross(off, axes[i])) <= dist:
+                group[root(j)] = root(i)
+    for g in {root(i) for i in range(len(refs))}:
+        members = [i for i in range(len(refs)) if root(i) == g]
+        if len(members) < 2:
+            continue
+        ref = axes[members[0]]
+        signs = np.sign(axes[members] @ ref)
+        mean = canonical_axis((axes[members] * signs[:, None]).mean(axis=0))
+        centre = pts[members].mean(axis=0)
+        for i in members:
+            ci, fi = refs[i]
+            f = connections[ci]["features"][fi]
+            s = 1.0 if float(np.asarray(f["axis"]) @ mean) >= 0 else -1.0
+            o = centre + mean * float((pts[i] - centre) @ mean)
+            f["axis"] = _r(s * mean)
+            f["origin"] = _r(o)
+
+
+def _tip_point(mesh, axis: np.ndarray) -> np.ndarray:
+    """The end of a screw-like part with the smaller radius (the tip), on its axis."""
+    v = np.asarray(mesh.vertices)
+    c = v.mean(axis=0)
+    s = (v - c) @ axis
+    r = np.linalg.norm((v - c) - np.outer(s, axis), axis=1)
+    lo, hi = s.min(), s.max()
+    span = max(hi - lo, 1e-12)
+    r_lo = r[s <= lo + 0.2 * span].max()
+    r_hi = r[s >= hi - 0.2 * span].max()
+    return c + axis * (lo if r_lo <= r_hi else hi)
+
+
+def _mark_screwed(components: list[dict], connections: list[dict], meshes: dict) -> None:
+    """Step 5 of the module notes (in place)."""
+    types = {c["id"]: c["type"] for c in components}
+    for cid, typ in types.items():
+        if typ not in ("screw", "nut"):
+            continue
+        conc = [
+            (ci, fi)
+            for ci, con in enumerate(connections)
+            if cid in (con["a"], con["b"])
+            for fi, f in enumerate(con["features"])
+            if f["ssr"] == "concentric" and not f.get("blind")
+        ]
+        if not conc:
+            continue
+        if typ == "nut":
+            chosen = conc
+        else:
+            axis = np.array(connections[conc[0][0]]["features"][conc[0][1]]["axis"])
+            tip = _tip_point(meshes[cid], axis)
+            dist = [float(np.linalg.norm(np.array(connections[ci]["features"][fi]["origin"]) - tip)) for ci, fi in conc]
+            chosen = [conc[int(np.argmin(dist))]]
+        for ci, fi in chosen:
+            connections[ci]["features"][fi]["ssr"] = "screwed"
+            connections[ci]["features"][fi]["fg"] = "line"
+
+
+def extract_assembly(
+    meshes: dict,
+    *,
+    name: str = "assembly",
+    unit_to_m: float = 1.0,
+    mesh_paths: dict | None = None,
+    tol: Tolerances = DEFAULT,
+    spacing: float | None = None,
+    rng: np.random.Generator | None = None,
+) -> AssemblyData:
+    """Derive the relational model from part meshes in assembled pose (module notes).
+
+    Parameters
+    ----------
+    meshes : id -> trimesh.Trimesh, m, assembly frame
+    unit_to_m : recorded in the model (the meshes are already scaled)
+    mesh_paths : id -> path written as the component's ``mesh`` (relative to the model)
+    spacing : sample spacing, m (default: 1/80 of the median part size, 0.25-2 mm)
+    rng : generator of the surface samples (default seeded 0: the result is repeatable)
+    """
+    rng = rng if rng is not None else np.random.default_rng(0)
+    ids = sorted(meshes)
+    bounds = np.array([np.asarray(meshes[i].bounds, dtype=float) for i in ids]).reshape(-1, 2, 3)
+    if spacing is None:
+        size = float(np.median(np.max(bounds[:, 1] - bounds[:, 0], axis=1))) if len(ids) else 0.01
+        spacing = min(2e-3, max(2.5e-4, size / 80.0))
+    gap = tol.radial_clearance + 2 * tol.distance
+    pairs = broad_phase(bounds, gap)
+    surf = {}
+    used = sorted({i for p in pairs for i in p})
+    for i in used:
+        surf[ids[i]] = sample_part(meshes[ids[i]], spacing, rng)
+    vol = {i: float(np.prod(np.maximum(bounds[k, 1] - bounds[k, 0], 1e-12))) for k, i in enumerate(ids)}
+    components = [{"id": i, "type": part_type(i)} for i in ids]
+    for c in components:
+        if mesh_paths and c["id"] in mesh_paths:
+            c["mesh"] = mesh_paths[c["id"]]
+    connections = []
+    for i, j in pairs:
+        a, b = ids[i], ids[j]
+        if (vol[b], b) < (vol[a], a):  # the smaller part is ``a`` (the one taken away)
+            a, b = b, a
+        feats = pair_features(surf[a], surf[b], tol)
+        if feats:
+            connections.append({"a": a, "b": b, "features": feats})
+    merge_axes(connections)
+    _mark_screwed(components, connections, meshes)
+    return AssemblyData.model_validate(
+        {"name": name, "unit_to_m": unit_to_m, "components": components, "connections": connections}
+    )

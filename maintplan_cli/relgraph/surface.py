@@ -1,0 +1,219 @@
+"""Surface samples of a part mesh and the fits used to read contacts off them.
+
+* :func:`sample_part` -- area-weighted surface samples with their face normals and a
+  per-sample flag "on a curved surface" (a face whose neighbours meet it at a small,
+  non-zero angle: the facets of a cylinder, a thread or a fillet; the faces of a box
+  or a hexagon head meet at sharp edges and count as planar).
+* :func:`fit_rotation_axis` -- the axis of a surface of revolution from points and
+  normals: every normal line of such a surface meets the axis, which is linear in the
+  axis' Plücker coordinates (a, c x a) (Pottmann & Wallner, line geometry); the
+  smallest singular vector solves it for cylinders, cones and, closely, threads.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+#: adjacent faces meeting at an angle between these (rad) lie on one smooth curved
+#: surface: a 12-gon cylinder has 30 deg between facets, a hexagon 60 deg.
+CURVED_MIN = math.radians(0.5)
+CURVED_MAX = math.radians(40.0)
+#: at most this many samples per part (memory/time bound; spacing grows beyond it).
+MAX_SAMPLES = 20_000
+
+
+@dataclass
+class PartSurface:
+    """Samples of one part (arrays in m, assembly frame).
+
+    Attributes
+    ----------
+    points, normals : (k, 3) float, samples and their outward unit face normals
+    curved : (k,) bool, sample lies on a curved surface
+    area_per_sample : m^2 represented by one sample
+    spacing : mean distance between neighbouring samples, m
+    bounds : (2, 3) float, axis-aligned bounding box
+    """
+
+    points: np.ndarray
+    normals: np.ndarray
+    curved: np.ndarray
+    area_per_sample: float
+    spacing: float
+    bounds: np.ndarray
+    _tree: object = None
+
+    @property
+    def tree(self):
+        if self._tree is None:
+            from scipy.spatial import cKDTree
+
+            self._tree = cKDTree(self.points)
+        return self._tree
+
+
+def curved_faces(mesh) -> np.ndarray:
+    """(f,) bool: faces on a smooth curved surface (see module notes)."""
+    curved = np.zeros(len(mesh.faces), dtype=bool)
+    adj = mesh.face_adjacency
+    if len(adj) == 0:
+        return curved
+    ang = mesh.face_adjacency_angles
+    sel = (ang > CURVED_MIN) & (ang < CURVED_MAX)
+    curved[adj[sel, 0]] = True
+    curved[adj[sel, 1]] = True
+    return curved
+
+
+def sample_part(mesh, spacing: float, rng: np.random.Generator) -> PartSurface:
+    """Area-weighted random surface samples at about ``spacing`` (m) apart."""
+    areas = np.asarray(mesh.area_faces, dtype=np.float64)
+    total = float(areas.sum())
+    count = int(min(MAX_SAMPLES, max(64, math.ceil(total / spacing**2))))
+    spacing = math.sqrt(total / count) if total > 0 else spacing
+    cdf = np.cumsum(areas)
+    face = np.searchsorted(cdf, rng.uniform(0.0, total, size=count), side="right")
+    face = np.clip(face, 0, len(areas) - 1)
+    u, v = rng.uniform(size=(2, count))
+    flip = u + v > 1.0
+    u[flip], v[flip] = 1.0 - u[flip], 1.0 - v[flip]
+    tri = np.asarray(mesh.triangles)[face]
+    pts = tri[:, 0] + u[:, None] * (tri[:, 1] - tri[:, 0]) + v[:, None] * (tri[:, 2] - tri[:, 0])
+    normals = np.asarray(mesh.face_normals)[face]
+    return PartSurface(
+        points=pts,
+        normals=normals,
+        curved=curved_faces(mesh)[face],
+        area_per_sample=total / count,
+        spacing=spacing,
+        bounds=np.asarray(mesh.bounds, dtype=np.float64),
+    )
+
+
+@dataclass
+class AxisFit:
+    """Result of :func:`fit_rotation_axis`.
+
+    Attributes
+    ----------
+    axis : (3,) unit direction; point : (3,) a point on the axis, m
+    radius : median distance of the samples from the axis, m
+    residual : 90th percentile distance of the normal lines from the axis, m
+    axial : (k,) float, ``n . axis`` of every sample (0 for a cylinder)
+    max_gap : largest angular gap of the samples around the axis, rad
+    """
+
+    axis: np.ndarray
+    point: np.ndarray
+    radius: float
+    residual: float
+    axial: np.ndarray
+    max_gap: float
+
+
+def fit_rotation_axis(points: np.ndarray, normals: np.ndarray) -> AxisFit | None:
+    """Axis of the surface of revolution through ``points`` with ``normals``.
+
+    Parameters
+    ----------
+    points, normals : (k, 3) float, k >= 6
+
+    Returns
+    -------
+    AxisFit, or None when the samples determine no axis (a plane, a sphere, too few).
+    """
+    if len(points) < 6:
+        return None
+    centroid = points.mean(axis=0)
+    p = points - centroid
+    rows = np.concatenate([np.cross(p, normals), normals], axis=1)
+    scale = max(float(np.linalg.norm(p, axis=1).max()), 1e-12)
+    rows[:, :3] /= scale  # balance the two blocks so the SVD is well conditioned
+    _, s, vt = np.linalg.svd(rows, full_matrices=False)
+    # A cylinder's normals all meet the line at infinity too: the null vector (0, a)
+    # (no axis part) joins the true one, so take the smaller of the last two singular
+    # vectors that has an axis part.
+    k = 5 if np.linalg.norm(vt[5, :3]) > 0.3 else 4
+    if s[k] > 0.05 * s[0] or s[3] < 0.01 * s[0] or np.linalg.norm(vt[k, :3]) <= 0.3:
+        return None  # no axis, or a family of them (plane, sphere)
+    a = vt[k, :3] / scale
+    b = vt[k, 3:]
+    na = float(np.linalg.norm(a))
+    a, b = a / na, b / na
+    c = np.cross(a, b) + centroid
+    rel = points - c
+    nxa = np.cross(normals, a)
+    w = np.linalg.norm(nxa, axis=1)
+    ok = w > 0.2
+    if ok.sum() < 6:
+        return None
+    dist_line = np.abs(np.einsum("ij,ij->i", nxa[ok], rel[ok])) / w[ok]
+    radial = rel - np.outer(rel @ a, a)
+    r = np.linalg.norm(radial, axis=1)
+    # angular coverage around the axis: the largest gap between sample angles
+    ref = np.cross(a, [1.0, 0, 0]) if abs(a[0]) < 0.9 else np.cross(a, [0, 1.0, 0])
+    ref /= np.linalg.norm(ref)
+    ang = np.sort(np.arctan2(radial @ np.cross(a, ref), radial @ ref))
+    gaps = np.diff(np.concatenate([ang, [ang[0] + 2 * math.pi]]))
+    return AxisFit(
+        axis=a,
+        point=c,
+        radius=float(np.median(r)),
+        residual=float(np.percentile(dist_line, 90)),
+        axial=normals @ a,
+        max_gap=float(gaps.max()),
+    )
+
+
+def refine_cylinder(points: np.ndarray, normals: np.ndarray, fit: AxisFit) -> AxisFit:
+    """Sharpen a cylinder's axis: it is the direction most orthogonal to all normals.
+
+    Facet normals of a meshed cylinder are exactly orthogonal to its axis, so the
+    smallest eigenvector of the normals' scatter is exact up to round-off, where the
+    line-geometry fit carries the facets' chord error. The axis point is then the
+    least-squares meeting point of the normal lines in the orthogonal plane.
+    """
+    lam, vec = np.linalg.eigh(normals.T @ normals)
+    a = vec[:, 0]
+    if float(a @ fit.axis) < 0:
+        a = -a
+    # normal lines in the plane orthogonal to a: minimise sum |P_i (c - p_i)|^2,
+    # P_i = I - a a^T - m_i m_i^T with m_i the in-plane unit normal
+    m = normals - np.outer(normals @ a, a)
+    m /= np.maximum(np.linalg.norm(m, axis=1, keepdims=True), 1e-12)
+    proj = np.eye(3) - np.outer(a, a)
+    lhs = len(points) * proj - np.einsum("ij,ik->jk", m, m)
+    rhs = points.sum(axis=0) @ proj - np.einsum("ij,i->j", m, np.einsum("ij,ij->i", m, points))
+    # lhs is singular along a: solve in the plane with a pseudo-inverse
+    c = np.linalg.lstsq(lhs, rhs, rcond=1e-9)[0]
+    c = c - a * float((c - fit.point) @ a)
+    rel = points - c
+    r = np.linalg.norm(rel - np.outer(rel @ a, a), axis=1)
+    return AxisFit(axis=a, point=c, radius=float(np.median(r)), residual=fit.residual,
+                   axial=normals @ a, max_gap=fit.max_gap)
+
+
+def snap_direction(e: np.ndarray, angle: float = 1e-4) -> np.ndarray:
+    """``e`` (unit) snapped onto a coordinate axis when within ``angle`` rad of it.
+
+    Mesh normals carry float noise of ~1e-8; snapping makes exactly axis-aligned
+    contacts exact, so their cross products and the free axes are exact too.
+    """
+    e = np.asarray(e, dtype=np.float64)
+    e = e / np.linalg.norm(e)
+    k = int(np.argmax(np.abs(e)))
+    if abs(e[k]) >= math.cos(angle):
+        out = np.zeros(3)
+        out[k] = math.copysign(1.0, e[k])
+        return out
+    return e
+
+
+def canonical_axis(a: np.ndarray) -> np.ndarray:
+    """Sign-normalised axis (largest component positive), snapped to coordinate axes."""
+    a = snap_direction(a)
+    k = int(np.argmax(np.abs(a)))
+    return a if a[k] > 0 else -a

@@ -1,0 +1,175 @@
+"""``--verify``: an independent python-fcl check of every disassembly space.
+
+The paper computes W_D,i from contacts only and leaves the geometric check out. Here
+each component's mesh is moved a short distance ``delta`` along test directions and
+checked for collision against all other parts (python-fcl BVH, one broad-phase
+manager per component); allowed directions are also swept to "infinity" (past the
+assembly's bounding box) to report parts that are relatively free but absolutely
+blocked further out (the relative/absolute distinction of §III.A.1).
+
+Notes
+-----
+* Touching faces would always "collide", so the moving part is eroded by
+  ``EROSION`` (vertices moved inward along their normals) before the sweep.
+* Threads are not in the meshes: for the comparison a ``screwed`` feature is read as
+  ``concentric`` on the same axis (what the geometry alone can show).
+* A direction is compared only when the model is clear about it: allowed with the
+  strict angular tolerance, or forbidden even with the relaxed ``MARGIN``. Directions
+  within ``MARGIN`` of the boundary of the allowed set are skipped (a move of
+  ``delta`` there penetrates less than the erosion).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from maintplan_cli.artifacts.common import AXES
+from maintplan_cli.artifacts.relgraph import RelGraphData, VerifyComponent
+from maintplan_cli.geometry.sphere import AXIS_RAYS
+from maintplan_cli.geometry.tol import DEFAULT, Tolerances
+
+#: inward offset of the moving mesh, m: above the 10 µm distance tolerance and the
+#: 2 µm chord error of 48-facet cylinders, well below any clearance that matters.
+EROSION = 5e-5
+#: short move, m: a lateral move at MARGIN off an axis must exceed the 0.2 mm radial
+#: clearance of a screw hole plus the erosion: 3 mm * sin(0.15) = 0.45 mm.
+DELTA = 3e-3
+#: angular margin, rad, of the relaxed "clearly forbidden" test (see module notes).
+MARGIN = 0.15
+#: random samples tested per component besides the axes and the exact rays.
+N_TEST_SAMPLES = 150
+#: steps of the sweep to infinity.
+FAR_STEPS = 12
+
+
+def _fcl_model(vertices: np.ndarray, faces: np.ndarray):
+    import fcl
+
+    m = fcl.BVHModel()
+    m.beginModel(len(vertices), len(faces))
+    m.addSubModel(np.asarray(vertices, dtype=np.float64), np.asarray(faces, dtype=np.int64))
+    m.endModel()
+    return m
+
+
+def eroded(mesh, eps: float = EROSION) -> np.ndarray:
+    """Vertices of ``mesh`` moved inward by ``eps`` along their (area-weighted) normals."""
+    return np.asarray(mesh.vertices) - eps * np.asarray(mesh.vertex_normals)
+
+
+def _geometric_assembly(data: RelGraphData):
+    """The model with screwed features read as concentric (threads are not in meshes)."""
+    cons = []
+    for con in data.assembly.connections:
+        feats = [f.model_copy(update={"ssr": "concentric"}) if f.ssr == "screwed" else f for f in con.features]
+        cons.append(con.model_copy(update={"features": feats}))
+    return data.assembly.model_copy(update={"connections": cons})
+
+
+def _masks(cons, dirs: np.ndarray, tol: Tolerances) -> np.ndarray:
+    """Membership of ``dirs`` in the component's space under ``tol`` (Eq. 1, exact test)."""
+    from maintplan_cli.relgraph.subspace import AXIS, HALFSPACE, NONE, axis_mask, halfspaces_mask
+
+    mask = np.ones(len(dirs), dtype=bool)
+    normals = [s.e for s in cons.subspaces if s.kind == HALFSPACE]
+    if normals:
+        mask &= halfspaces_mask(dirs, np.array(normals), tol)
+    for s in cons.subspaces:
+        if s.kind == AXIS:
+            mask &= axis_mask(dirs, s.e, s.both_ways, tol)
+        elif s.kind == NONE:
+            mask[:] = False
+    return mask
+
+
+def verify_relation_graph(
+    data: RelGraphData,
+    meshes: dict,
+    *,
+    delta: float = DELTA,
+    tol: Tolerances = DEFAULT,
+    rng: np.random.Generator | None = None,
+) -> list[VerifyComponent]:
+    """Short-translation and far sweeps of every component that has a mesh.
+
+    Parameters
+    ----------
+    data : the relation graph (its assembly and direction set)
+    meshes : id -> trimesh.Trimesh in the assembly frame, m
+    delta : short move, m
+
+    Returns
+    -------
+    one VerifyComponent per meshed component: allowed directions that collide within
+    ``delta``, clearly forbidden ones that are free, the axes free in the sweep, and
+    ``passed`` (no disagreement and the same ``free_axes`` as the relation graph).
+    """
+    import fcl
+
+    from maintplan_cli.relgraph.sda import _constraints
+
+    geo = _geometric_assembly(data)
+    cons = _constraints(geo)
+    relaxed = Tolerances(angular=MARGIN, distance=tol.distance)
+    dirs_all = data.directions.to_numpy()
+    samples = dirs_all[: data.n_samples]
+    pick = samples[: min(N_TEST_SAMPLES, len(samples))]
+    ids = [c.id for c in data.assembly.components if c.id in meshes]
+    models = {cid: _fcl_model(meshes[cid].vertices, meshes[cid].faces) for cid in ids}
+    moving = {cid: _fcl_model(eroded(meshes[cid]), meshes[cid].faces) for cid in ids}
+    lo = np.min([meshes[c].bounds[0] for c in ids], axis=0) if ids else np.zeros(3)
+    hi = np.max([meshes[c].bounds[1] for c in ids], axis=0) if ids else np.zeros(3)
+    reach = float(np.linalg.norm(hi - lo)) * 1.2
+    req = fcl.CollisionRequest()
+    out = []
+    for cid in ids:
+        manager = fcl.DynamicAABBTreeCollisionManager()
+        others = [fcl.CollisionObject(models[o], fcl.Transform()) for o in ids if o != cid]
+        manager.registerObjects(others)
+        manager.setup()
+        obj = fcl.CollisionObject(moving[cid], fcl.Transform())
+
+        def hits(t: np.ndarray, obj=obj, manager=manager) -> bool:
+            obj.setTranslation(np.asarray(t, dtype=np.float64))
+            cdata = fcl.CollisionData(request=req)
+            manager.collide(obj, cdata, fcl.defaultCollisionCallback)
+            return bool(cdata.result.is_collision)
+
+        c = cons[cid]
+        own_rays = [np.array(r) for r in data.components[[x.id for x in data.components].index(cid)].space.extreme_rays]
+        test = np.concatenate([AXIS_RAYS, np.array(own_rays).reshape(-1, 3), pick])
+        strict = _masks(c, test, tol)
+        loose = _masks(c, test, relaxed)
+        start_hit = hits(np.zeros(3))
+        allowed_colliding = forbidden_free = blocked_far = n_tested = 0
+        free_axes = []
+        for k, d in enumerate(test):
+            if not strict[k] and loose[k]:
+                continue  # too close to the boundary to judge
+            n_tested += 1
+            collide = start_hit or hits(d * delta)
+            if k < 6 and not collide:
+                free_axes.append(AXES[k])
+            if strict[k] and collide:
+                allowed_colliding += 1
+            elif not strict[k] and not collide:
+                forbidden_free += 1
+            if strict[k] and not collide and k >= 6:
+                steps = np.linspace(2 * delta, reach, FAR_STEPS)
+                if any(hits(d * s) for s in steps):
+                    blocked_far += 1
+        model_axes = [a for a, m in zip(AXES, strict[:6]) if m]
+        ok = allowed_colliding == 0 and forbidden_free == 0 and model_axes == free_axes
+        out.append(
+            VerifyComponent(
+                id=cid,
+                allowed_colliding=allowed_colliding,
+                forbidden_free=forbidden_free,
+                passed=ok,
+                free_axes=free_axes,
+                n_tested=n_tested,
+                blocked_far=blocked_far,
+            )
+        )
+    return out
+
