@@ -20,6 +20,7 @@ COMMAND_MODULES = [
     "schema",
     "relgraph",
     "mp_plan",
+    "sequence",
     "compile_dsl",
     "run",
     "batch",

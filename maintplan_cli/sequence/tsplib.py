@@ -108,6 +108,18 @@ def read_tsplib(path: str | Path) -> Problem:
     return _sop_problem(name, w, where, labels)
 
 
+def read_name(path: str | Path) -> str:
+    """The instance's NAME (without a ``.sop`` suffix), else the file stem."""
+    for line in Path(path).read_text(encoding="utf-8", errors="replace").splitlines():
+        key, sep, value = line.partition(":")
+        if sep and key.strip().upper() == "NAME":
+            name = value.strip()
+            return name[:-4] if name.endswith(".sop") else name
+        if line.strip().startswith("EDGE_WEIGHT_SECTION"):
+            break
+    return Path(path).stem
+
+
 def _sop_problem(name: str, w: np.ndarray, where: list[int], labels: list[str]) -> Problem:
     n = w.shape[0]
     off = ~np.eye(n, dtype=bool)
