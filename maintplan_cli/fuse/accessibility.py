@@ -8,8 +8,10 @@ to), it is swept over the primitive's travel, so the body spans
 (python-fcl, mesh BVH against the cylinder primitive) blocks the primitive; like
 visibility, this is computed once per primitive and reduced per disassembly state.
 
-``gap`` keeps the contact the part itself has (a screw head sitting on its block) from
-counting: the envelope starts just above the approach point. The radius is shrunk by
+The approach point of a primitive is the part's reference point (its centre for the
+mp-plan stage), so the envelope starts where the part itself ends along the direction
+(the top of a screw head, the upper face of a block) plus ``GAP``: the tool engages
+the part from there, and the part's own seat is no obstacle. The radius is shrunk by
 the knowledge base's ``fcl_shrink`` so that sliding contacts do not count either.
 """
 
@@ -19,8 +21,21 @@ from dataclasses import dataclass
 
 import numpy as np
 
-#: m the envelope starts above the approach point (the part's own seat is no obstacle).
+#: m between the part's end along the direction and the start of the tool envelope.
 GAP = 1e-3
+
+
+def part_extent(vertices, approach, direction) -> float:
+    """How far (m) the part reaches from ``approach`` along ``direction``; 0 without vertices.
+
+    ``vertices``: (k, 3) float of the part (and its sub-assembly members), assembly frame.
+    """
+    v = np.asarray(vertices, dtype=float)
+    if v.size == 0:
+        return 0.0
+    d = np.asarray(direction, dtype=float)
+    d = d / np.linalg.norm(d)
+    return max(float(np.max((v - np.asarray(approach, dtype=float)) @ d)), 0.0)
 
 
 @dataclass(frozen=True)
@@ -91,10 +106,15 @@ class CollisionWorld:
             self.objects[cid] = fcl.CollisionObject(bvh, fcl.Transform())
 
     def colliding(self, tool: ToolModel, approach, direction, distance: float, *, shrink: float = 0.0,
-                  ignore: set[str] | None = None) -> list[str]:
-        """Components (sorted) that the swept tool envelope touches, except ``ignore``."""
+                  ignore: set[str] | None = None, extent: float = 0.0) -> list[str]:
+        """Components (sorted) that the swept tool envelope touches, except ``ignore``.
+
+        The envelope spans ``[extent + GAP, extent + distance + length]`` along the
+        direction from ``approach`` (``extent``: see :func:`part_extent`).
+        """
         fcl = self._fcl
-        start, end = GAP, max(float(distance), 0.0) + tool.length
+        start = float(extent) + GAP
+        end = float(extent) + max(float(distance), 0.0) + tool.length
         r = max(tool.radius - shrink, 1e-6)
         T = tool_transform(approach, direction, start, end)
         cyl = fcl.CollisionObject(fcl.Cylinder(r, end - start), fcl.Transform(T[:3, :3], T[:3, 3]))

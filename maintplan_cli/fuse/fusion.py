@@ -112,8 +112,10 @@ def fuse_beliefs(
     detections : the frames (checked by ``read_detections``)
     components : component ids of the assembly (filter column order)
     cad_poses : id -> (4, 4) CAD pose in the assembly frame (identity when absent)
-    meshes : id -> trimesh.Trimesh in the component's own frame (placed by its pose here);
-        components without a mesh neither hide nor block and are judged by belief alone
+    meshes : id -> trimesh.Trimesh in the assembly frame at the CAD pose (as
+        ``relgraph.io.load_model(...).meshes`` gives them); a fused component's mesh is
+        moved by T_fused inv(T_cad). Components without a mesh neither hide nor block and
+        are judged by belief alone
     attributes : id -> component attributes (``prior`` is read from them)
     camera : the camera in the assembly frame; None = the detections' camera, else no ray casts
     kb : ``KnowledgeBase`` for the tool envelopes (None: family defaults)
@@ -176,8 +178,10 @@ def fuse_beliefs(
     placed = {}
     for c, m in (meshes or {}).items():
         if c in down:
-            placed[c] = m.copy()
-            placed[c].apply_transform(down[c])
+            placed[c] = m
+            if down[c] is not cad[c]:
+                placed[c] = m.copy()
+                placed[c].apply_transform(down[c] @ np.linalg.inv(cad[c]))
     if camera is None and detections.camera is not None:
         camera = CameraModel(detections.camera.matrix(), detections.fov_deg, detections.max_range)
     checks = {"filter": f"clamp={opts.filter.clamp}, p_trust={opts.filter.p_trust}, p_reject={opts.filter.p_reject}"}

@@ -13,8 +13,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+import numpy as np
+
 from maintplan_cli.artifacts.beliefs import Exclusion
-from maintplan_cli.fuse.accessibility import CollisionWorld, tool_model
+from maintplan_cli.fuse.accessibility import CollisionWorld, part_extent, tool_model
 from maintplan_cli.fuse.states import PlanStates
 from maintplan_cli.geometry.poses import to_world
 
@@ -44,6 +46,22 @@ def topo_order(plan: PlanStates) -> list[str]:
             done.extend(pending)
             break
     return done
+
+
+def own_travel(plan: PlanStates, pid: str, poses) -> np.ndarray:
+    """(3,) m the component of ``pid`` has moved by its own earlier primitives (a twist lifts a screw).
+
+    Every primitive before ``pid`` on the same component that does not remove it has
+    carried it from its approach to its target.
+    """
+    p = plan.prims[pid]
+    shift = np.zeros(3)
+    for q in plan.closure(pid):
+        prim = plan.prims[q]
+        if prim.component == p.component and plan.mover.get(p.component) != q:
+            qp = poses.get(q, prim.pose)
+            shift += np.asarray(qp.target, dtype=float) - np.asarray(qp.approach, dtype=float)
+    return shift
 
 
 def _try_fix(plan: PlanStates, pid: str, blockers: list[str], why: str) -> list[tuple[str, str, str]] | None:
@@ -126,8 +144,12 @@ def judge_all(mpset, plan: PlanStates, *, states, final, table, meshes, kb, reac
         if world is not None:
             if pid not in collide_cache:
                 tool = tool_model(p.tool, kb)
-                collide_cache[pid] = world.colliding(tool, pose.approach, pose.direction, pose.distance,
-                                                     shrink=shrink, ignore=own)
+                shift = own_travel(plan, pid, poses)
+                approach = np.asarray(pose.approach, dtype=float) + shift
+                verts = [np.asarray(meshes[c].vertices) + shift for c in own if c in meshes]
+                ext = part_extent(np.vstack(verts) if verts else np.zeros((0, 3)), approach, pose.direction)
+                collide_cache[pid] = world.colliding(tool, approach, pose.direction, pose.distance,
+                                                     shrink=shrink, ignore=own, extent=ext)
             present = plan.present(pid, components, absent)
             hits = [c for c in collide_cache[pid] if c in present]
             if hits:
