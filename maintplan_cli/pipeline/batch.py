@@ -127,10 +127,12 @@ def _run_stage(ctx: _JobContext, name: str, app: Any) -> dict[str, Any]:
         res["status"] = "crashed" if code < 0 else "failed"
         res["exit_code"] = 1 if code < 0 else code
         lines = [ln for ln in stderr.strip().splitlines() if ln.strip()]
-        res["reason"] = (_message(stderr) if code > 0 else "crashed: " + (lines[-1] if lines else "?")).strip()
+        reason = (_message(stderr) if code > 0 else "crashed: " + (lines[-1] if lines else "?")).strip()
+        # paths inside the results folder are written relative to it, so rows compare across result folders
+        res["reason"] = reason.replace(str(ctx.outdir.parent.parent) + "/", "")
         (out.parent / f"{name}.log").write_text("$ maintplan " + " ".join(argv) + "\n" + stderr, encoding="utf-8")
     else:
-        res["counts"] = summary_counts(stdout)
+        res["counts"] = {k: v for k, v in summary_counts(stdout).items() if k != "output"}
     return res
 
 

@@ -112,6 +112,8 @@ def _compile_dsl(c: RunContext) -> list[str]:
     argv = [_s(c.out("sequence"))]
     if "pathplan" in c.enabled:
         argv += ["--paths", _s(c.out("pathplan"))]
+    if c.data.scene:
+        argv += ["--scene", _s(c.src(c.data.scene))]
     return argv
 
 
