@@ -72,9 +72,9 @@ def _check_pose(pose: Any, where: str) -> None:
     pos = pose.get("position", [0.0, 0.0, 0.0])
     quat = pose.get("quaternion", [0.0, 0.0, 0.0, 1.0])
     if not isinstance(pos, list) or len(pos) != 3 or any(_bad_number(c) for c in pos):
-        raise ArtifactError(f"{where}: pose.position must be 3 finite numbers [x, y, z] (not a rigid transform)")
+        raise ArtifactError(f"{where}: pose.position must be 3 finite numbers x, y, z (not a rigid transform)")
     if not isinstance(quat, list) or len(quat) != 4 or any(_bad_number(c) for c in quat):
-        raise ArtifactError(f"{where}: pose.quaternion must be 4 finite numbers [x, y, z, w] (not a rigid transform)")
+        raise ArtifactError(f"{where}: pose.quaternion must be 4 finite numbers x, y, z, w (not a rigid transform)")
     n = math.sqrt(sum(c * c for c in quat))
     if abs(n - 1.0) > 1e-3:
         raise ArtifactError(

@@ -63,7 +63,7 @@ def register(app: typer.Typer) -> None:
                     raise InputError(f"{name} {v}: must lie in (0, 1)")
             for name, v in (("--miss-rate", miss_rate), ("--fp-rate", fp_rate)):
                 if not 0.0 <= v <= 1.0:
-                    raise InputError(f"{name} {v}: must lie in [0, 1]")
+                    raise InputError(f"{name} {v}: must lie between 0 and 1")
             for name, v in (("--p-jitter", p_jitter), ("--pose-noise", pose_noise), ("--angle-noise-deg", angle_noise_deg), ("--dt", dt)):
                 if not (np.isfinite(v) and v >= 0):
                     raise InputError(f"{name} {v}: must be a finite number >= 0")

@@ -76,8 +76,8 @@ class FilterOptions:
                 raise InputError(f"--clamp {lo},{hi}: need 0 < min < max < 1")
             if self.p_reject < lo or self.p_trust > hi:
                 raise InputError(
-                    f"--clamp {lo:.4g},{hi:.4g} does not contain [p_reject, p_trust] = "
-                    f"[{self.p_reject}, {self.p_trust}] (a clamped belief could never be decided; widen it)"
+                    f"--clamp {lo:.4g},{hi:.4g} does not contain p_reject..p_trust = "
+                    f"{self.p_reject}..{self.p_trust} (a clamped belief could never be decided; widen it)"
                 )
 
 

@@ -82,7 +82,7 @@ def _priors_and_trust(ids, components, det: DetectionsData, opts: FuseOptions, w
         lo, hi = clamp
         for i, c in enumerate(ids):
             if not lo <= prior[i] <= hi:
-                raise InputError(f"component {c}: prior {prior[i]:g} lies outside the clamping bounds [{lo:.4g}, {hi:.4g}]")
+                raise InputError(f"component {c}: prior {prior[i]:g} lies outside the clamping bounds {lo:.4g}..{hi:.4g}")
             if trust[i] > hi:
                 raise InputError(
                     f"component {c}: p_trust {trust[i]:g} is above the clamping maximum {hi:.4g} (it could never be accepted)"
