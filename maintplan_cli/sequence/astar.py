@@ -12,7 +12,7 @@ from typing import Literal
 
 import numpy as np
 
-from maintplan_cli.sequence.dp import MAX_NODES, Exact, dp_arrays
+from maintplan_cli.sequence.dp import MAX_NODES, Exact, pred_masks
 from maintplan_cli.sequence.problem import Problem
 
 HEURISTICS = {"zero": 0, "nn": 1, "mst": 2}
@@ -49,7 +49,7 @@ def solve_sequence_astar(
 
     if problem.n > MAX_NODES:
         return Exact(None, float("inf"), False, 0.0, reason=f"more than {MAX_NODES} nodes")
-    predm, _, _ = dp_arrays(problem)
+    predm = pred_masks(problem)
     m = problem.n - 2
     # at most 2^m * m distinct (set, last) states exist: allocate no more than that
     cap = max_states if m > 40 else int(min(max_states, (1 << m) * max(m, 1) + 16))

@@ -42,25 +42,37 @@ class Exact:
     reason: str = ""
 
 
-def dp_arrays(problem: Problem) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """``predm`` (n,) int64 predecessor bit sets, ``in_order`` and ``out_order`` (n, n) int64."""
-    c = problem.costs
-    n = problem.n
-    predm = np.zeros(n, dtype=np.int64)
-    for j in range(n):
+def pred_masks(problem: Problem) -> np.ndarray:
+    """``predm`` (n,) int64: bit i of ``predm[j]`` set when node i must precede node j."""
+    predm = np.zeros(problem.n, dtype=np.int64)
+    for j in range(problem.n):
         for i in np.nonzero(problem.before[:, j])[0]:
             predm[j] |= np.int64(1) << np.int64(i)
-    in_order = np.ascontiguousarray(np.argsort(c, axis=0, kind="stable").T)
-    out_order = np.ascontiguousarray(np.argsort(c, axis=1, kind="stable"))
-    return predm, in_order, out_order
+    return predm
+
+
+def bound_data(problem: Problem) -> tuple:
+    """``(cr, u, v, in_order, out_order, rin_order, rout_order)`` for ``completion_bound``."""
+    from maintplan_cli.sequence.bounds import ap_duals
+
+    c = problem.costs
+    _, u, v, cr = ap_duals(problem)
+
+    def orders(m):
+        return (np.ascontiguousarray(np.argsort(m, axis=0, kind="stable").T),
+                np.ascontiguousarray(np.argsort(m, axis=1, kind="stable")))
+
+    return (cr, u, v, *orders(c), *orders(cr))
 
 
 def root_bound(problem: Problem) -> float:
-    """The completion bound from the start: a lower bound on any path."""
+    """The completion bound from the start (at least the AP bound): a lower bound on any path."""
     from maintplan_cli.sequence import kernels_dp as K
 
-    _, in_order, out_order = dp_arrays(problem)
-    return float(K.completion_bound(problem.costs, np.int64(1), 0, problem.n, in_order, out_order))
+    if problem.n > 1500:
+        return 0.0
+    bd = bound_data(problem)
+    return float(K.completion_bound(problem.costs, bd[0], bd[1], bd[2], np.int64(1), 0, problem.n, *bd[3:]))
 
 
 def solve_sequence_dp(
@@ -92,14 +104,15 @@ def solve_sequence_dp(
     n = problem.n
     c = problem.costs
     if n > MAX_NODES:
-        lb = root_bound(problem) if n <= 4096 else 0.0
+        lb = root_bound(problem)
         return Exact(incumbent, _cost(problem, incumbent), False, lb, reason=f"more than {MAX_NODES} nodes")
-    predm, in_order, out_order = dp_arrays(problem)
+    predm = pred_masks(problem)
+    bd = bound_data(problem)
     inc_cost = _cost(problem, incumbent)
     # only strictly better paths are searched for: the incumbent already gives inc_cost
     ub = problem.big if incumbent is None else min(problem.big, inc_cost - 1e-9 * max(1.0, abs(inc_cost)))
     best_path = incumbent
-    root = float(K.completion_bound(c, np.int64(1), 0, n, in_order, out_order))
+    root = float(K.completion_bound(c, bd[0], bd[1], bd[2], np.int64(1), 0, n, *bd[3:]))
     masks = np.array([1], dtype=np.int64)
     lasts = np.array([0], dtype=np.int64)
     gs = np.zeros(1)
@@ -107,15 +120,15 @@ def solve_sequence_dp(
     expanded = generated = 0
     for _t in range(1, n - 1):
         if time_limit is not None and time.perf_counter() - t0 > time_limit:
-            lb = _frontier_bound(K, c, masks, lasts, gs, n, in_order, out_order, inc_cost, root)
+            lb = _frontier_bound(K, c, masks, lasts, gs, bd, inc_cost, root)
             return Exact(best_path, inc_cost, False, lb, expanded, generated, "time limit")
         expanded += len(masks)
         nm, nl, ng, npar, gen, overflow = K.expand_layer(
-            c, predm, masks, lasts, gs, ub, in_order, out_order, use_bound, max_states
+            c, predm, masks, lasts, gs, ub, bd, use_bound, max_states
         )
         generated += int(gen)
         if overflow:
-            lb = _frontier_bound(K, c, masks, lasts, gs, n, in_order, out_order, inc_cost, root)
+            lb = _frontier_bound(K, c, masks, lasts, gs, bd, inc_cost, root)
             return Exact(best_path, inc_cost, False, lb, expanded, generated, f"more than {max_states} states")
         masks, lasts, gs = nm, nl, ng
         layers.append((nl, npar))
@@ -145,9 +158,9 @@ def _backtrack(layers: list[tuple[np.ndarray, np.ndarray]], k: int, n: int) -> n
     return np.array(path[::-1], dtype=np.int64)
 
 
-def _frontier_bound(K, c, masks, lasts, gs, n, in_order, out_order, inc_cost, root) -> float:
+def _frontier_bound(K, c, masks, lasts, gs, bd, inc_cost, root) -> float:
     """min over the last complete layer of g + h: every better path passes through one of them."""
     if len(masks) == 0:
         return inc_cost
-    f = K.layer_bound(c, masks, lasts, gs, n, in_order, out_order)
+    f = K.layer_bound(c, masks, lasts, gs, bd)
     return float(min(inc_cost, max(root, f)))

@@ -14,34 +14,52 @@ from numba import njit
 
 
 @njit(cache=True)
-def completion_bound(c, mask, last, n, in_order, out_order):
+def completion_bound(c, cr, u, v, mask, last, n, in_order, out_order, rin_order, rout_order):
     """Lower bound on the cost from ``last`` through every unvisited node to node ``n-1``.
 
     Every unvisited node (and the end) is entered once from ``last`` or another unvisited
     node, and every unvisited node (and ``last``) is left once towards an unvisited node or
-    the end; each sum of cheapest such arcs bounds the remaining path, so their maximum does.
-    ``in_order[j]`` / ``out_order[i]`` list the nodes by increasing ``c[., j]`` / ``c[i, .]``.
+    the end; each sum of cheapest such arcs bounds the remaining path. The same sums over the
+    reduced costs ``cr`` of the assignment relaxation, plus the dual potentials ``u`` of the
+    sources and ``v`` of the targets, bound it too (additive bounding); the largest is
+    returned. ``in_order[j]`` / ``out_order[i]`` list the nodes by increasing ``c[., j]`` /
+    ``c[i, .]``, ``rin_order`` / ``rout_order`` the same for ``cr``.
     """
     end = n - 1
     s_in = 0.0
     s_out = 0.0
+    r_in = 0.0
+    r_out = 0.0
+    duals = 0.0
     for j in range(1, n):
         if j < end and (mask >> j) & 1:
             continue
+        duals += v[j]
         for t in range(n):
             i = in_order[j, t]
             if i == last or (i != end and i != j and not ((mask >> i) & 1)):
                 s_in += c[i, j]
                 break
+        for t in range(n):
+            i = rin_order[j, t]
+            if i == last or (i != end and i != j and not ((mask >> i) & 1)):
+                r_in += cr[i, j]
+                break
     for i in range(n - 1):
         if i != last and (mask >> i) & 1:
             continue
+        duals += u[i]
         for t in range(n):
-            v = out_order[i, t]
-            if v == end or (v != i and not ((mask >> v) & 1)):
-                s_out += c[i, v]
+            w = out_order[i, t]
+            if w == end or (w != i and not ((mask >> w) & 1)):
+                s_out += c[i, w]
                 break
-    return max(s_in, s_out)
+        for t in range(n):
+            w = rout_order[i, t]
+            if w == end or (w != i and not ((mask >> w) & 1)):
+                r_out += cr[i, w]
+                break
+    return max(max(s_in, s_out), duals + max(r_in, r_out))
 
 
 @njit(cache=True)
@@ -52,15 +70,17 @@ def _hash(mask, last, cap):
 
 
 @njit(cache=True)
-def expand_layer(c, predm, masks, lasts, gs, ub, in_order, out_order, use_bound, max_states):
+def expand_layer(c, predm, masks, lasts, gs, ub, bd, use_bound, max_states):
     """Children of one layer: returns ``(masks, lasts, gs, parents, generated, overflow)``.
 
-    ``predm[j]`` is the bit set of node j's direct predecessors. Children with
+    ``predm[j]`` is the bit set of node j's direct predecessors; ``bd`` the bound data
+    ``(cr, u, v, in_order, out_order, rin_order, rout_order)``. Children with
     ``g + bound >= ub`` are dropped (``use_bound`` False drops nothing but the ``ub`` test on
     ``g`` itself). ``overflow`` is True when more than ``max_states`` children survive.
     """
     n = c.shape[0]
     end = n - 1
+    cr, u, v, in_order, out_order, rin_order, rout_order = bd
     cap = 1024
     while cap < 4 * len(masks):
         cap *= 2
@@ -92,7 +112,7 @@ def expand_layer(c, predm, masks, lasts, gs, ub, in_order, out_order, use_bound,
                     kg[h] = g
                     kp[h] = s
                 continue
-            if use_bound and g + completion_bound(c, nm, j, n, in_order, out_order) >= ub:
+            if use_bound and g + completion_bound(c, cr, u, v, nm, j, n, in_order, out_order, rin_order, rout_order) >= ub:
                 continue
             km[h] = nm
             kl[h] = j
@@ -134,11 +154,13 @@ def expand_layer(c, predm, masks, lasts, gs, ub, in_order, out_order, use_bound,
 
 
 @njit(cache=True)
-def layer_bound(c, masks, lasts, gs, n, in_order, out_order):
+def layer_bound(c, masks, lasts, gs, bd):
     """min over states of g + completion bound (a lower bound on every path through them)."""
+    n = c.shape[0]
+    cr, u, v, in_order, out_order, rin_order, rout_order = bd
     best = np.inf
     for s in range(len(masks)):
-        f = gs[s] + completion_bound(c, masks[s], lasts[s], n, in_order, out_order)
+        f = gs[s] + completion_bound(c, cr, u, v, masks[s], lasts[s], n, in_order, out_order, rin_order, rout_order)
         if f < best:
             best = f
     return best

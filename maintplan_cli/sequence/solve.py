@@ -131,7 +131,7 @@ def _auto(problem: Problem, time_limit: float, rng, max_states, t0: float) -> So
 
 
 def _lb(problem: Problem, root_bound) -> float | None:
-    return float(root_bound(problem)) if problem.n <= 4096 else None
+    return float(root_bound(problem)) if problem.n <= 1500 else None
 
 
 def _from_exact(problem: Problem, r, solver: str, fallback_path) -> Solution:
