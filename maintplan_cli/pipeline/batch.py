@@ -118,7 +118,7 @@ def _run_stage(ctx: _JobContext, name: str, app: Any) -> dict[str, Any]:
         argv = stage_argv(ctx, name, app)
     except Exception as exc:  # an option the stage does not have: the config's fault, exit 1
         return {"status": "failed", "exit_code": 1, "reason": f"{name}: {exc}", "time": 0.0}
-    params = command_params(app, name)
+    params = command_params(app, STAGE_BY_NAME[name].cmd)
     code, stdout, stderr = invoke(argv + [f for f in ("--json", "--quiet") if f in params])
     res: dict[str, Any] = {"status": "ok", "exit_code": code, "time": time.perf_counter() - t0}
     if code == 0 and not out.exists():

@@ -74,9 +74,9 @@ def prepare(config_file: Path, outdir: Path, app: Any) -> RunContext:
         sc = cfg.data.stages.get(st.name)
         if sc is None or not sc.options:
             continue
-        if st.name not in available:
-            raise InputError(f"{where}: data.stages.{st.name}: this maintplan has no `{st.name}` command")
-        option_argv(st.name, sc.options, command_params(app, st.name), f"{where}: data")
+        if st.cmd not in available:
+            raise InputError(f"{where}: data.stages.{st.name}: this maintplan has no `{st.cmd}` command")
+        option_argv(st.name, sc.options, command_params(app, st.cmd), f"{where}: data")
     if outdir.exists() and not outdir.is_dir():
         raise InputError(f"{outdir}: exists and is not a folder (choose another -o)")
     ctx.outdir.mkdir(parents=True, exist_ok=True)

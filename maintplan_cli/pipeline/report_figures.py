@@ -49,9 +49,9 @@ def relation_graph(components: list[Any], connections: list[Any]) -> str:
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     nx.draw_networkx_edges(g, pos, ax=ax, edge_color="#999999")
     nx.draw_networkx_edge_labels(g, pos, ax=ax, edge_labels=nx.get_edge_attributes(g, "label"), font_size=7)
-    nx.draw_networkx_nodes(g, pos, ax=ax, node_color=[SDOF_COLOURS.get(sdof[n], "#333") for n in g],
+    nx.draw_networkx_nodes(g, pos, ax=ax, node_color=[SDOF_COLOURS.get(sdof.get(n), "#333") for n in g],
                            node_size=650, alpha=0.9)
-    nx.draw_networkx_labels(g, pos, ax=ax, labels={n: f"{n}\n{sdof[n]}" for n in g}, font_size=7)
+    nx.draw_networkx_labels(g, pos, ax=ax, labels={n: f"{n}\n{sdof.get(n, '?')}" for n in g}, font_size=7)
     ax.set_axis_off()
     handles = [plt.Line2D([], [], marker="o", ls="", color=c, label=s) for s, c in SDOF_COLOURS.items()]
     ax.legend(handles=handles, loc="lower left", fontsize=7, ncol=6, frameon=False)

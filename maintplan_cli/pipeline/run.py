@@ -96,7 +96,9 @@ def _counts(stdout: str) -> dict[str, Any]:
         except ValueError:
             continue
         if isinstance(doc, dict):
-            return {k: v for k, v in doc.items() if isinstance(v, (int, float, str, bool)) or v is None}
+            # paths of the outputs are dropped: they are not counts, and they would tie a summary to a folder
+            return {k: v for k, v in doc.items()
+                    if (isinstance(v, (int, float, str, bool)) or v is None) and k not in ("output", "program")}
     return {}
 
 
@@ -104,8 +106,8 @@ def _counts(stdout: str) -> dict[str, Any]:
 def stage_argv(ctx: RunContext, name: str, app: Any) -> list[str]:
     """The full command line of one stage (without the pipeline's --json/--quiet)."""
     st = STAGE_BY_NAME[name]
-    argv = [name, *st.argv(ctx), "-o", str(ctx.out(name))]
-    params = command_params(app, name)
+    argv = [st.cmd, *st.argv(ctx), "-o", str(ctx.out(name))]
+    params = command_params(app, st.cmd)
     if st.seeded and "--seed" in params:
         argv += ["--seed", str(ctx.data.seed)]
     cfg = ctx.data.stages.get(name)
@@ -181,7 +183,7 @@ def run_pipeline(
             on_start(name)
         manifest.forget(name)
         ts = time.perf_counter()
-        params = command_params(app, name)
+        params = command_params(app, STAGE_BY_NAME[name].cmd)
         extra = [f for f in ("--json", "--quiet") if f in params]
         code, stdout, stderr = invoke(argv + extra)
         res = StageResult(name, "ok", out.name, time=time.perf_counter() - ts, exit_code=code)

@@ -48,7 +48,7 @@ class RunContext:
 
 @dataclass(frozen=True)
 class Stage:
-    name: str  # the maintplan subcommand
+    name: str  # the stage's name (config key; the subcommand unless ``command`` says otherwise)
     output: str  # stable file name in OUTDIR
     argv: Callable[[RunContext], list[str]]  # everything but -o, --seed and user options
     needs: tuple[str, ...] = ()  # stages whose outputs it reads
@@ -56,6 +56,11 @@ class Stage:
     needs_scene: bool = False
     seeded: bool = False
     summary: str = ""  # the stage's role, for the progress line and the report
+    command: str | None = None  # the maintplan subcommand when it differs from the stage's name
+
+    @property
+    def cmd(self) -> str:
+        return self.command or self.name
 
 
 def _s(p: Path | None) -> str:
@@ -67,10 +72,11 @@ def _relgraph(c: RunContext) -> list[str]:
 
 
 def _mp_plan(c: RunContext) -> list[str]:
-    argv = [_s(c.out("relgraph")), "--target", c.data.target]
-    if c.data.kb:
-        argv += ["--kb", _s(c.src(c.data.kb))]
-    return argv
+    return [_s(c.out("relgraph")), "--target", c.data.target, *_kb(c)]
+
+
+def _kb(c: RunContext) -> list[str]:
+    return ["--kb", _s(c.src(c.data.kb))] if c.data.kb else []
 
 
 def _simulate(c: RunContext) -> list[str]:
@@ -81,16 +87,14 @@ def _fuse(c: RunContext) -> list[str]:
     argv = [_s(c.out("mp-plan")), _s(c.detections())]
     if c.data.scene:
         argv += ["--scene", _s(c.src(c.data.scene))]
-    return argv
+    return argv + _kb(c)
 
 
 def _sequence(c: RunContext) -> list[str]:
     argv = [_s(c.out("mp-plan"))]
     if "fuse" in c.enabled:
         argv += ["--beliefs", _s(c.out("fuse"))]
-    if c.data.scene:
-        argv += ["--scene", _s(c.src(c.data.scene))]
-    return argv
+    return argv + _kb(c)
 
 
 def _voxelize(c: RunContext) -> list[str]:
@@ -121,7 +125,7 @@ CHAIN: tuple[Stage, ...] = (
     Stage("relgraph", "relgraph.json", _relgraph, seeded=True, summary="relation graph and disassembly spaces"),
     Stage("mp-plan", "mpset.json", _mp_plan, needs=("relgraph",), summary="manipulation primitives"),
     Stage("simulate", "detections.json", _simulate, needs=("mp-plan",), needs_scene=True, seeded=True,
-          summary="simulated camera detections"),
+          summary="simulated camera detections", command="simulate-detections"),
     Stage("fuse", "beliefs.json", _fuse, needs=("mp-plan",), optional=("simulate",), seeded=True,
           summary="belief table, visible and accessible primitives"),
     Stage("sequence", "sequence.json", _sequence, needs=("mp-plan",), optional=("fuse",), seeded=True,
@@ -150,7 +154,7 @@ def enabled_stages(data: Any, available: set[str]) -> set[str]:
             continue
         if st.needs_scene and data.scene is None:
             continue
-        if st.name not in available:
+        if st.cmd not in available:
             continue
         if any(n not in on for n in st.needs):
             continue
@@ -195,16 +199,16 @@ def option_argv(stage: str, options: dict[str, Any], params: dict[str, Any], whe
             name = flag if value else "--no-" + flag[2:]
             p = params.get(flag)
             if p is None:
-                raise InputError(f"{path}: unknown option of `maintplan {stage}` (known: {_known(params)})")
+                raise InputError(f"{path}: unknown option of `maintplan {STAGE_BY_NAME[stage].cmd}` (known: {_known(params)})")
             if getattr(p, "is_flag", False) and name in params:
                 argv.append(name)
                 continue
             if not getattr(p, "is_flag", False):
                 argv += [flag, "true" if value else "false"]
                 continue
-            raise InputError(f"{path}: `maintplan {stage}` has no {name} switch (remove the key)")
+            raise InputError(f"{path}: `maintplan {STAGE_BY_NAME[stage].cmd}` has no {name} switch (remove the key)")
         if flag not in params:
-            raise InputError(f"{path}: unknown option of `maintplan {stage}` (known: {_known(params)})")
+            raise InputError(f"{path}: unknown option of `maintplan {STAGE_BY_NAME[stage].cmd}` (known: {_known(params)})")
         for v in value if isinstance(value, list) else [value]:
             argv += [flag, str(v)]
     return argv
