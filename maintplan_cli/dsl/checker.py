@@ -237,6 +237,7 @@ class _Checker:
             if comp is not None and c.text != comp:
                 self.err(c.loc, f"the transition names {c.text!r} but the {p.op} acts on {comp!r}", len(c.text))
                 ok = False
+                break
             elif comp is None:
                 self.component(c)
         comp = comp or t.pre_component.text

@@ -55,7 +55,10 @@ class Interpreter:
         planned = self.ctx.paths[ref]
         return np.asarray(planned.smoothed or planned.raw, dtype=float).reshape(-1, 3)
 
-    def bind(self, st: ast.Primitive, field: str):
+    def bind(self, st: ast.Primitive, value):
+        if not (isinstance(value, str) and value.startswith("$")):
+            return value  # a constant, e.g. the control mode
+        field = value[1:]
         if field in ("from", "to"):
             n = st.from_ if field == "from" else st.to
             return self.world(n.text) if n is not None else None
@@ -78,7 +81,7 @@ class Interpreter:
             return n.text if n is not None else None
         if field == "members":
             return [m.text for m in st.members] or None
-        return field  # a constant, e.g. the control mode
+        raise ValueError(f"unknown skill binding {value!r}")  # load_skills rejects these
 
     # ------------------------------------------------------------------ motions
     def motion_points(self, st: ast.Primitive) -> np.ndarray:

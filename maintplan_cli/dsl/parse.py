@@ -64,12 +64,16 @@ def describe_token(tok) -> str:
     return repr(text).replace("\\\\", "\\")
 
 
-def _expected(recognizer) -> str:
+def _expected_names(recognizer) -> list[str]:
     try:
         types = sorted(t for t in recognizer.getExpectedTokens() if t > 0 or t == Token.EOF)
     except Exception:  # the ATN cannot always say (e.g. during recovery)
-        return ""
-    names = [token_name(t) for t in types]
+        return []
+    return [token_name(t) for t in types]
+
+
+def _expected(recognizer) -> str:
+    names = _expected_names(recognizer)
     if not names:
         return ""
     if len(names) > 8:
@@ -89,7 +93,8 @@ class CollectingErrorListener(ErrorListener):
     def syntaxError(self, recognizer, offendingSymbol, line, column, msg, e):  # noqa: N802 - ANTLR API
         tok = offendingSymbol
         if msg.startswith("missing "):
-            what = msg[len("missing "):].split(" at ", 1)[0]
+            names = _expected_names(recognizer)
+            what = " or ".join(names[:4]) if names else msg[len("missing "):].split(" at ", 1)[0]
             text = f"missing {what} before {describe_token(tok)}"
         elif msg.startswith("extraneous input"):
             text = f"unexpected {describe_token(tok)}{_expected(recognizer)}"

@@ -21,7 +21,7 @@ FIELDS = ("from", "to", "via", "along", "force", "torque", "rotate", "tool", "co
 @dataclass(frozen=True)
 class Skill:
     name: str
-    params: tuple[tuple[str, str], ...]  # (parameter, statement field or constant)
+    params: tuple[tuple[str, object], ...]  # (parameter, '$field' binding or a constant)
 
 
 @dataclass(frozen=True)
@@ -60,7 +60,11 @@ def load_skills(path: str | Path | None = None) -> SkillLibrary:
             extra = set(e) - {"skill", "params"}
             if extra:
                 raise InputError(f"{where}: skills.{op}[{i}]: unknown key {sorted(extra)[0]!r} (use skill, params)")
-            skills.append(Skill(e["skill"], tuple((str(k), str(v)) for k, v in params.items())))
+            for k, v in params.items():
+                if isinstance(v, str) and v.startswith("$") and v[1:] not in FIELDS:
+                    raise InputError(f"{where}: skills.{op}[{i}].params.{k}: unknown binding {v!r} "
+                                     f"(use ${', $'.join(FIELDS)})")
+            skills.append(Skill(e["skill"], tuple((str(k), v) for k, v in params.items())))
         out[op] = tuple(skills)
     missing = [op for op in OPS if op not in out]
     if missing:
