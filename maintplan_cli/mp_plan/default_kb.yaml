@@ -31,6 +31,7 @@ data:
     - {op: twist, type: [screw, bolt], attributes: {thread: "*"}, tool: "sd.{thread}"}
     - {op: twist, type: [screw, bolt], tool: sd}
     - {op: twist, type: [nut], attributes: {thread: "*"}, tool: "wr.{thread}"}
+    - {op: twist, type: [nut], tool: wr}
     - {op: twist, tool: sd}
     - {op: pull, type: [screw, bolt, nut], tool: gr.3f}
     - {op: pull, type: [airhose, hose], tool: gr.ah}
@@ -51,6 +52,9 @@ data:
     "sd.M*":
       {family: screwdriver, force: 30.0, torque: 3.0, envelope: {radius: 0.012, length: 0.20},
        description: "screwdriver with the bit for that metric thread"}
+    wr:
+      {family: screwdriver, force: 30.0, torque: 10.0, envelope: {radius: 0.025, length: 0.20},
+       description: "adjustable wrench for a nut of unknown size"}
     "wr.M*":
       {family: screwdriver, force: 30.0, torque: 10.0, envelope: {radius: 0.02, length: 0.20},
        description: "socket wrench for nuts of that thread"}

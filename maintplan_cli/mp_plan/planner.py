@@ -238,6 +238,8 @@ class Planner:
             ans = self.q.group_query(members, br.state)
             name = "+".join(members)
             pseudo = Component(id=name, type="subassembly")
+            if not ans.active:  # nothing outside holds it: taking it out changes nothing
+                continue
             t = self.kb.transition(pseudo, ans.sdof)
             if t is None or t.effect != "remove":
                 continue

@@ -86,6 +86,31 @@ def rewrite_unscrewed(f: Feature) -> Feature:
     return f.model_copy(update={"ssr": "concentric", "fg": fg})
 
 
+#: a congruent plane of a screwed connection whose normal is more than this angle
+#: away from both the screw axis and its perpendicular is a thread flank (ISO metric
+#: flanks sit at 30 deg; seat faces at 0 deg, radial faces at 90 deg)
+FLANK_MARGIN = np.deg2rad(5.0)
+
+
+def unscrew_features(features: list[Feature]) -> list[Feature]:
+    """The features of a connection once its screw is twisted out.
+
+    Screwed features become concentric on the same axis. Meshes give the thread's
+    flanks as congruent planes oblique to the axis; they belong to the screwed relation
+    and go with it (seats perpendicular to the axis and radial faces stay).
+    """
+    axes = [np.asarray(f.axis, dtype=float) / np.linalg.norm(f.axis) for f in features if f.ssr == "screwed"]
+    out = []
+    lo, hi = np.sin(FLANK_MARGIN), np.cos(FLANK_MARGIN)
+    for f in features:
+        if f.ssr == "congruent" and axes:
+            n = np.asarray(f.axis, dtype=float) / np.linalg.norm(f.axis)
+            if any(lo < abs(float(n @ a)) < hi for a in axes):
+                continue
+        out.append(rewrite_unscrewed(f))
+    return out
+
+
 class RelationQuery:
     """Re-query of sdof and disassembly space for components of a modified model.
 
@@ -154,9 +179,7 @@ class RelationQuery:
         rays = self.candidate_rays(cid)
         rmask = np.ones(len(rays), dtype=bool)
         normals, axes, screwed = [], [], []
-        for f in side.features:
-            if unscrewed:
-                f = rewrite_unscrewed(f)
+        for f in unscrew_features(side.features) if unscrewed else side.features:
             e = np.asarray(f.axis, dtype=np.float64)
             e = e / np.linalg.norm(e)
             sub = get_sub_space(f.ssr, f.fg, f.origin, e, blind=f.blind, sign=side.sign)
@@ -243,8 +266,7 @@ class RelationQuery:
                     continue
                 partners.add(s.partner)
                 sm = self.side_masks(m, k, u)
-                for f in s.features:
-                    ff = rewrite_unscrewed(f) if u else f
+                for ff in unscrew_features(s.features) if u else s.features:
                     e = np.asarray(ff.axis, dtype=np.float64)
                     sub = get_sub_space(ff.ssr, ff.fg, ff.origin, e / np.linalg.norm(e), blind=ff.blind, sign=s.sign)
                     if sub.kind == HALFSPACE:
@@ -311,8 +333,7 @@ class RelationQuery:
             s = self.sides[cid][k]
             if s.partner != partner:
                 continue
-            for f in s.features:
-                ff = rewrite_unscrewed(f) if u else f
+            for ff in unscrew_features(s.features) if u else s.features:
                 e = np.asarray(ff.axis, dtype=np.float64) * s.sign
                 e = e / np.linalg.norm(e)
                 if ff.ssr == "congruent":
@@ -321,7 +342,9 @@ class RelationQuery:
                     words.append(f"concentric, only along {axis_name(e, both=not ff.blind)}")
                 else:
                     words.append("screwed, no translation")
-        return "; ".join(dict.fromkeys(words))
+        uniq = list(dict.fromkeys(words))
+        more = f"; +{len(uniq) - 3} more" if len(uniq) > 3 else ""
+        return "; ".join(uniq[:3]) + more
 
 
 def axis_name(e: np.ndarray, both: bool = False) -> str:
@@ -341,8 +364,7 @@ def side_allows(query: RelationQuery, cid: str, partner: str, unscrewed: set[str
         if s.partner != partner:
             continue
         u = s.screwed and (cid in unscrewed or partner in unscrewed)
-        for f in s.features:
-            ff = rewrite_unscrewed(f) if u else f
+        for ff in unscrew_features(s.features) if u else s.features:
             e = np.asarray(ff.axis, dtype=np.float64)
             sub = get_sub_space(ff.ssr, ff.fg, ff.origin, e / np.linalg.norm(e), blind=ff.blind, sign=s.sign)
             if sub.kind == HALFSPACE:

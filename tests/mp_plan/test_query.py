@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from maintplan_cli.mp_plan.query import RelationQuery, State, rewrite_unscrewed
+from maintplan_cli.mp_plan.query import RelationQuery, State, unscrew_features
 from maintplan_cli.relgraph.sda import analyze_components, directions_of
 
 
@@ -16,7 +16,7 @@ def rebuilt(asm, state: State):
         if c.a in state.removed or c.b in state.removed:
             continue
         if c.a in state.unscrewed or c.b in state.unscrewed:
-            c = c.model_copy(update={"features": [rewrite_unscrewed(f) for f in c.features]})
+            c = c.model_copy(update={"features": unscrew_features(c.features)})
         cons.append(c)
     return asm.model_copy(update={"connections": cons})
 
