@@ -20,6 +20,35 @@ demo: $(STAMP)
 	$(BIN)/maintplan --version
 	$(BIN)/python -m maintplan_cli.pipeline.demo $(OUT)
 
+# ---------------------------------------------------------------- the demo, stage by stage
+# The same chain as `maintplan run`, one file target per stage, options from the one config
+# (`make -j $(OUT)/program.mpl`; CI batch jobs can ask for any artifact). Each rule runs one
+# stage of the config; a stage whose inputs and options are unchanged does no work.
+DEMO_CONFIG ?= sample_assemblies/valve/run.yaml
+STAGE := $(BIN)/maintplan run $(DEMO_CONFIG) -o $(OUT) --quiet --stage
+DEMO_INPUTS := $(DEMO_CONFIG) $(wildcard sample_assemblies/valve/*.yaml sample_assemblies/valve/*.stl)
+
+$(OUT)/relgraph.json: $(STAMP) $(DEMO_INPUTS)
+	$(STAGE) relgraph
+$(OUT)/mpset.json: $(OUT)/relgraph.json
+	$(STAGE) mp-plan
+$(OUT)/detections.json: $(OUT)/mpset.json
+	$(STAGE) simulate
+$(OUT)/beliefs.json: $(OUT)/mpset.json $(OUT)/detections.json
+	$(STAGE) fuse
+$(OUT)/sequence.json: $(OUT)/mpset.json $(OUT)/beliefs.json
+	$(STAGE) sequence
+$(OUT)/voxelmap.json: $(STAMP) $(DEMO_INPUTS)
+	$(STAGE) voxelize
+$(OUT)/asdmap.json: $(OUT)/voxelmap.json
+	$(STAGE) asd
+$(OUT)/paths.json: $(OUT)/asdmap.json $(OUT)/sequence.json
+	$(STAGE) pathplan
+$(OUT)/program.mpl: $(OUT)/sequence.json $(OUT)/paths.json
+	$(STAGE) compile-dsl
+$(OUT)/report.html: $(OUT)/program.mpl
+	$(STAGE) report
+
 lint: $(STAMP)
 	$(BIN)/ruff check maintplan_cli tests
 

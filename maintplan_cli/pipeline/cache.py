@@ -112,24 +112,37 @@ class Manifest:
         return True
 
     def record(self, name: str, key: str, output: Path, hasher: Hasher, summary: dict[str, Any]) -> None:
-        self.stages[name] = {
+        entry = {
             "key": key,
             "output": output.name,
             "output_sha256": hasher.path(output),
             "recorded_inputs": recorded_inputs(output),
             "summary": summary,
         }
-        self.save()
+        self._update(name, entry)
 
     def forget(self, name: str) -> None:
-        if self.stages.pop(name, None) is not None:
-            self.save()
+        if name in self.stages:
+            self._update(name, None)
 
-    def save(self) -> None:
+    def _update(self, name: str, entry: dict[str, Any] | None) -> None:
+        """Read-modify-write under a lock: ``make -j`` runs several stages of one folder at once."""
+        import fcntl
+
         from maintplan_cli.artifacts.io import atomic_write_text
 
-        text = json.dumps({"stages": self.stages}, indent=2, sort_keys=True) + "\n"
-        atomic_write_text(self.file, text)
+        with open(self.file.with_name(self.file.name + ".lock"), "a") as lock:
+            fcntl.flock(lock, fcntl.LOCK_EX)
+            try:
+                self.stages = Manifest(self.file.parent).stages
+                if entry is None:
+                    self.stages.pop(name, None)
+                else:
+                    self.stages[name] = entry
+                text = json.dumps({"stages": self.stages}, indent=2, sort_keys=True) + "\n"
+                atomic_write_text(self.file, text)
+            finally:
+                fcntl.flock(lock, fcntl.LOCK_UN)
 
 
 def relative_argv(argv: list[str], outdir: Path) -> list[str]:

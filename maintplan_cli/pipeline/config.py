@@ -18,9 +18,9 @@ MESH_SUFFIXES = (".stl", ".obj", ".glb", ".gltf", ".ply", ".off", ".step", ".stp
 
 
 def available_commands(app: Any) -> set[str]:
-    import typer
+    from maintplan_cli.pipeline.stages import click_group
 
-    return set(typer.main.get_command(app).commands)  # type: ignore[attr-defined]
+    return set(click_group(app).commands)
 
 
 def component_ids(assembly: Path) -> list[str]:

@@ -165,12 +165,22 @@ def enabled_stages(data: Any, available: set[str]) -> set[str]:
 
 
 # --------------------------------------------------------------------------- options
-def command_params(app: Any, name: str) -> dict[str, Any]:
-    """Long option name (``--p-trust``) -> click parameter of ``maintplan <name>``."""
+_GROUPS: dict[int, Any] = {}
+
+
+def click_group(app: Any) -> Any:
+    """The click group of the typer app, built once (building it costs tens of ms)."""
     import typer
 
-    group = typer.main.get_command(app)
-    cmd = group.commands.get(name)  # type: ignore[attr-defined]
+    group = _GROUPS.get(id(app))
+    if group is None:
+        group = _GROUPS[id(app)] = typer.main.get_command(app)
+    return group
+
+
+def command_params(app: Any, name: str) -> dict[str, Any]:
+    """Long option name (``--p-trust``) -> click parameter of ``maintplan <name>``."""
+    cmd = click_group(app).commands.get(name)  # type: ignore[attr-defined]
     if cmd is None:
         return {}
     out = {}
