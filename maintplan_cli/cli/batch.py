@@ -53,6 +53,9 @@ def register(app: typer.Typer) -> None:
         generate: Annotated[
             Optional[int], typer.Option("--generate", min=1, help="First write N generated assemblies into DATASET.")
         ] = None,
+        max_targets: Annotated[
+            Optional[int], typer.Option("--max-targets", min=1, help="At most K targets per assembly (seeded choice).")
+        ] = None,
         html: Annotated[bool, typer.Option("--html/--no-html", help="Write summary.html with plots.")] = True,
         seed: SeedOpt = 0,
         quiet: QuietOpt = False,
@@ -80,7 +83,7 @@ def register(app: typer.Typer) -> None:
                     return
             if output is None:
                 raise UsageError("-o/--output: give the results folder")
-            entries, skipped = discover(dataset, config)
+            entries, skipped = discover(dataset, config, seed=seed, max_targets=max_targets)
             if job:
                 unknown = sorted(set(job) - {e.name for e in entries})
                 if unknown:
@@ -95,6 +98,8 @@ def register(app: typer.Typer) -> None:
                     base += ["--config", str(config)]
                 if job_timeout:
                     base += ["--job-timeout", f"{job_timeout:g}"]
+                if max_targets:
+                    base += ["--max-targets", str(max_targets)]
                 for t in tasks:
                     sys.stdout.write(" ".join(shlex.quote(x) for x in [*base, "--workers", "1", "--job", t["name"]])
                                      + "\n")

@@ -32,6 +32,8 @@ class BatchConfig(Strict):
     """``batch.yaml``: dataset-wide (root) or per assembly (its folder; overrides the root's keys)."""
 
     targets: list[str] | None = Field(default=None, description="targets to try; default: every component")
+    max_targets: int | None = Field(default=None, ge=1, description="at most this many targets per assembly, "
+                                    "drawn with the job's seed (scale tests)")
     scene: str | None = Field(default=None, description="scene file for the scene stages, relative to batch.yaml")
     options: dict[str, dict[str, Any]] = Field(default_factory=dict, description="stage -> long options")
     assemblies: dict[str, BatchConfig] = Field(default_factory=dict, description="root only: per-folder overrides")
@@ -78,20 +80,29 @@ def _load_config(path: Path) -> BatchConfig:
     return validate_document(load_document(path, "yaml"), BatchConfig, str(path))
 
 
-def _merge(base: BatchConfig, over: BatchConfig | None, folder: Path, root: Path) -> tuple[list | None, Path | None, dict]:
+def _merge(base: BatchConfig, over: BatchConfig | None, folder: Path, root: Path):
+    """(targets, scene, options, max_targets) of one folder: the root's, overridden by the folder's."""
     targets, scene, options = base.targets, (root / base.scene).resolve() if base.scene else None, dict(base.options)
+    limit = base.max_targets
     if over is not None:
+        if over.max_targets is not None:
+            limit = over.max_targets
         if over.targets is not None:
             targets = over.targets
         if over.scene is not None:
             scene = (folder / over.scene).resolve()
         for k, v in over.options.items():
             options[k] = {**options.get(k, {}), **v}
-    return targets, scene, options
+    return targets, scene, options, limit
 
 
-def discover(root: Path, config: Path | None = None) -> tuple[list[Entry], list[tuple[str, str]]]:
-    """(assemblies found, [(folder, why skipped)]), both sorted by name."""
+def discover(root: Path, config: Path | None = None, *, seed: int = 0,
+             max_targets: int | None = None) -> tuple[list[Entry], list[tuple[str, str]]]:
+    """(assemblies found, [(folder, why skipped)]), both sorted by name.
+
+    ``max_targets`` (or the config's) keeps that many targets per assembly, drawn with
+    the job's seed so the choice does not depend on the order of discovery.
+    """
     root = Path(root).resolve()
     config = Path(config).resolve() if config is not None else None
     if not root.is_dir():
@@ -116,12 +127,20 @@ def discover(root: Path, config: Path | None = None) -> tuple[list[Entry], list[
             skipped.append((sub.name, "no maintplan.assembly model and no top-level mesh files"))
             continue
         local = _load_config(sub / CONFIG_NAME) if (sub / CONFIG_NAME).exists() else base.assemblies.get(sub.name)
-        targets, entry.scene, entry.options = _merge(base, local, sub, cfg_root)
+        targets, entry.scene, entry.options, limit = _merge(base, local, sub, cfg_root)
+        limit = max_targets or limit
         try:
             ids = component_ids(entry.path)
         except InputError:  # a broken model is a failed job (relgraph says why), not a failed batch
             ids = []
         entry.targets = list(targets) if targets is not None else ids
+        if limit is not None and len(entry.targets) > limit:
+            import numpy as np
+
+            from maintplan_cli.pipeline.batch import job_seed
+
+            pick = np.random.default_rng(job_seed(seed, sub.name)).choice(len(entry.targets), limit, replace=False)
+            entry.targets = [entry.targets[i] for i in sorted(pick)]
         if not entry.targets:
             entry.targets = [NO_TARGET]  # one row that records why the assembly gave no targets
         found.append(entry)

@@ -1,0 +1,113 @@
+"""Pipeline and batch figures (issues 10 and 11), end to end through the installed command.
+
+- the valve demo: a fresh ``maintplan run`` (target <= 10 s) and a rerun with nothing
+  changed (target <= 1 s), medians, each a new process as a user would run it;
+- ``maintplan batch`` relgraph + mp-plan over N generated assemblies (N = 1,000; one
+  target per assembly) on 1 and 2 local workers: wall time (target <= 60 s on 2 cores)
+  and the speed-up 1 -> 2 (target >= 1.7x), plus a check that both give the same rows.
+"""
+
+from __future__ import annotations
+
+import json
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[2]
+MAINTPLAN = [str(Path(sys.executable).with_name("maintplan"))]
+DEMO = REPO / "sample_assemblies" / "valve" / "run.yaml"
+
+
+def _timed(argv: list[str]) -> tuple[float, subprocess.CompletedProcess]:
+    t0 = time.perf_counter()
+    res = subprocess.run(argv, capture_output=True, text=True, cwd=REPO)
+    return time.perf_counter() - t0, res
+
+
+def demo_figures(runs: int) -> dict:
+    if not DEMO.exists():
+        return {"error": f"{DEMO} missing"}
+    fresh, again = [], []
+    for _ in range(runs):
+        with tempfile.TemporaryDirectory() as tmp:
+            out = Path(tmp) / "demo_out"
+            t, res = _timed([*MAINTPLAN, "run", str(DEMO), "-o", str(out), "--quiet", "--json"])
+            if res.returncode != 0:
+                return {"error": f"demo failed (exit {res.returncode}): {res.stderr.strip()[-300:]}"}
+            fresh.append(t)
+            for _ in range(3):
+                t2, res2 = _timed([*MAINTPLAN, "run", str(DEMO), "-o", str(out), "--quiet", "--json"])
+                statuses = {s["status"] for s in json.loads(res2.stdout)["stages"]}
+                assert statuses <= {"cached", "disabled"}, f"the rerun did work: {statuses}"
+                again.append(t2)
+    stages = {s["stage"]: round(s["time"], 3) for s in json.loads(res.stdout)["stages"] if s["status"] == "ok"}
+    return {"fresh_s": statistics.median(fresh), "rerun_s": statistics.median(again), "stage_s": stages}
+
+
+def _strip(rows: list[dict]) -> list[dict]:
+    def go(o):
+        if isinstance(o, dict):
+            return {k: go(v) for k, v in o.items() if k != "time"}
+        if isinstance(o, list):
+            return [go(v) for v in o]
+        return o
+
+    return go(rows)
+
+
+def batch_figures(n: int) -> dict:
+    from maintplan_cli.pipeline.batch_results import load_rows
+
+    with tempfile.TemporaryDirectory() as tmp:
+        ds = Path(tmp) / "ds"
+        res = subprocess.run([*MAINTPLAN, "batch", str(ds), "--generate", str(n), "--seed", "1", "--quiet"],
+                             capture_output=True, text=True)
+        if res.returncode != 0:
+            return {"error": f"--generate failed: {res.stderr.strip()[-300:]}"}
+        out = {}
+        rows = {}
+        for w in (1, 2):
+            r = Path(tmp) / f"r{w}"
+            t, res = _timed([*MAINTPLAN, "batch", str(ds), "-o", str(r), "--workers", str(w), "--max-targets", "1",
+                             "--seed", "1", "--quiet", "--json", "--no-html"])
+            if res.returncode != 0:
+                return {"error": f"batch failed (exit {res.returncode}): {res.stderr.strip()[-300:]}"}
+            s = json.loads(res.stdout)
+            out[f"wall_{w}w_s"] = t
+            out[f"ok_{w}w"] = s["ok"]
+            out["rows"] = s["rows"]
+            rows[w] = _strip(load_rows(r / "results.jsonl"))
+        out["speedup"] = out["wall_1w_s"] / out["wall_2w_s"]
+        out["same_rows"] = rows[1] == rows[2]
+        return out
+
+
+def run(quick: bool = False) -> dict:
+    demo = demo_figures(1 if quick else 3)
+    n = 100 if quick else 1000
+    batch = batch_figures(n)
+    print(f"{'figure':44s} {'measured':>12s} {'target':>10s}")
+    if "error" in demo:
+        print(f"{'valve demo':44s} {demo['error']}")
+    else:
+        print(f"{'valve demo, fresh maintplan run (s)':44s} {demo['fresh_s']:12.2f} {'<= 10':>10s}")
+        print(f"{'valve demo, rerun with nothing changed (s)':44s} {demo['rerun_s']:12.2f} {'<= 1':>10s}")
+        print("  stage times of the fresh run (s): " + ", ".join(f"{k} {v}" for k, v in demo["stage_s"].items()))
+    if "error" in batch:
+        print(f"{'batch':44s} {batch['error']}")
+    else:
+        print(f"{f'batch relgraph+mp-plan, {n} assemblies, 1 worker (s)':44s} {batch['wall_1w_s']:12.1f}")
+        print(f"{f'batch relgraph+mp-plan, {n} assemblies, 2 workers (s)':44s} {batch['wall_2w_s']:12.1f} "
+              f"{'<= 60' if n == 1000 else '':>10s}")
+        print(f"{'speed-up 1 -> 2 workers':44s} {batch['speedup']:12.2f} {'>= 1.7':>10s}")
+        print(f"{'rows ok (1 / 2 workers), identical rows':44s} {batch['ok_1w']:>5d} / {batch['ok_2w']:<5d} "
+              f"{str(batch['same_rows']):>5s}")
+    return {"demo": demo, "batch": batch, "n": n}
+
+
+if __name__ == "__main__":
+    run(quick="--quick" in sys.argv)
