@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import time
+from dataclasses import replace
 from pathlib import Path
 from typing import Annotated, Optional
 
@@ -33,6 +34,10 @@ def register(app: typer.Typer) -> None:
         unit: Annotated[
             Optional[str], typer.Option("--unit", help="Mesh-folder unit: mm|cm|m (default: guessed, with a warning).")
         ] = None,
+        clearance: Annotated[
+            Optional[float],
+            typer.Option("--clearance", help="Mesh folder: radial clearance accepted in contacts, mm (default 0.2)."),
+        ] = None,
         emit_model: Annotated[
             Optional[Path], typer.Option("--emit-model", help="Mesh folder: also write the derived assembly model.")
         ] = None,
@@ -60,7 +65,12 @@ def register(app: typer.Typer) -> None:
 
             timing = {}
             t0 = time.perf_counter()
-            loaded = load_model(model, unit=unit, warn=warn)
+            from maintplan_cli.geometry.tol import DEFAULT
+
+            if clearance is not None and not clearance > 0:
+                raise typer.BadParameter("must be > 0 (mm)", param_hint="--clearance")
+            tol = DEFAULT if clearance is None else replace(DEFAULT, radial_clearance=clearance * 1e-3)
+            loaded = load_model(model, unit=unit, warn=warn, tol=tol)
             timing["load_s"] = time.perf_counter() - t0
             if emit_model is not None:
                 if not loaded.from_meshes:
@@ -73,7 +83,7 @@ def register(app: typer.Typer) -> None:
                 info(f"wrote derived model {emit_model}")
             rng = np.random.default_rng(seed)
             t1 = time.perf_counter()
-            data = build_relation_graph(loaded.assembly, n_samples=samples, rng=rng)
+            data = build_relation_graph(loaded.assembly, n_samples=samples, rng=rng, tol=tol)
             timing["sda_s"] = time.perf_counter() - t1
             if verify:
                 from maintplan_cli.relgraph.verify import verify_relation_graph
@@ -89,6 +99,7 @@ def register(app: typer.Typer) -> None:
             if loaded.from_meshes:
                 params["unit"] = loaded.unit
                 params["unit_to_m"] = loaded.assembly.unit_to_m
+                params["radial_clearance_m"] = tol.radial_clearance
             out = RelGraph(data=data, inputs=refs(output, *loaded.input_files), params=params, timing=timing)
             write_artifact(output, out, fmt=fmt)
             if plot is not None:

@@ -6,10 +6,12 @@ Pipeline (:func:`extract_assembly`):
    overlapping pairs go on (a sort-and-sweep over x, then a vectorised y/z test),
    never all pairs of faces.
 2. **Contact samples**: every part is sampled once (``surface.sample_part``); a sample
-   of part A touches B when B's nearest sample lies within reach, faces it
-   (``n_A . n_B <= -cos 30 deg``) and its point-to-plane distance is at most the radial
-   clearance tolerance (the shared peg-in-hole has 0.056 mm).
-3. **Planar congruent contacts**: touching samples on planar faces, grouped by normal;
+   of part A touches B when one of B's nearest samples lies within reach, faces it
+   (``n_A . n_B <= -cos 30 deg``), is near along the surface and its point-to-plane
+   distance is at most the radial clearance tolerance (the shared peg-in-hole has
+   0.056 mm).
+3. **Planar congruent contacts**: touching samples on locally flat surface (no
+   neighbouring sample's normal turns by 3-40 deg), grouped by normal;
    a group whose area (samples x area per sample) reaches ``Tolerances.contact_area``
    is a ``congruent plane`` with ``axis = -n_A`` (A leaves away from B).
 4. **Curved contacts**: touching samples on curved faces, split into spatially
@@ -50,6 +52,12 @@ WRAP_GAP = math.radians(120.0)
 RADIAL_SIN = math.sin(math.radians(10.0))
 #: thread flanks: at least 15 % of samples tilted over sin 15 deg each way.
 FLANK_SIN = math.sin(math.radians(15.0))
+#: local flatness: neighbours within 3 deg; a smooth surface turns by less than 40 deg
+#: between neighbouring samples, a sharp edge by more.
+LOCAL_FLAT_COS = math.cos(math.radians(3.0))
+SMOOTH_COS = math.cos(math.radians(40.0))
+#: at least this many planar groups before small ones are offered to the axis fit.
+FACETED_MIN = 6
 #: normal bins of the fallback point contacts.
 BIN_COS = math.cos(math.radians(25.0))
 
@@ -106,9 +114,30 @@ def _touching(A: PartSurface, B: PartSurface, gap: float) -> np.ndarray:
         jv = np.where(valid, jj, 0)
         nb = B.normals[jv]
         opposed = np.einsum("ij,ij->i", A.normals[cand], nb) <= -OPPOSED_COS
-        plane_d = np.abs(np.einsum("ij,ij->i", A.points[cand] - B.points[jv], nb))
-        keep |= valid & opposed & (plane_d <= gap)
+        diff = A.points[cand] - B.points[jv]
+        normal_part = np.einsum("ij,ij->i", diff, nb)
+        tangential = np.linalg.norm(diff - normal_part[:, None] * nb, axis=1)
+        # the tangent plane of B's sample stands for B's surface only near that sample
+        near = tangential <= 1.5 * max(A.spacing, B.spacing)
+        keep |= valid & opposed & near & (np.abs(normal_part) <= gap)
     return cand[keep]
+
+
+def _locally_curved(A: PartSurface, idx: np.ndarray) -> np.ndarray:
+    """(len(idx),) bool: samples whose neighbours on the same smooth surface turn.
+
+    A sample is on a curved surface when a neighbour within 3 spacings has a normal
+    between 3 and 40 deg off its own (a cylinder of radius r turns 3 s / r rad over
+    that distance); neighbours across a sharp edge (> 40 deg) do not count, so a flat
+    face stays flat right up to its edges.
+    """
+    k = min(12, len(A.points))
+    dist, j = A.tree.query(A.points[idx], k=k, distance_upper_bound=3.0 * A.spacing)
+    valid = np.isfinite(dist)
+    jj = np.where(valid, j, 0)
+    cos = np.einsum("ij,ikj->ik", A.normals[idx], A.normals[jj])
+    turn = valid & (cos < LOCAL_FLAT_COS) & (cos > SMOOTH_COS)
+    return turn.any(axis=1)
 
 
 def _greedy_bins(normals: np.ndarray, cos_t: float) -> np.ndarray:
@@ -151,47 +180,74 @@ def pair_features(A: PartSurface, B: PartSurface, tol: Tolerances = DEFAULT) -> 
     if len(idx) == 0:
         return feats
     min_n = max(3, int(math.ceil(tol.contact_area / A.area_per_sample)))
-    flat, curved = idx[~A.curved[idx]], idx[A.curved[idx]]
+    bent = _locally_curved(A, idx)
+    flat, curved = idx[~bent], idx[bent]
     labels = _greedy_bins(A.normals[flat], PLANE_COS)
-    for k in range(labels.max() + 1 if len(flat) else 0):
-        sel = flat[labels == k]
-        if len(sel) < min_n:
+    clusters = [flat[labels == k] for k in range(labels.max() + 1 if len(flat) else 0)]
+    small = [c for c in clusters if len(c) < min_n]
+    clusters = [c for c in clusters if len(c) >= min_n]
+    # Faceted surfaces of revolution (a thread cut into flat triangles) look like many
+    # small planes around an axis: offer the small ones to the axis fit as well.
+    biggest = max((len(c) for c in clusters), default=0)
+    facet_like = [k for k, c in enumerate(clusters) if len(clusters) >= FACETED_MIN and len(c) < 0.25 * biggest]
+    pool = np.concatenate([curved, *small, *[clusters[k] for k in facet_like]]).astype(np.int64)
+    consumed: set[int] = set()
+    if len(pool) >= min_n:
+        owner = np.full(len(A.points), -1, dtype=np.int64)
+        for k in facet_like:
+            owner[clusters[k]] = k
+        comp = _patches(A.points[pool], 3.0 * A.spacing)
+        for k in np.unique(comp):
+            sel = pool[comp == k]
+            if len(sel) < min_n:
+                continue
+            got = _axis_feature(A, sel, tol)
+            if got is not None:
+                feats.append(got)
+                consumed |= {int(o) for o in np.unique(owner[sel]) if o >= 0}
+                continue
+            rest = sel[owner[sel] < 0]
+            if len(rest) >= min_n:
+                feats += _point_features(A, rest, min_n)
+    for k, sel in enumerate(clusters):
+        if k in consumed:
             continue
         n = snap_direction(A.normals[sel].mean(axis=0))
         area = len(sel) * A.area_per_sample
         o = A.points[sel].mean(axis=0)
         feats.append({"ssr": "congruent", "fg": "plane", "origin": _r(o), "axis": _r(-n), "extent": math.sqrt(area)})
-    if len(curved) >= min_n:
-        comp = _patches(A.points[curved], 3.0 * A.spacing)
-        for k in np.unique(comp):
-            sel = curved[comp == k]
-            if len(sel) < min_n:
-                continue
-            feats += _curved_features(A, sel, tol, min_n)
     return feats
 
 
-def _curved_features(A: PartSurface, sel: np.ndarray, tol: Tolerances, min_n: int) -> list[dict]:
+def _axis_feature(A: PartSurface, sel: np.ndarray, tol: Tolerances) -> dict | None:
+    """A concentric / screwed feature when the patch wraps a rotation axis (module step 4)."""
     pts, nrm = A.points[sel], A.normals[sel]
     fit = fit_rotation_axis(pts, nrm)
-    if fit is not None:
-        fit_tol = max(0.05 * fit.radius, 5 * tol.radial_clearance)
-        if fit.residual <= fit_tol and fit.max_gap < WRAP_GAP:
-            if np.percentile(np.abs(fit.axial), 90) <= RADIAL_SIN:
-                fit = refine_cylinder(pts, nrm, fit)
-            axis = canonical_axis(fit.axis)
-            t = nrm @ axis
-            along = (pts - fit.point) @ axis
-            origin = fit.point + axis * float(np.median(along))
-            extent = float(np.ptp(along))
-            base = {"origin": _r(origin), "radius": round(fit.radius, 9), "extent": round(extent, 9)}
-            if np.percentile(np.abs(t), 90) <= RADIAL_SIN:
-                fg = "line" if extent >= fit.radius else "circle"
-                return [{"ssr": "concentric", "fg": fg, "axis": _r(axis), **base}]
-            if np.mean(t > FLANK_SIN) >= 0.15 and np.mean(t < -FLANK_SIN) >= 0.15:
-                return [{"ssr": "screwed", "fg": "line", "axis": _r(axis), **base}]
-            s = 1.0 if float(np.mean(t)) > 0 else -1.0
-            return [{"ssr": "concentric", "fg": "circle", "axis": _r(-s * axis), "blind": True, **base}]
+    if fit is None:
+        return None
+    fit_tol = max(0.05 * fit.radius, 5 * tol.radial_clearance)
+    if fit.residual > fit_tol or fit.max_gap >= WRAP_GAP or fit.radius < 2.0 * A.spacing:
+        return None  # no axis, not wrapped round it, or a fillet too small to hold anything
+    if np.percentile(np.abs(fit.axial), 90) <= RADIAL_SIN:
+        fit = refine_cylinder(pts, nrm, fit)
+    axis = canonical_axis(fit.axis)
+    t = nrm @ axis
+    along = (pts - fit.point) @ axis
+    origin = fit.point + axis * float(np.median(along))
+    extent = float(np.ptp(along))
+    base = {"origin": _r(origin), "radius": round(fit.radius, 9), "extent": round(extent, 9)}
+    if np.percentile(np.abs(t), 90) <= RADIAL_SIN:
+        fg = "line" if extent >= fit.radius else "circle"
+        return {"ssr": "concentric", "fg": fg, "axis": _r(axis), **base}
+    if np.mean(t > FLANK_SIN) >= 0.15 and np.mean(t < -FLANK_SIN) >= 0.15:
+        return {"ssr": "screwed", "fg": "line", "axis": _r(axis), **base}
+    s = 1.0 if float(np.mean(t)) > 0 else -1.0
+    return {"ssr": "concentric", "fg": "circle", "axis": _r(-s * axis), "blind": True, **base}
+
+
+def _point_features(A: PartSurface, sel: np.ndarray, min_n: int) -> list[dict]:
+    """Fallback for curved patches without an axis: a congruent point per normal bin."""
+    pts, nrm = A.points[sel], A.normals[sel]
     out = []
     labels = _greedy_bins(nrm, BIN_COS)
     for k in range(labels.max() + 1):

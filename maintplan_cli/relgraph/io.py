@@ -57,14 +57,16 @@ def component_meshes(assembly: AssemblyData, base_dir: Path) -> dict:
     return out
 
 
-def load_model(path: Path, *, unit: str | None = None, warn: Callable[[str], None] | None = None) -> LoadedModel:
-    """Read a ``maintplan.assembly`` model (YAML or JSON)."""
+def load_model(
+    path: Path, *, unit: str | None = None, warn: Callable[[str], None] | None = None, tol=None
+) -> LoadedModel:
+    """Read a ``maintplan.assembly`` model (YAML or JSON), or derive one from a mesh folder."""
     from maintplan_cli.artifacts.assembly import Assembly
     from maintplan_cli.artifacts.io import read_artifact
 
     p = Path(path)
     if p.is_dir():
-        return load_mesh_folder(p, unit=unit, warn=warn)
+        return load_mesh_folder(p, unit=unit, warn=warn, tol=tol)
     art = read_artifact(p, Assembly)
     files = [p]
     for c in art.data.components:
@@ -81,7 +83,7 @@ def mesh_files(folder: Path) -> list[Path]:
 
 
 def load_mesh_folder(
-    folder: Path, *, unit: str | None = None, warn: Callable[[str], None] | None = None, rng=None
+    folder: Path, *, unit: str | None = None, warn: Callable[[str], None] | None = None, rng=None, tol=None
 ) -> LoadedModel:
     """Load every part mesh of ``folder`` and derive the relational model from contacts."""
     import numpy as np
@@ -117,6 +119,7 @@ def load_mesh_folder(
         unit_to_m=scale,
         mesh_paths={f.stem: f.name for f in files},
         rng=rng,
+        **({"tol": tol} if tol is not None else {}),
     )
     loaded = LoadedModel(assembly=asm, base_dir=folder, from_meshes=True, unit=unit, input_files=list(files))
     loaded._meshes = meshes

@@ -1,9 +1,6 @@
 """Surface samples of a part mesh and the fits used to read contacts off them.
 
-* :func:`sample_part` -- area-weighted surface samples with their face normals and a
-  per-sample flag "on a curved surface" (a face whose neighbours meet it at a small,
-  non-zero angle: the facets of a cylinder, a thread or a fillet; the faces of a box
-  or a hexagon head meet at sharp edges and count as planar).
+* :func:`sample_part` -- area-weighted surface samples with their face normals.
 * :func:`fit_rotation_axis` -- the axis of a surface of revolution from points and
   normals: every normal line of such a surface meets the axis, which is linear in the
   axis' Plücker coordinates (a, c x a) (Pottmann & Wallner, line geometry); the
@@ -17,10 +14,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-#: adjacent faces meeting at an angle between these (rad) lie on one smooth curved
-#: surface: a 12-gon cylinder has 30 deg between facets, a hexagon 60 deg.
-CURVED_MIN = math.radians(0.5)
-CURVED_MAX = math.radians(40.0)
 #: at most this many samples per part (memory/time bound; spacing grows beyond it).
 MAX_SAMPLES = 20_000
 
@@ -32,7 +25,6 @@ class PartSurface:
     Attributes
     ----------
     points, normals : (k, 3) float, samples and their outward unit face normals
-    curved : (k,) bool, sample lies on a curved surface
     area_per_sample : m^2 represented by one sample
     spacing : mean distance between neighbouring samples, m
     bounds : (2, 3) float, axis-aligned bounding box
@@ -40,7 +32,6 @@ class PartSurface:
 
     points: np.ndarray
     normals: np.ndarray
-    curved: np.ndarray
     area_per_sample: float
     spacing: float
     bounds: np.ndarray
@@ -53,19 +44,6 @@ class PartSurface:
 
             self._tree = cKDTree(self.points)
         return self._tree
-
-
-def curved_faces(mesh) -> np.ndarray:
-    """(f,) bool: faces on a smooth curved surface (see module notes)."""
-    curved = np.zeros(len(mesh.faces), dtype=bool)
-    adj = mesh.face_adjacency
-    if len(adj) == 0:
-        return curved
-    ang = mesh.face_adjacency_angles
-    sel = (ang > CURVED_MIN) & (ang < CURVED_MAX)
-    curved[adj[sel, 0]] = True
-    curved[adj[sel, 1]] = True
-    return curved
 
 
 def sample_part(mesh, spacing: float, rng: np.random.Generator) -> PartSurface:
@@ -86,7 +64,6 @@ def sample_part(mesh, spacing: float, rng: np.random.Generator) -> PartSurface:
     return PartSurface(
         points=pts,
         normals=normals,
-        curved=curved_faces(mesh)[face],
         area_per_sample=total / count,
         spacing=spacing,
         bounds=np.asarray(mesh.bounds, dtype=np.float64),
@@ -197,13 +174,18 @@ def refine_cylinder(points: np.ndarray, normals: np.ndarray, fit: AxisFit) -> Ax
 
 
 def snap_direction(e: np.ndarray, angle: float = 1e-4) -> np.ndarray:
-    """``e`` (unit) snapped onto a coordinate axis when within ``angle`` rad of it.
+    """``e`` (unit) snapped onto a coordinate axis or plane when within ``angle`` rad of it.
 
-    Mesh normals carry float noise of ~1e-8; snapping makes exactly axis-aligned
-    contacts exact, so their cross products and the free axes are exact too.
+    Mesh normals carry float noise of ~1e-6; snapping makes exactly axis-aligned (or
+    axis-parallel, such as a gear tooth's horizontal normal) contacts exact, so the
+    half-space tests, cross products and free axes stay exact too.
     """
     e = np.asarray(e, dtype=np.float64)
     e = e / np.linalg.norm(e)
+    small = np.abs(e) < math.sin(angle)
+    if small.any() and not small.all():
+        e = np.where(small, 0.0, e)
+        e = e / np.linalg.norm(e)
     k = int(np.argmax(np.abs(e)))
     if abs(e[k]) >= math.cos(angle):
         out = np.zeros(3)
