@@ -23,6 +23,8 @@ COMMAND_MODULES = [
     "fuse",
     "sequence",
     "simulate",
+    "voxelize",
+    "asd",
     "compile_dsl",
     "run",
     "batch",

@@ -1,0 +1,134 @@
+"""``voxelize`` as a library call: combine a scene, meshes, imports and scans into one voxel map.
+
+Which grid: the scene's workspace box and resolution; else an explicit ``box`` and
+``resolution``; else the first imported grid (``.npy``/``.binvox``). Imports given with
+another grid are resampled at its voxel centres. Then CAD meshes are rasterised, then
+scans are fused in the order given.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from maintplan_cli.errors import InputError
+from maintplan_cli.mapping.grid import Sensor, VoxelGrid
+from maintplan_cli.mapping.scene_map import MapReport
+
+
+@dataclass
+class Scan:
+    """A point cloud (n, 3) or depth frame (h, w) file with the sensor pose (4, 4) in the world.
+
+    Cloud points are in the sensor frame; with the identity pose they are world points seen
+    from the world origin."""
+
+    path: Path
+    pose: np.ndarray
+    fov_deg: float = 60.0
+
+
+@dataclass
+class MapSpec:
+    scene: Path | None = None
+    meshes: list[Path] = field(default_factory=list)
+    mesh_unit: float = 1.0
+    box: tuple[list[float], list[float]] | None = None
+    resolution: float | None = None
+    npy: Path | None = None
+    npy_origin: list[float] | None = None
+    binvox: Path | None = None
+    scans: list[Scan] = field(default_factory=list)
+    max_range: float | None = None
+    cameras: bool = False
+    noise: float = 0.002
+    cad_free: bool = True
+    sensor: Sensor = field(default_factory=Sensor)
+
+
+def resample_into(grid: VoxelGrid, occ: np.ndarray, origin, resolution: float) -> int:
+    """Copy an imported occupancy (all known) into ``grid`` at its voxel centres; returns voxels set."""
+    ii = np.indices(grid.shape).reshape(3, -1).T
+    centres = grid.centers(ii)
+    src = np.floor((centres - np.asarray(origin, float)) / resolution).astype(np.int64)
+    inside = np.all((src >= 0) & (src < np.asarray(occ.shape)), axis=1)
+    s, d = src[inside], ii[inside]
+    o = occ[s[:, 0], s[:, 1], s[:, 2]]
+    mask_occ = np.zeros(grid.shape, bool)
+    mask_free = np.zeros(grid.shape, bool)
+    mask_occ[d[o, 0], d[o, 1], d[o, 2]] = True
+    mask_free[d[~o, 0], d[~o, 1], d[~o, 2]] = True
+    grid.set_free(mask_free)
+    grid.set_occupied(mask_occ)
+    return int(inside.sum())
+
+
+def build_voxel_map(spec: MapSpec, rng: np.random.Generator | None = None) -> tuple[VoxelGrid, MapReport]:
+    """Build the map the spec describes (pure: reads files, prints nothing)."""
+    from maintplan_cli.mapping.formats import read_binvox, read_npy_grid
+    from maintplan_cli.mapping.grid import check_resolution
+    from maintplan_cli.mapping.scene_map import load_mesh, rasterise, scene_meshes, simulate_cameras
+
+    rep = MapReport()
+    imports = []
+    if spec.npy is not None:
+        if spec.npy_origin is None or spec.resolution is None:
+            raise InputError(f"{spec.npy}: --npy needs --origin x,y,z and --resolution r")
+        imports.append((read_npy_grid(spec.npy), np.asarray(spec.npy_origin, float),
+                        check_resolution(spec.resolution, "--resolution")))
+    if spec.binvox is not None:
+        imports.append(read_binvox(spec.binvox))
+    scene = None
+    if spec.scene is not None:
+        from maintplan_cli.artifacts.io import read_artifact
+        from maintplan_cli.artifacts.scene import Scene
+
+        scene = read_artifact(spec.scene, Scene)
+        d = scene.data
+        grid = VoxelGrid.empty(d.workspace.min, d.workspace.max, d.resolution, spec.sensor)
+    elif spec.box is not None:
+        if spec.resolution is None:
+            raise InputError("--box needs --resolution r (m)")
+        grid = VoxelGrid.empty(spec.box[0], spec.box[1], spec.resolution, spec.sensor)
+    elif imports:
+        occ, org, res = imports.pop(0)
+        grid = VoxelGrid.from_occupancy(occ, org, res, spec.sensor)
+    else:
+        raise InputError("no map to build: give --scene, --box with --resolution, --npy or --binvox")
+    for occ, org, res in imports:
+        resample_into(grid, occ, org, res)
+
+    meshes = scene_meshes(scene, spec.scene, rep) if scene is not None else []
+    for p in spec.meshes:
+        meshes.append((p.stem, load_mesh(p, spec.mesh_unit)))
+        rep.files.append(p)
+    if meshes:
+        rasterise(grid, meshes, rep, cad_free=spec.cad_free)
+    if spec.cameras:
+        if scene is None or not scene.data.cameras:
+            raise InputError("--simulate-cameras needs a --scene with cameras")
+        simulate_cameras(grid, scene.data.cameras, meshes, rep, noise=spec.noise, rng=rng)
+    for scan in spec.scans:
+        fuse_scan_file(grid, scan, spec.max_range, rep)
+    return grid, rep
+
+
+def fuse_scan_file(grid: VoxelGrid, scan: Scan, max_range: float | None, rep: MapReport) -> None:
+    from maintplan_cli.geometry.poses import check_rigid, transform_points
+    from maintplan_cli.mapping.clouds import read_cloud
+    from maintplan_cli.mapping.fusion import integrate_depth, integrate_points
+
+    T = check_rigid(scan.pose, f"{scan.path}: sensor pose")
+    data = read_cloud(scan.path)
+    if data.shape[1] == 3:  # (n, 3) points; any other (h, w) array is a depth frame
+        with np.errstate(invalid="ignore"):
+            pts = transform_points(T, data)
+        st = integrate_points(grid, pts, T[:3, 3], max_range=max_range)
+    else:
+        st = integrate_depth(grid, data, scan.fov_deg, T, max_range=max_range)
+    rep.scans.append({"file": str(scan.path), "points": st.points, "dropped_nan": st.dropped_nan,
+                      "occupied_updates": st.occupied_updates, "free_updates": st.free_updates})
+    if st.dropped_nan:
+        rep.warnings.append(f"{scan.path}: dropped {st.dropped_nan} of {st.points} points with NaN/inf or no return")
