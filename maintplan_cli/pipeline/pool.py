@@ -4,8 +4,10 @@
 ``os._exit``, out of memory) breaks the whole executor. Here every worker is a
 ``multiprocessing`` process with its own pipe; the parent waits on the pipes and the
 process sentinels together, kills a worker whose job exceeds the timeout, records the
-job as failed and starts a fresh worker. Workers are started with ``spawn`` (no fork
-of a parent that runs threads, e.g. rich's progress refresh).
+job as failed and starts a fresh worker. Workers come from a ``forkserver`` that has
+imported the CLI and numpy once (``PRELOAD``): a fresh or replacement worker starts in
+milliseconds, and nothing is forked from the parent, which runs threads (rich's
+progress refresh).
 """
 
 from __future__ import annotations
@@ -16,6 +18,18 @@ import time
 from collections.abc import Callable, Iterable
 from multiprocessing.connection import wait
 from typing import Any
+
+PRELOAD = ["numpy", "maintplan_cli.cli.main", "maintplan_cli.pipeline.batch", "maintplan_cli.artifacts.relgraph",
+           "maintplan_cli.artifacts.mpset"]
+
+
+def _context() -> Any:
+    try:
+        ctx = mp.get_context("forkserver")
+        ctx.set_forkserver_preload(PRELOAD)
+        return ctx
+    except ValueError:  # no forkserver on this platform
+        return mp.get_context("spawn")
 
 
 def _worker(conn: Any, fn_path: str) -> None:
@@ -66,7 +80,7 @@ def run_pool(
     the function's return value, or ``result=None`` and a one-line failure reason
     ("timeout after 5 s", "worker died (exit -11)", "ValueError: ...").
     """
-    ctx = mp.get_context("spawn")
+    ctx = _context()
     pending = list(tasks)
     pending.reverse()  # pop() from the end keeps the given order
     slots = [_Slot(ctx, fn_path) for _ in range(max(1, min(workers, len(pending))))] if pending else []
