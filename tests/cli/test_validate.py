@@ -62,6 +62,19 @@ def test_subprocess_bad_file(tmp_path):
     assert r.stderr.count("\n") == 1 and "bad.yaml" in r.stderr and "Traceback" not in r.stderr
 
 
+def _still_valid(kind, doc) -> bool:
+    """Whether a mutated document is still a valid artifact (then the test truncates instead)."""
+    from pydantic import ValidationError
+
+    from maintplan_cli.artifacts.registry import model_for
+
+    try:
+        model_for(kind).model_validate(json.loads(json.dumps(doc)))
+    except (ValidationError, ValueError, TypeError):
+        return False
+    return "NaN" not in json.dumps(doc, allow_nan=True) and "Infinity" not in json.dumps(doc, allow_nan=True)
+
+
 def _mutations(doc, rnd: random.Random):
     """Yield a corrupted copy of doc: delete a key, swap a type, insert NaN, or add a key."""
     paths = []
@@ -86,39 +99,27 @@ def _mutations(doc, rnd: random.Random):
     return node, key, action
 
 
-# keys whose removal or retyping leaves a still-valid document (defaults, free-form dicts)
-_OPTIONAL = {"producer", "inputs", "params", "timing", "name", "version", "role", "type", "attributes", "sha256",
-             "path", "blind", "thread", "radius", "extent", "mesh", "pose", "frame", "requires", "members", "force",
-             "torque", "rotation", "verify", "rotation_axis", "mode", "excluded", "precedences", "steps", "stats",
-             "source", "start", "unit", "counts", "sensor", "unit_to_m", "static", "cameras", "queries", "base",
-             "home", "assembly", "robot", "encoding", "position", "quaternion", "raw_joints", "smoothed_joints",
-             "trajectory", "kind_", "primitive", "space", "camera", "priors", "p_trust", "visible", "t", "unknown",
-             "detail", "blockers", "expanded", "generated", "proved_by", "lower_bound", "half_angle",
-             "mean_direction", "tool_change", "detections"}
-
-
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(kind=st.sampled_from(sorted(EXAMPLES)), seed=st.integers(0, 10_000), cut=st.floats(0.05, 0.95))
 def test_corrupted_artifacts_exit_1_one_line(tmp_path, kind, seed, cut):
     rnd = random.Random(seed)
     doc = EXAMPLES[kind]().model_dump(mode="json")
     node, key, action = _mutations(doc, rnd)
-    text = None
-    if action == "delete" and key not in _OPTIONAL:
+    if action == "delete":
         del node[key]
     elif action == "swap" and isinstance(node[key], (int, float, str, list)) and not isinstance(node[key], bool):
         v = node[key]
         node[key] = {"nested": 1} if not isinstance(v, dict) else "text"
     elif action == "nan" and isinstance(node[key], (int, float)) and not isinstance(node[key], bool):
         node[key] = float("nan")
-    elif action == "extra" and isinstance(node, dict) and key not in ("params", "attributes", "timing", "priors",
-                                                                      "p_trust", "counts"):
+    elif action == "extra" and isinstance(node, dict):
         node["unexpected_key"] = 1
+    if action != "truncate" and _still_valid(kind, doc):
+        action = "truncate"  # the mutation hit an optional or free-form field: truncate instead
+    if action == "truncate":
+        text = json.dumps(EXAMPLES[kind]().model_dump(mode="json"))
+        text = text[: max(1, int(len(text) * cut))]  # a cut JSON object never parses
     else:
-        # fall back to truncating the file: always invalid
-        text = json.dumps(doc)
-        text = text[: max(1, int(len(text) * cut))]
-    if text is None:
         text = json.dumps(doc, allow_nan=True)
     p = tmp_path / f"c{seed}.json"
     p.write_text(text)
