@@ -57,7 +57,9 @@ def coaxial(e1: np.ndarray, o1: np.ndarray, e2: np.ndarray, o2: np.ndarray, tol:
     if abs(abs(float(e1 @ e2)) - 1.0) > 1.0 - math.cos(max(tol.angular, 1e-9)) + 1e-12:
         return False
     off = np.asarray(o2, dtype=float) - np.asarray(o1, dtype=float)
-    return float(np.linalg.norm(np.cross(off, e1))) <= tol.distance
+    # |off x e1| without np.cross (called for every pair of axes of every component)
+    d2 = float(off @ off) - float(off @ e1) ** 2 / float(e1 @ e1)
+    return d2 <= tol.distance**2
 
 
 def parallel(e1: np.ndarray, e2: np.ndarray, tol: Tolerances = DEFAULT) -> bool:

@@ -25,12 +25,14 @@ from maintplan_cli.artifacts.arrays import encode_array
 from maintplan_cli.artifacts.assembly import AssemblyData
 from maintplan_cli.artifacts.common import AXES
 from maintplan_cli.artifacts.relgraph import ComponentDoF, DisassemblySpace, Edge, RelGraphData, SpaceSummary
-from maintplan_cli.geometry.sphere import AXIS_RAYS, marsaglia_sphere, normalize_rows, ray_keys, unique_rays
+from maintplan_cli.geometry.sphere import AXIS_RAYS, marsaglia_sphere, ray_keys, unique_rays
 from maintplan_cli.geometry.tol import DEFAULT, Tolerances
 from maintplan_cli.relgraph import classify as cl
 from maintplan_cli.relgraph.subspace import AXIS, HALFSPACE, NONE, SubSpace, axis_mask, get_sub_space, halfspaces_mask
 
 DEFAULT_SAMPLES = 10_000
+#: allowed random samples beyond which the allowed set is taken as solid (dimension 3)
+RANK_SAMPLES = 8
 
 
 @dataclass
@@ -39,10 +41,17 @@ class _Constraints:
 
     subspaces: list[SubSpace] = field(default_factory=list)
     neighbours: list[str] = field(default_factory=list)
+    _rays: np.ndarray | None = None
 
     def normals(self) -> np.ndarray:
         hs = [s.e for s in self.subspaces if s.kind == HALFSPACE]
         return np.array(hs, dtype=np.float64).reshape(-1, 3)
+
+    def rays(self) -> np.ndarray:
+        """Cached :func:`candidate_rays`."""
+        if self._rays is None:
+            self._rays = candidate_rays(self)
+        return self._rays
 
     def axes(self) -> list[SubSpace]:
         return [s for s in self.subspaces if s.kind == AXIS]
@@ -89,12 +98,33 @@ def candidate_rays(cons: _Constraints) -> np.ndarray:
     normals = cons.normals()
     if len(normals) >= 2:
         i, j = np.triu_indices(len(normals), k=1)
-        cr = np.cross(normals[i], normals[j])
-        norm = np.linalg.norm(cr, axis=1)
+        cr = _cross(normals[i], normals[j])
+        norm = np.sqrt(np.einsum("ij,ij->i", cr, cr))
         ok = norm > 1e-9
         cr = cr[ok] / norm[ok, None]
         parts += [cr, -cr]
-    return normalize_rows(np.concatenate(parts))
+    rays = np.concatenate(parts)
+    return rays / np.sqrt(np.einsum("ij,ij->i", rays, rays))[:, None]
+
+
+def _cross(u: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """Row-wise cross product (k, 3) without ``np.cross``'s per-call overhead."""
+    return np.stack(
+        [u[:, 1] * v[:, 2] - u[:, 2] * v[:, 1], u[:, 2] * v[:, 0] - u[:, 0] * v[:, 2], u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]],
+        axis=1,
+    )
+
+
+def _distinct(rays: np.ndarray) -> np.ndarray:
+    """Distinct rows of ``rays`` in first-occurrence order (a stable lexsort on rounded keys)."""
+    if len(rays) < 2:
+        return rays
+    keys = ray_keys(rays)
+    order = np.lexsort(keys.T[::-1])
+    k = keys[order]
+    first = np.ones(len(k), dtype=bool)
+    first[1:] = np.any(k[1:] != k[:-1], axis=1)
+    return rays[np.sort(order[first])]
 
 
 class DirectionIndex:
@@ -116,12 +146,12 @@ class DirectionIndex:
 
 
 def make_direction_set(
-    assembly: AssemblyData, *, n_samples: int = DEFAULT_SAMPLES, rng: np.random.Generator
+    assembly: AssemblyData, *, n_samples: int = DEFAULT_SAMPLES, rng: np.random.Generator, _cons=None
 ) -> DirectionIndex:
     """S = marsagliaSphere(n) followed by the union of every component's candidate rays."""
     samples = marsaglia_sphere(n_samples, rng)
-    cons = _constraints(assembly)
-    cands = [candidate_rays(c) for c in cons.values()]
+    cons = _cons if _cons is not None else _constraints(assembly)
+    cands = [c.rays() for c in cons.values()]
     uniq, _ = unique_rays(np.concatenate([AXIS_RAYS, *cands]))
     return DirectionIndex(np.concatenate([samples, uniq]), n_samples)
 
@@ -130,7 +160,7 @@ def _space(
     cons: _Constraints, index: DirectionIndex, tol: Tolerances, full: bool = True
 ) -> tuple[ComponentDoF | None, str]:
     """Eq. (1) for one component: intersect its sub-spaces over the direction set."""
-    rays = candidate_rays(cons)
+    rays = cons.rays()
     normals = cons.normals()
     axes = cons.axes()
     screwed = cons.screwed()
@@ -145,11 +175,13 @@ def _space(
             s_mask = np.zeros(index.n_samples, dtype=bool)
         else:
             s_mask = halfspaces_mask(index.samples, normals, tol)
-    ok_rays = rays[r_mask]
     # one row per distinct ray (the candidate list repeats e.g. the coordinate axes)
-    ok_rays, _ = unique_rays(ok_rays)
-    allowed = np.concatenate([index.samples[s_mask], ok_rays]) if s_mask.any() else ok_rays
-    dim = cl.dimension(allowed)
+    ok_rays = _distinct(rays[r_mask])
+    n_hit = int(np.count_nonzero(s_mask))
+    allowed = np.concatenate([index.samples[s_mask], ok_rays]) if n_hit else ok_rays
+    # Random samples inside a set of measure zero (within 1e-6 rad of a plane) are
+    # too unlikely for RANK_SAMPLES of them to occur: such a set is a solid cone.
+    dim = 3 if n_hit >= RANK_SAMPLES else cl.dimension(allowed)
     conc = [(s.e, s.origin) for s in axes]
     scr = [(s.e, s.origin) for s in screwed]
     sdof, rot_axis, rot_origin = cl.classify(dim, ok_rays, conc, scr, bool(cons.subspaces), tol)
@@ -241,19 +273,30 @@ def build_relation_graph(
     Each component's Eq. (1) is one boolean mask over the samples per half-space
     (vectorised, O(n) per feature) and an exact test of its own candidate rays.
     """
-    index = make_direction_set(assembly, n_samples=n_samples, rng=rng)
     cons = _constraints(assembly)
+    index = make_direction_set(assembly, n_samples=n_samples, rng=rng, _cons=cons)
     comps = []
     for c in assembly.components:
         dof, _ = _space(cons[c.id], index, tol)
         comps.append(dof.model_copy(update={"id": c.id}))
     edges = []
+    memo: dict[tuple, str] = {}
     for ci, con in enumerate(assembly.connections):
         single = _Constraints()
         for f in con.features:
             e = _unit(f.axis, f"connections[{ci}].axis")
             single.subspaces.append(get_sub_space(f.ssr, f.fg, f.origin, e, blind=f.blind, sign=1.0))
-        _, sdof = _space(single, index, tol, full=False)
+        # Eq. (1) of one connection depends on its features up to a common translation
+        o0 = np.asarray(con.features[0].origin, dtype=float)
+        key = tuple(
+            (f.ssr, f.fg, f.blind, *ray_keys(np.asarray(f.axis, dtype=float)[None])[0],
+             *np.round(np.asarray(f.origin, dtype=float) - o0, 9))
+            for f in con.features
+        )
+        sdof = memo.get(key)
+        if sdof is None:
+            _, sdof = _space(single, index, tol, full=False)
+            memo[key] = sdof
         edges.append(Edge(a=con.a, b=con.b, features=con.features, sdof=sdof))
     return RelGraphData(
         assembly=assembly,
