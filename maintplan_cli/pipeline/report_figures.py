@@ -35,26 +35,55 @@ def to_data_uri(fig: Any, dpi: int = 90) -> str:
     return "data:image/png;base64," + base64.b64encode(buf.getvalue()).decode("ascii")
 
 
+def graph_layout(nodes: list[str], edges: list[tuple[str, str]]) -> dict[str, np.ndarray]:
+    """Deterministic layout: the most connected part (degree >= 3) in the centre, the rest on a circle.
+
+    Assembly graphs are star-like around a base or housing, so this reads well and needs no
+    optimiser (a force layout would import scipy's optimiser for a picture).
+    """
+    degree = {n: 0 for n in nodes}
+    for a, b in edges:
+        degree[a] = degree.get(a, 0) + 1
+        degree[b] = degree.get(b, 0) + 1
+    hub = max(nodes, key=lambda n: (degree[n], -nodes.index(n))) if nodes else None
+    ring = [n for n in nodes if n != hub or degree[hub] < 3]
+    pos = {}
+    for i, n in enumerate(ring):
+        a = 2 * np.pi * i / max(1, len(ring)) + np.pi / 2
+        pos[n] = np.array([np.cos(a), np.sin(a)])
+    if hub is not None and hub not in pos:
+        pos[hub] = np.zeros(2)
+    return pos
+
+
 def relation_graph(components: list[Any], connections: list[Any]) -> str:
     """The relation graph G_sdof: nodes coloured by sdof, edges labelled by their SSRs (paper Fig. 3)."""
-    import networkx as nx
-
     plt = _plt()
-    g = nx.Graph()
     sdof = {c.id: c.sdof for c in components}
-    g.add_nodes_from(sdof)
+    nodes = list(sdof)
     for e in connections:
-        g.add_edge(e.a, e.b, label="+".join(sorted({f.ssr[:4] for f in e.features})))
-    pos = nx.kamada_kawai_layout(g) if len(g) > 2 else nx.circular_layout(g)
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    nx.draw_networkx_edges(g, pos, ax=ax, edge_color="#999999")
-    nx.draw_networkx_edge_labels(g, pos, ax=ax, edge_labels=nx.get_edge_attributes(g, "label"), font_size=7)
-    nx.draw_networkx_nodes(g, pos, ax=ax, node_color=[SDOF_COLOURS.get(sdof.get(n), "#333") for n in g],
-                           node_size=650, alpha=0.9)
-    nx.draw_networkx_labels(g, pos, ax=ax, labels={n: f"{n}\n{sdof.get(n, '?')}" for n in g}, font_size=7)
+        for n in (e.a, e.b):
+            if n not in nodes:
+                nodes.append(n)
+    edges = [(e.a, e.b) for e in connections]
+    pos = graph_layout(nodes, edges)
+    fig, ax = plt.subplots(figsize=(6.4, 4.6))
+    for e in connections:
+        (x0, y0), (x1, y1) = pos[e.a], pos[e.b]
+        ax.plot([x0, x1], [y0, y1], color="#999999", lw=1, zorder=1)
+        label = "+".join(sorted({f.ssr[:4] for f in e.features}))
+        ax.text((x0 + x1) / 2, (y0 + y1) / 2, label, fontsize=6, ha="center", va="center", color="#555555",
+                bbox={"boxstyle": "round,pad=0.1", "fc": "white", "ec": "none", "alpha": 0.8}, zorder=2)
+    for n in nodes:
+        x, y = pos[n]
+        ax.scatter([x], [y], s=900, color=SDOF_COLOURS.get(sdof.get(n), "#333333"), alpha=0.9, zorder=3)
+        ax.text(x, y, f"{n}\n{sdof.get(n, '?')}", fontsize=6.5, ha="center", va="center", zorder=4)
+    ax.set_xlim(-1.35, 1.35)
+    ax.set_ylim(-1.35, 1.35)
+    ax.set_aspect("equal")
     ax.set_axis_off()
     handles = [plt.Line2D([], [], marker="o", ls="", color=c, label=s) for s, c in SDOF_COLOURS.items()]
-    ax.legend(handles=handles, loc="lower left", fontsize=7, ncol=6, frameon=False)
+    ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, 0.02), fontsize=7, ncol=6, frameon=False)
     return to_data_uri(fig)
 
 
