@@ -26,7 +26,8 @@ class ComponentBelief(Strict):
     probability: list[float] = Field(description="bel after every frame, as a probability")
     log_odds: list[float] = Field(description="the same in log-odds")
     state: Literal["accepted", "rejected", "uncertain"] = Field(
-        description="from the belief after the last frame: accepted >= p_trust, rejected <= p_reject"
+        description="accepted once bel reaches p_trust, rejected once it falls to p_reject, uncertain if it "
+        "reached neither; with latching (default) the last threshold reached counts, else the final belief"
     )
     p_trust: float
     pose_source: Literal["cad", "fused"]

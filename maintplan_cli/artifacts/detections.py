@@ -10,9 +10,11 @@ from __future__ import annotations
 
 import json
 import math
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
 
+import numpy as np
 from pydantic import Field
 
 from maintplan_cli.artifacts.envelope import Envelope, Strict
@@ -55,7 +57,56 @@ class Detections(Envelope[DetectionsData]):
     schema_version: Literal[1] = 1
 
 
-# --------------------------------------------------------------------------- checked reading
+# --------------------------------------------------------------------------- checked, columnar reading
+@dataclass
+class FrameColumns:
+    """All detections of all frames as columns (what the filter consumes), K detections, T frames.
+
+    ``times`` (T,) float s; ``frame`` (K,) int frame index; ``component`` K ids; ``p`` (K,)
+    float; ``has_pose`` (K,) bool; ``position`` (K, 3) and ``quaternion`` (K, 4) float
+    (identity where there is no pose); ``visible`` per frame a list of ids or None (= all).
+    """
+
+    times: np.ndarray
+    frame: np.ndarray
+    component: list[str]
+    p: np.ndarray
+    has_pose: np.ndarray
+    position: np.ndarray
+    quaternion: np.ndarray
+    visible: list[list[str] | None]
+
+    @classmethod
+    def from_data(cls, data: DetectionsData) -> FrameColumns:
+        """Columns of already validated detections (library callers)."""
+        frame, comp, p, has, pos, quat = [], [], [], [], [], []
+        for k, fr in enumerate(data.frames):
+            for d in fr.detections:
+                frame.append(k)
+                comp.append(d.component)
+                p.append(d.p)
+                has.append(d.pose is not None)
+                pos.append(d.pose.position if d.pose is not None else _ORIGIN)
+                quat.append(d.pose.quaternion if d.pose is not None else _IDENTITY)
+        return cls._build([f.t for f in data.frames], frame, comp, p, has, pos, quat, [f.visible for f in data.frames])
+
+    @classmethod
+    def _build(cls, times, frame, comp, p, has, pos, quat, visible) -> FrameColumns:
+        return cls(
+            times=np.asarray(times, dtype=float), frame=np.asarray(frame, dtype=np.int64), component=comp,
+            p=np.asarray(p, dtype=float), has_pose=np.asarray(has, dtype=bool),
+            position=np.asarray(pos, dtype=float).reshape(-1, 3), quaternion=np.asarray(quat, dtype=float).reshape(-1, 4),
+            visible=visible,
+        )
+
+
+_ORIGIN = [0.0, 0.0, 0.0]
+_IDENTITY = [0.0, 0.0, 0.0, 1.0]
+_FRAME_KEYS = {"t", "detections", "visible"}
+_DET_KEYS = {"component", "p", "pose"}
+_POSE_KEYS = {"position", "quaternion"}
+
+
 def _bad_number(v: Any) -> str | None:
     if isinstance(v, bool) or not isinstance(v, (int, float)):
         return f"{v!r} is not a number"
@@ -64,34 +115,38 @@ def _bad_number(v: Any) -> str | None:
     return None
 
 
-def _check_pose(pose: Any, where: str) -> None:
-    if pose is None:
-        return
+def _pose_problem(pose: Any) -> str | None:
+    """Why ``pose`` (raw) is not a rigid transform, or None."""
     if not isinstance(pose, dict):
-        raise ArtifactError(f"{where}: pose must be a mapping with position and quaternion")
-    pos = pose.get("position", [0.0, 0.0, 0.0])
-    quat = pose.get("quaternion", [0.0, 0.0, 0.0, 1.0])
+        return "pose must be a mapping with position and quaternion"
+    extra = set(pose) - _POSE_KEYS
+    if extra:
+        return f"pose: unknown key {sorted(extra)[0]!r} (remove it or check its spelling)"
+    pos = pose.get("position", _ORIGIN)
+    quat = pose.get("quaternion", _IDENTITY)
     if not isinstance(pos, list) or len(pos) != 3 or any(_bad_number(c) for c in pos):
-        raise ArtifactError(f"{where}: pose.position must be 3 finite numbers x, y, z (not a rigid transform)")
+        return "pose.position must be 3 finite numbers x, y, z (not a rigid transform)"
     if not isinstance(quat, list) or len(quat) != 4 or any(_bad_number(c) for c in quat):
-        raise ArtifactError(f"{where}: pose.quaternion must be 4 finite numbers x, y, z, w (not a rigid transform)")
+        return "pose.quaternion must be 4 finite numbers x, y, z, w (not a rigid transform)"
     n = math.sqrt(sum(c * c for c in quat))
     if abs(n - 1.0) > 1e-3:
-        raise ArtifactError(
-            f"{where}: pose is not a rigid transform: quaternion norm {n:.4g} is not 1 (normalise the quaternion)"
-        )
+        return f"pose is not a rigid transform: quaternion norm {n:.4g} is not 1 (normalise the quaternion)"
+    return None
 
 
-def check_frames(doc: Any, where: str) -> None:
-    """Check the raw frames of a detections document; errors name frame index, time and component.
+def parse_frames(doc: Any, where: str) -> FrameColumns:
+    """Check the raw frames of a detections document and return them as columns.
 
-    Raises ArtifactError (exit 1) on a probability outside (0, 1) or not finite, frames out
-    of time order, a non-rigid pose, or a component listed twice in one frame.
+    Errors (ArtifactError, exit 1) name the frame index, its time and the component: a
+    probability outside (0, 1) or not finite, frames out of time order, a pose that is
+    not a rigid transform, a component listed twice in one frame, an unknown key. The
+    number checks run vectorised over all detections at once; the per-detection loop
+    only gathers values and checks structure.
     """
     data = doc.get("data") if isinstance(doc, dict) else None
     frames = data.get("frames") if isinstance(data, dict) else None
     if not isinstance(frames, list):
-        return  # the model reports the missing or malformed field
+        raise ArtifactError(f"{where}: data.frames: field required (a list of frames, each with t and detections)")
     for name in ("priors", "p_trust"):
         table = data.get(name) or {}
         if isinstance(table, dict):
@@ -99,10 +154,18 @@ def check_frames(doc: Any, where: str) -> None:
                 bad = _bad_number(v)
                 if bad or not 0.0 < v < 1.0:
                     raise ArtifactError(f"{where}: data.{name}.{comp}: {bad or f'{v} is outside (0, 1)'} (give a probability)")
+    if data.get("camera") is not None:
+        bad = _pose_problem(data["camera"])
+        if bad:
+            raise ArtifactError(f"{where}: data.camera: {bad}")
+    times, frame, comp, p, has, pos, quat, visible = [], [], [], [], [], [], [], []
     last_t = -math.inf
     for k, fr in enumerate(frames):
         if not isinstance(fr, dict):
-            continue
+            raise ArtifactError(f"{where}: frame {k}: expected a mapping with t and detections")
+        extra = set(fr) - _FRAME_KEYS
+        if extra:
+            raise ArtifactError(f"{where}: frame {k}: unknown key {sorted(extra)[0]!r} (remove it or check its spelling)")
         t = fr.get("t")
         bad = _bad_number(t)
         if bad:
@@ -112,43 +175,122 @@ def check_frames(doc: Any, where: str) -> None:
                 f"{where}: frame {k} (t={t:g} s) comes after t={last_t:g} s: frames out of time order (sort them by t)"
             )
         last_t = t
-        seen: set[str] = set()
-        for det in fr.get("detections") or []:
-            if not isinstance(det, dict):
-                continue
-            comp = det.get("component", "?")
-            at = f"{where}: frame {k} (t={t:g} s), component {comp}"
-            p = det.get("p")
-            bad = _bad_number(p)
-            if bad:
-                raise ArtifactError(f"{at}: p = {bad} (write a probability strictly between 0 and 1)")
-            if not 0.0 < p < 1.0:
-                raise ArtifactError(f"{at}: p = {p:g} is outside (0, 1) (write a probability strictly between 0 and 1)")
-            if comp in seen:
-                raise ArtifactError(f"{at}: detected twice in one frame (merge the detections into one)")
-            seen.add(comp)
-            _check_pose(det.get("pose"), at)
-    _check_pose(data.get("camera"), f"{where}: data.camera")
+        times.append(t)
+        vis = fr.get("visible")
+        if vis is not None and (not isinstance(vis, list) or not all(isinstance(c, str) for c in vis)):
+            raise ArtifactError(f"{where}: frame {k} (t={t:g} s): visible must be a list of component ids")
+        visible.append(vis)
+        dets = fr.get("detections") or []
+        if not isinstance(dets, list):
+            raise ArtifactError(f"{where}: frame {k} (t={t:g} s): detections must be a list")
+        n0 = len(comp)
+        for det in dets:
+            if not isinstance(det, dict) or not isinstance(det.get("component"), str):
+                raise ArtifactError(f"{where}: frame {k} (t={t:g} s): each detection needs a component id and p")
+            if len(det) > 2 and set(det) - _DET_KEYS:
+                bad_key = sorted(set(det) - _DET_KEYS)[0]
+                raise ArtifactError(f"{where}: frame {k} (t={t:g} s), component {det['component']}: unknown key "
+                                    f"{bad_key!r} (remove it or check its spelling)")
+            frame.append(k)
+            comp.append(det["component"])
+            p.append(det.get("p"))
+            pose = det.get("pose")
+            if pose is None:
+                has.append(False)
+                pos.append(_ORIGIN)
+                quat.append(_IDENTITY)
+            else:
+                has.append(True)
+                pp, pq = (pose.get("position", _ORIGIN), pose.get("quaternion", _IDENTITY)) if isinstance(
+                    pose, dict) else (None, None)
+                ok = (isinstance(pp, list) and len(pp) == 3 and isinstance(pq, list) and len(pq) == 4
+                      and len(pose) <= 2 and not set(pose) - _POSE_KEYS)
+                if not ok:
+                    raise ArtifactError(f"{where}: frame {k} (t={t:g} s), component {det['component']}: {_pose_problem(pose)}")
+                pos.append(pose.get("position", _ORIGIN))
+                quat.append(pose.get("quaternion", _IDENTITY))
+        if len(set(comp[n0:])) != len(comp) - n0:
+            seen: set[str] = set()
+            for c in comp[n0:]:
+                if c in seen:
+                    raise ArtifactError(f"{where}: frame {k} (t={t:g} s), component {c}: detected twice in one frame "
+                                        "(merge the detections into one)")
+                seen.add(c)
+
+    def at(i: int) -> str:
+        return f"{where}: frame {frame[i]} (t={times[frame[i]]:g} s), component {comp[i]}"
+
+    try:
+        P = np.asarray(p, dtype=float)
+        if any(isinstance(v, bool) or v is None for v in p):
+            raise TypeError
+    except (TypeError, ValueError):
+        i = next(i for i, v in enumerate(p) if _bad_number(v))
+        raise ArtifactError(f"{at(i)}: p = {_bad_number(p[i])} (write a probability strictly between 0 and 1)") from None
+    bad = ~np.isfinite(P)
+    if bad.any():
+        i = int(np.argmax(bad))
+        raise ArtifactError(f"{at(i)}: p = {_bad_number(p[i])} (write a probability strictly between 0 and 1)")
+    bad = ~((P > 0.0) & (P < 1.0))
+    if bad.any():
+        i = int(np.argmax(bad))
+        raise ArtifactError(f"{at(i)}: p = {P[i]:g} is outside (0, 1) (write a probability strictly between 0 and 1)")
+    try:
+        X = np.asarray(pos, dtype=float)
+        Q = np.asarray(quat, dtype=float)
+    except (TypeError, ValueError):
+        i = next(i for i in range(len(pos)) if has[i] and _pose_problem({"position": pos[i], "quaternion": quat[i]}))
+        raise ArtifactError(f"{at(i)}: {_pose_problem({'position': pos[i], 'quaternion': quat[i]})}") from None
+    X, Q = X.reshape(-1, 3), Q.reshape(-1, 4)
+    bad = ~np.isfinite(X).all(axis=1) | ~np.isfinite(Q).all(axis=1) | (np.abs(np.linalg.norm(Q, axis=1) - 1.0) > 1e-3)
+    if bad.any():
+        i = int(np.argmax(bad))
+        raise ArtifactError(f"{at(i)}: {_pose_problem({'position': pos[i], 'quaternion': quat[i]})}")
+    return FrameColumns._build(times, frame, comp, P, has, X, Q, visible)
 
 
-def read_detections(path: str | Path, fmt: str | None = None) -> Detections:
-    """Read a detections artifact with the frame checks of :func:`check_frames` first.
+def check_frames(doc: Any, where: str) -> None:
+    """Raise ArtifactError naming frame and component on bad frames (see :func:`parse_frames`)."""
+    parse_frames(doc, where)
 
-    NaN and infinity are parsed (JSON ``NaN``/``Infinity``, YAML ``.nan``) so that the
-    error names the frame and the component instead of a line of the file.
-    """
-    from maintplan_cli.artifacts.io import _check_envelope, display, format_of, load_document, validate_document
+
+def _load(path: str | Path, fmt: str | None):
+    from maintplan_cli.artifacts.io import _check_envelope, display, format_of, load_document
 
     where = display(path)
     p = Path(str(path))
     if str(path) != "-" and format_of(path, fmt) == "json" and p.is_file():
         text = p.read_text(encoding="utf-8", errors="replace")
         try:
-            doc = json.loads(text)  # accepts NaN/Infinity, reported below with frame and component
+            doc = json.loads(text)  # accepts NaN/Infinity, reported with frame and component
         except json.JSONDecodeError:
             doc = load_document(path, fmt)  # raises the usual one-line syntax error
     else:
         doc = load_document(path, fmt)
     _check_envelope(doc, where, "maintplan.detections")
-    check_frames(doc, where)
+    return doc, where
+
+
+def read_detections(path: str | Path, fmt: str | None = None) -> Detections:
+    """Read a detections artifact: the frame checks of :func:`parse_frames`, then the model.
+
+    NaN and infinity are parsed (JSON ``NaN``/``Infinity``, YAML ``.nan``) so that the
+    error names the frame and the component instead of a line of the file.
+    """
+    from maintplan_cli.artifacts.io import validate_document
+
+    doc, where = _load(path, fmt)
+    parse_frames(doc, where)
     return validate_document(doc, Detections, where)
+
+
+def read_detection_columns(path: str | Path, fmt: str | None = None) -> tuple[Detections, FrameColumns]:
+    """Fast reading for large files: the envelope validated by the model with ``frames`` empty,
+    the frames checked and returned as columns by :func:`parse_frames`."""
+    from maintplan_cli.artifacts.io import validate_document
+
+    doc, where = _load(path, fmt)
+    cols = parse_frames(doc, where)
+    head = dict(doc)
+    head["data"] = {**doc["data"], "frames": []}
+    return validate_document(head, Detections, where), cols

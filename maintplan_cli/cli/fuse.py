@@ -34,6 +34,7 @@ def register(app: typer.Typer) -> None:
         p_reject: Annotated[float, typer.Option("--p-reject", help="Reject a component once its belief falls to this.")] = 0.15,
         clamp: Annotated[str, typer.Option("--clamp", help="Clamping bounds min,max of the belief (OctoMap's defaults).")] = "0.1192,0.9707",
         no_clamp: Annotated[bool, typer.Option("--no-clamp", help="Unbounded filter (exact odds product, Eq. 6).")] = False,
+        latch: Annotated[bool, typer.Option("--latch/--no-latch", help="States with hysteresis (last threshold reached) or from the final belief.")] = True,
         p_miss: Annotated[float, typer.Option("--p-miss", help="P(C|z) of a visible component without a detection (unless the file sets it).")] = 0.3,
         prior: Annotated[float, typer.Option("--prior", help="bel(C^-) where neither the file nor the component's attributes give one.")] = 0.5,
         min_visible: Annotated[float, typer.Option("--min-visible", help="Fraction of a component's camera-facing samples that must be unhidden.")] = 0.1,
@@ -52,17 +53,18 @@ def register(app: typer.Typer) -> None:
             import time
 
             from maintplan_cli.artifacts.beliefs import Beliefs
-            from maintplan_cli.artifacts.detections import read_detections
-            from maintplan_cli.artifacts.io import check_inputs, display, read_artifact, refs, write_artifact
+            from maintplan_cli.artifacts.detections import read_detection_columns
+            from maintplan_cli.artifacts.io import check_inputs, display, read_artifact, refs
             from maintplan_cli.artifacts.mpset import MPSet
             from maintplan_cli.errors import InputError, NoSolution
             from maintplan_cli.fuse import FilterOptions, FuseOptions, fuse_beliefs
             from maintplan_cli.fuse.inputs import find_assembly, load_geometry, parse_vec, scene_camera
+            from maintplan_cli.fuse.output import write_beliefs
 
             check_format(fmt)
             t0 = time.perf_counter()
             mp = read_artifact(mpset, MPSet)
-            det = read_detections(detections)
+            det, columns = read_detection_columns(detections)
             t_read = time.perf_counter() - t0
             if assembly is None:
                 check_inputs(mpset, mp.inputs)
@@ -92,7 +94,7 @@ def register(app: typer.Typer) -> None:
                 placement = scene_art.data.assembly.pose if scene_art.data.assembly is not None else None
             bounds = None if no_clamp else tuple(float(v) for v in parse_vec(clamp, 2, "--clamp"))
             opts = FuseOptions(
-                filter=FilterOptions(p_trust=p_trust, p_reject=p_reject, clamp=bounds),
+                filter=FilterOptions(p_trust=p_trust, p_reject=p_reject, clamp=bounds, latch=latch),
                 p_miss=p_miss, prior=prior, min_visible=min_visible, pose_tol_position=pose_tol,
                 pose_tol_angle=math.radians(angle_tol_deg),
             )
@@ -100,6 +102,7 @@ def register(app: typer.Typer) -> None:
             res = fuse_beliefs(
                 mp.data, det.data, components=geo.ids, cad_poses=geo.cad_poses, meshes=geo.meshes,
                 attributes=geo.attributes, camera=cam, kb=knowledge, reach=reach, placement=placement, options=opts,
+                columns=columns,
             )
             t_fuse = time.perf_counter() - t1
             for w in res.warnings:
@@ -113,7 +116,7 @@ def register(app: typer.Typer) -> None:
                     f"{mp.data.target} as it stands (fix the scene or plan, or --allow-excluded to write the beliefs)"
                 )
             params = {
-                "seed": seed, "p_trust": p_trust, "p_reject": p_reject, "clamp": list(bounds) if bounds else None,
+                "seed": seed, "p_trust": p_trust, "p_reject": p_reject, "clamp": list(bounds) if bounds else None, "latch": latch,
                 "p_miss": det.data.p_miss if det.data.p_miss is not None else p_miss, "prior": prior,
                 "min_visible": min_visible, "pose_tol": pose_tol, "angle_tol_deg": angle_tol_deg,
                 "camera": camera, "kb": display(kb) if kb else "default", "allow_excluded": allow_excluded,
@@ -125,7 +128,7 @@ def register(app: typer.Typer) -> None:
                 params=params,
                 timing={"read_s": t_read, "fuse_s": t_fuse},
             )
-            write_artifact(output, art, fmt=fmt)
+            write_beliefs(output, art, fmt=fmt)
             d = res.data
             counts = {s: sum(1 for b in d.components if b.state == s) for s in ("accepted", "uncertain", "rejected")}
             info(

@@ -56,12 +56,14 @@ class FilterOptions:
     """Thresholds of the filter (probabilities).
 
     ``p_trust``: accepted when bel >= p_trust (paper: bel(C_i,t) >= P_trust,i);
-    ``p_reject``: rejected when bel <= p_reject; ``clamp``: (min, max) bounds or None.
+    ``p_reject``: rejected when bel <= p_reject; ``clamp``: (min, max) bounds or None;
+    ``latch``: states with hysteresis (:func:`latched_states`) rather than from the last belief.
     """
 
     p_trust: float = 0.9
     p_reject: float = 0.15
     clamp: tuple[float, float] | None = (float(expit(-2.0)), float(expit(3.5)))
+    latch: bool = True
 
     def check(self) -> None:
         """Raise InputError unless 0 < clamp_min <= p_reject < p_trust <= clamp_max < 1."""
@@ -113,12 +115,31 @@ class FilterResult:
         return self.final / (1.0 + self.final) if self.domain == "odds" else expit(self.final)
 
 
+#: below this many (frame, component) cells the clamped filter runs as a numpy loop over
+#: frames: importing and loading the compiled kernel (~0.3 s) costs more than it saves.
+NUMBA_MIN_CELLS = 1_000_000
+
+
+def _clamped_numpy(P, inv_prior_odds, odds0, lo, hi, out):
+    """The kernel of :mod:`._kernels` as one vectorised step per frame (same arithmetic)."""
+    o = odds0.copy()
+    for t in range(P.shape[0]):
+        row = P[t]
+        with np.errstate(invalid="ignore"):
+            v = o * (row / (1.0 - row) * inv_prior_odds)
+            np.clip(v, lo, hi, out=v)
+        np.copyto(o, v, where=~np.isnan(row))
+        out[t] = o
+    return o
+
+
 def run_filter(
     P: np.ndarray,
     prior: np.ndarray | float = 0.5,
     *,
     clamp: tuple[float, float] | None = FilterOptions.clamp,
     history_dtype=np.float64,
+    kernel: Literal["auto", "numba", "numpy"] = "auto",
 ) -> FilterResult:
     """Run one binary Bayes filter per component over all frames, Eq. (6)-(7).
 
@@ -130,6 +151,7 @@ def run_filter(
     prior : (N,) float or float, bel(C_i^-) in (0, 1); also the initial belief.
     clamp : (min, max) probabilities or None for the unbounded filter.
     history_dtype : dtype of the stored history (float32 halves its memory).
+    kernel : clamped filter only: the compiled kernel, the numpy loop, or by size.
 
     Returns
     -------
@@ -148,12 +170,16 @@ def run_filter(
         hist += l0
         final = hist[-1].copy() if T else l0.copy()
         return FilterResult(hist.astype(history_dtype, copy=False), "log_odds", l0, final)
-    from maintplan_cli.fuse._kernels import clamped_odds_filter
-
     lo, hi = clamp
     odds_prior = prior / (1.0 - prior)
     out = np.empty((T, N), dtype=history_dtype)
-    final = clamped_odds_filter(P, 1.0 / odds_prior, odds_prior, lo / (1.0 - lo), hi / (1.0 - hi), out)
+    args = (P, 1.0 / odds_prior, odds_prior, lo / (1.0 - lo), hi / (1.0 - hi), out)
+    if kernel == "numba" or (kernel == "auto" and T * N >= NUMBA_MIN_CELLS):
+        from maintplan_cli.fuse._kernels import clamped_odds_filter
+
+        final = clamped_odds_filter(*args)
+    else:
+        final = _clamped_numpy(*args)
     return FilterResult(out, "odds", l0, np.asarray(final))
 
 
@@ -172,13 +198,34 @@ def check_probabilities(P: np.ndarray) -> tuple[int, int] | None:
 
 
 def classify(p_final: np.ndarray, p_trust: np.ndarray | float, p_reject: float) -> list[State]:
-    """State per component from its final belief: accepted (>= P_trust), rejected (<= P_reject), uncertain."""
+    """State per component from one belief: accepted (>= P_trust), rejected (<= P_reject), uncertain."""
     p_final = np.asarray(p_final, dtype=float)
     trust = np.broadcast_to(np.asarray(p_trust, dtype=float), p_final.shape)
     out: list[State] = []
     for p, pt in zip(p_final, trust):
         out.append("accepted" if p >= pt else "rejected" if p <= p_reject else "uncertain")
     return out
+
+
+def latched_states(prob: np.ndarray, prior: np.ndarray, p_trust, p_reject: float) -> list[State]:
+    """State with hysteresis: the last threshold the belief reached, prior included.
+
+    A component is accepted once its belief reaches P_trust and stays accepted until it
+    falls to P_reject (then rejected, until it reaches P_trust again); one that reached
+    neither is uncertain. ``prob``: (T, N) float beliefs; ``prior``: (N,) float.
+    """
+    full = np.vstack([np.asarray(prior, dtype=float)[None, :], np.asarray(prob, dtype=float)])
+    trust = np.broadcast_to(np.asarray(p_trust, dtype=float), full.shape[1:])
+    last_acc = _last_true(full >= trust[None, :])
+    last_rej = _last_true(full <= p_reject)
+    return ["accepted" if a > r else "rejected" if r > a else "uncertain" for a, r in zip(last_acc, last_rej)]
+
+
+def _last_true(mask: np.ndarray) -> np.ndarray:
+    """(N,) int, index of the last True row per column, -1 where none."""
+    T = mask.shape[0]
+    rev = np.argmax(mask[::-1], axis=0)
+    return np.where(mask.any(axis=0), T - 1 - rev, -1)
 
 
 def first_crossing(prob: np.ndarray, threshold: np.ndarray | float, above: bool = True) -> np.ndarray:

@@ -20,7 +20,7 @@ from maintplan_cli.artifacts.beliefs import BeliefsData, ComponentBelief, Exclus
 from maintplan_cli.artifacts.detections import DetectionsData
 from maintplan_cli.artifacts.mpset import MPSetData
 from maintplan_cli.errors import InputError
-from maintplan_cli.fuse.bayes import FilterOptions, classify, first_crossing, run_filter
+from maintplan_cli.fuse.bayes import FilterOptions, classify, first_crossing, latched_states, run_filter
 from maintplan_cli.fuse.frames import dense_frames
 from maintplan_cli.fuse.posefusion import fuse_pose, moved_symbolic_pose
 from maintplan_cli.fuse.states import PlanStates
@@ -103,6 +103,7 @@ def fuse_beliefs(
     reach=None,
     placement: Pose | None = None,
     options: FuseOptions | None = None,
+    columns=None,
 ) -> FuseResult:
     """Fuse CAD with vision detections and judge visibility and accessibility per primitive.
 
@@ -122,6 +123,8 @@ def fuse_beliefs(
     reach : callable (position_world, direction_world) -> (ok, detail); None = not checked
     placement : assembly pose in the world frame (for ``reach``)
     options : thresholds
+    columns : the frames as ``FrameColumns`` (from ``read_detection_columns``); then
+        ``detections.frames`` is not read (large files skip building a model per detection)
 
     Returns
     -------
@@ -136,7 +139,7 @@ def fuse_beliefs(
     ids = list(components)
     p_miss = detections.p_miss if detections.p_miss is not None else opts.p_miss
     prior, trust = _priors_and_trust(ids, attributes, detections, opts, warnings)
-    frames = dense_frames(detections, ids, p_miss)
+    frames = dense_frames(columns if columns is not None else detections, ids, p_miss)
     if frames.unknown:
         n = sum(frames.unknown.values())
         warnings.append(
@@ -146,7 +149,10 @@ def fuse_beliefs(
     res = run_filter(frames.P, prior, clamp=opts.filter.clamp)
     prob, logodds = res.probability(), res.log_odds()
     final = res.final_probability()
-    states = classify(final, trust, opts.filter.p_reject)
+    if opts.filter.latch:
+        states = latched_states(prob, prior, trust, opts.filter.p_reject)
+    else:
+        states = classify(final, trust, opts.filter.p_reject)
     first = first_crossing(prob, trust[None, :]) if len(ids) else []
     updates = np.sum(~np.isnan(frames.P), axis=0)
 

@@ -62,18 +62,18 @@ def pose_offset(A: np.ndarray, B: np.ndarray) -> tuple[float, float]:
     return d, float(np.arccos(c))
 
 
-def fuse_pose(cad: np.ndarray, detections: list[tuple[int, float, list[float], list[float]]]) -> FusedPose | None:
+def fuse_pose(cad: np.ndarray, detections) -> FusedPose | None:
     """Mean of the supporting detections of one component, or None when there are none.
 
-    ``detections``: (frame index, p, position, quaternion) as collected by
-    :func:`maintplan_cli.fuse.frames.dense_frames`; ``cad``: (4, 4) CAD pose.
+    ``detections``: (frame index (k,), p (k,), position (k, 3), quaternion (k, 4)) as
+    collected by :func:`maintplan_cli.fuse.frames.dense_frames`; ``cad``: (4, 4) CAD pose.
     """
-    rows = [d for d in detections if d[1] > P_SUPPORT]
-    if not rows:
+    _, p, pos, quat = detections
+    keep = np.asarray(p) > P_SUPPORT
+    if not keep.any():
         return None
-    w = np.array([r[1] for r in rows])
-    T = mean_pose([r[2] for r in rows], [r[3] for r in rows], w)
-    return FusedPose(T, pose_offset(np.asarray(cad, dtype=float), T), len(rows))
+    T = mean_pose(np.asarray(pos)[keep], np.asarray(quat)[keep], np.asarray(p)[keep])
+    return FusedPose(T, pose_offset(np.asarray(cad, dtype=float), T), int(keep.sum()))
 
 
 def moved_symbolic_pose(pose, delta: np.ndarray):

@@ -131,3 +131,24 @@ def test_options_refuse_inconsistent_thresholds(kw):
     with pytest.raises(InputError):
         FilterOptions(**kw).check()
     FilterOptions().check()
+
+
+def test_numpy_loop_and_compiled_kernel_agree():
+    rng = np.random.default_rng(5)
+    P = rng.uniform(0.02, 0.98, size=(60, 9))
+    P[rng.random(P.shape) < 0.2] = np.nan
+    prior = rng.uniform(0.2, 0.8, size=9)
+    a = run_filter(P, prior, kernel="numpy")
+    b = run_filter(P, prior, kernel="numba")
+    np.testing.assert_allclose(a.history, b.history, rtol=1e-13)
+    np.testing.assert_allclose(a.final, b.final, rtol=1e-13)
+
+
+def test_latched_states_keep_the_last_threshold_reached():
+    from maintplan_cli.fuse.bayes import latched_states
+
+    prob = np.array([[0.95, 0.5, 0.5, 0.1], [0.7, 0.5, 0.95, 0.5], [0.5, 0.5, 0.1, 0.6]])
+    states = latched_states(prob, np.full(4, 0.5), 0.9, 0.15)
+    # reached trust then dropped: still accepted; never reached: uncertain; trust then reject: rejected
+    assert states == ["accepted", "uncertain", "rejected", "rejected"]
+    assert latched_states(np.empty((0, 2)), np.array([0.95, 0.5]), 0.9, 0.15) == ["accepted", "uncertain"]

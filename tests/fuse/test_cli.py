@@ -154,3 +154,19 @@ def test_inconsistent_thresholds_exit_1(tmp_path, mp):
     assert r.exit_code == 1 and "does not contain p_reject..p_trust = 0.15..0.99" in r.output and not out.exists()
     r, out = fuse(tmp_path, mp, det, "bel.json", "--p-trust", "0.99", "--no-clamp")
     assert r.exit_code == 0, r.output
+
+
+def test_fast_json_writer_equals_the_ordinary_one(tmp_path):
+    from maintplan_cli.artifacts.beliefs import Beliefs
+    from maintplan_cli.artifacts.io import dump_text, read_artifact
+    from maintplan_cli.fuse.output import write_beliefs
+    from tests.artifacts.examples import EXAMPLES
+
+    art = EXAMPLES["maintplan.beliefs"]()
+    art = art.model_copy(update={"data": art.data.model_copy(update={"times": [0.0, 0.5]})})
+    out = tmp_path / "b.json"
+    write_beliefs(out, art)
+    assert json.loads(out.read_text()) == json.loads(dump_text(read_artifact(out, Beliefs), "json"))
+    assert read_artifact(out, Beliefs).data == art.data
+    write_beliefs(tmp_path / "b.yaml", art)
+    assert read_artifact(tmp_path / "b.yaml", Beliefs).data == art.data
