@@ -1,0 +1,193 @@
+"""DH parameter tables: standard and modified convention, built-in UR5 and Panda, YAML.
+
+A DH YAML file::
+
+    name: my_arm
+    convention: standard          # or modified (Craig)
+    # one row per joint: a (m), alpha (rad), d (m), theta_offset (rad), q_min, q_max
+    # and optionally a 7th column, the link's collision radius (m)
+    dh:
+      - [0.0, 1.5708, 0.089, 0.0, -3.14, 3.14, 0.06]
+    tool_length: 0.15             # optional: a tool along the flange z axis
+    max_velocity: [3.1, ...]      # optional, rad/s
+    max_acceleration: [8, ...]    # optional, rad/s^2
+
+Errors name the file and line (``arm.yaml:7: dh row 3 has 5 columns ...``).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from maintplan_cli.errors import InputError
+from maintplan_cli.pathplan.robots import Robot, rot_x, rot_z, trans
+
+_COLS = "a, alpha, d, theta_offset, q_min, q_max"
+
+# UR5 (Universal Robots' published DH, standard convention) and Franka Panda (Franka's
+# published DH, modified/Craig convention, flange 0.107 m beyond joint 7).
+UR5_DH = [
+    [0.0, np.pi / 2, 0.089159, 0.0], [-0.425, 0.0, 0.0, 0.0], [-0.39225, 0.0, 0.0, 0.0],
+    [0.0, np.pi / 2, 0.10915, 0.0], [0.0, -np.pi / 2, 0.09465, 0.0], [0.0, 0.0, 0.0823, 0.0],
+]
+UR5_RADII = [0.06, 0.06, 0.05, 0.045, 0.045, 0.04]
+PANDA_DH = [
+    [0.0, 0.0, 0.333, 0.0], [0.0, -np.pi / 2, 0.0, 0.0], [0.0, np.pi / 2, 0.316, 0.0],
+    [0.0825, np.pi / 2, 0.0, 0.0], [-0.0825, -np.pi / 2, 0.384, 0.0], [0.0, np.pi / 2, 0.0, 0.0],
+    [0.088, np.pi / 2, 0.0, 0.0],
+]
+PANDA_LIMITS = [[-2.8973, 2.8973], [-1.7628, 1.7628], [-2.8973, 2.8973], [-3.0718, -0.0698],
+                [-2.8973, 2.8973], [-0.0175, 3.7525], [-2.8973, 2.8973]]
+PANDA_RADII = [0.08, 0.08, 0.07, 0.07, 0.07, 0.06, 0.05]
+BUILTIN = ("ur5", "panda")
+
+
+def chain_from_dh(rows, *, convention: str = "standard", limits=None, radii=None, name: str = "dh",
+                  flange: float = 0.0, max_velocity=None, max_acceleration=None) -> Robot:
+    """A chain from (n, 4) rows ``[a, alpha, d, theta_offset]``, with link geometry.
+
+    Standard: ``T_i = Rz(q + θ0) Tz(d) Tx(a) Rx(α)``; modified: ``Rx(α) Tx(a) Rz(q + θ0) Tz(d)``.
+    ``flange`` adds a fixed offset along the last z axis (Panda: 0.107 m).
+    """
+    rows = np.asarray(rows, dtype=float)
+    n = rows.shape[0]
+    A = np.zeros((n, 4, 4))
+    B = np.zeros((n, 4, 4))
+    for i, (a, al, d, th) in enumerate(rows):
+        if convention == "standard":
+            A[i] = np.eye(4)
+            B[i] = rot_z(th) @ trans(z=d) @ trans(x=a) @ rot_x(al)
+        elif convention == "modified":
+            A[i] = rot_x(al) @ trans(x=a)
+            B[i] = rot_z(th) @ trans(z=d)
+        else:
+            raise InputError(f"DH convention {convention!r}: use standard or modified")
+    if flange:
+        B[-1] = B[-1] @ trans(z=flange)
+    lim = np.tile([-2 * np.pi, 2 * np.pi], (n, 1)) if limits is None else np.asarray(limits, dtype=float)
+    r = Robot(name=name, A=A, B=B, axis=np.tile([0.0, 0.0, 1.0], (n, 1)), jtype=np.zeros(n, np.int64), limits=lim,
+              joint_names=[f"joint_{i + 1}" for i in range(n)],
+              max_velocity=None if max_velocity is None else np.asarray(max_velocity, float),
+              max_acceleration=None if max_acceleration is None else np.asarray(max_acceleration, float))
+    add_link_geometry(r, [0.05] * n if radii is None else radii)
+    return r
+
+
+def add_link_geometry(r: Robot, radii) -> None:
+    """Spheres along each link's segment (origin i-1 -> origin i) and a box inside them.
+
+    Sphere spacing is at most the radius, so the spheres cover a cylinder of radius
+    0.87 r; the box (half cross-section 0.6 r) lies inside it, which is what lets a
+    sphere that stage 1 clears skip stage 2. The box is attached to whichever frame the
+    segment is rigid in (frame i for standard DH, frame i-1 for modified DH).
+    """
+    n = r.A.shape[0]
+    rng = np.random.default_rng(0)
+    Fa = r.frames(np.zeros(n))[0]
+    Fb = r.frames(np.clip(rng.uniform(-1, 1, n), r.limits[:, 0], r.limits[:, 1]))[0]
+    rows, rad, bpose, bhalf, bframe, blink = [], [], [], [], [], []
+    for i in range(1, n + 1):
+        ri = float(radii[i - 1])
+        L = float(np.linalg.norm(Fa[i][:3, 3] - Fa[i - 1][:3, 3]))
+        k = max(int(np.ceil(L / ri)), 1)
+        # the first link stands on the robot's mount: only its top (the shoulder) gets a
+        # sphere, no box, or every arm would collide with the table it is bolted to
+        for t in ([1.0] if i == 1 else np.linspace(1.0 / k, 1.0, k)):
+            rows.append([1, i, t, 0, 0, 0, i])
+            rad.append(ri)
+        if i == 1:
+            continue
+        for f, other in ((i, i - 1), (i - 1, i)):  # which frame is the segment rigid in?
+            pa = np.linalg.inv(Fa[f]) @ Fa[other][:, 3]
+            pb = np.linalg.inv(Fb[f]) @ Fb[other][:, 3]
+            if np.allclose(pa, pb, atol=1e-9):
+                mid, u = 0.5 * pa[:3], pa[:3]
+                h = 0.6 * ri
+                T = np.eye(4)
+                T[:3, :3] = _basis(u)
+                T[:3, 3] = mid
+                bpose.append(T)
+                bhalf.append([0.5 * L + h, h, h])
+                bframe.append(f)
+                blink.append(i)
+                break
+    r.spheres, r.sphere_r = np.array(rows, float), np.array(rad, float)
+    r.box_pose = np.array(bpose).reshape(-1, 4, 4)
+    r.box_half = np.array(bhalf, float).reshape(-1, 3)
+    r.box_frame = np.array(bframe, np.int64)
+    r.box_link = np.array(blink, np.int64)
+
+
+def _basis(u) -> np.ndarray:
+    """Rotation whose x axis is along u (any x when u is zero)."""
+    u = np.asarray(u, float)
+    nu = np.linalg.norm(u)
+    x = u / nu if nu > 1e-12 else np.array([1.0, 0, 0])
+    t = np.array([0, 0, 1.0]) if abs(x[2]) < 0.9 else np.array([1.0, 0, 0])
+    y = np.cross(t, x)
+    y /= np.linalg.norm(y)
+    return np.column_stack([x, y, np.cross(x, y)])
+
+
+def builtin(name: str) -> Robot:
+    if name == "ur5":
+        return chain_from_dh(UR5_DH, convention="standard", radii=UR5_RADII, name="ur5",
+                             max_velocity=[3.15] * 6, max_acceleration=[8.0] * 6)
+    if name == "panda":
+        return chain_from_dh(PANDA_DH, convention="modified", limits=PANDA_LIMITS, radii=PANDA_RADII,
+                             name="panda", flange=0.107, max_velocity=[2.175] * 4 + [2.61] * 3,
+                             max_acceleration=[15, 7.5, 10, 12.5, 15, 20, 20])
+    raise InputError(f"unknown built-in robot {name!r} (use one of {', '.join(BUILTIN)})")
+
+
+def load_dh_yaml(path: str | Path) -> Robot:
+    """Read a DH table; errors carry ``file:line``."""
+    p = Path(path)
+    try:
+        text = p.read_text()
+        root = yaml.compose(text)
+    except OSError as exc:
+        raise InputError(f"{p}: cannot read the DH table ({exc.strerror})") from None
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f"{p}:{mark.line + 1}" if mark else str(p)
+        raise InputError(f"{where}: not valid YAML ({getattr(exc, 'problem', exc)})") from None
+    if not isinstance(root, yaml.MappingNode):
+        raise InputError(f"{p}:1: a DH table is a mapping with a 'dh' list of rows ({_COLS})")
+    nodes = {k.value: v for k, v in root.value}
+    doc = yaml.safe_load(text)
+    if "dh" not in nodes or not isinstance(nodes["dh"], yaml.SequenceNode) or not nodes["dh"].value:
+        raise InputError(f"{p}:{root.start_mark.line + 1}: missing 'dh': a list of rows [{_COLS}]")
+    rows, lims, radii = [], [], []
+    for i, item in enumerate(nodes["dh"].value):
+        line = item.start_mark.line + 1
+        if not isinstance(item, yaml.SequenceNode):
+            raise InputError(f"{p}:{line}: dh row {i + 1} must be a list [{_COLS}]")
+        k = len(item.value)
+        if k not in (6, 7):
+            raise InputError(f"{p}:{line}: dh row {i + 1} has {k} columns; expected 6 ({_COLS}) or 7 (+ link radius)")
+        try:
+            vals = [float(yaml.safe_load(yaml.serialize(v))) for v in item.value]
+        except (TypeError, ValueError):
+            raise InputError(f"{p}:{line}: dh row {i + 1}: every column must be a number") from None
+        if vals[4] >= vals[5]:
+            raise InputError(f"{p}:{line}: dh row {i + 1}: q_min {vals[4]} must be below q_max {vals[5]}")
+        rows.append(vals[:4])
+        lims.append(vals[4:6])
+        radii.append(vals[6] if k == 7 else 0.05)
+    conv = str(doc.get("convention", "standard"))
+    if conv not in ("standard", "modified"):
+        line = nodes["convention"].start_mark.line + 1
+        raise InputError(f"{p}:{line}: convention {conv!r}: use standard or modified")
+    n = len(rows)
+    for key in ("max_velocity", "max_acceleration"):
+        if key in doc and (not isinstance(doc[key], list) or len(doc[key]) != n):
+            raise InputError(f"{p}:{nodes[key].start_mark.line + 1}: {key} needs {n} numbers (one per joint)")
+    r = chain_from_dh(rows, convention=conv, limits=lims, radii=radii, name=str(doc.get("name", p.stem)),
+                      max_velocity=doc.get("max_velocity"), max_acceleration=doc.get("max_acceleration"))
+    if doc.get("tool_length"):
+        r = r.attach(length=float(doc["tool_length"]))
+    return r

@@ -1,0 +1,278 @@
+"""Compiled Greedy best-first and A* on nested power-of-two lattices (numba).
+
+Lattice: every node is a point ``origin + u * unit`` of the finest lattice (``unit`` =
+s_min for adaptive steps, the fixed step otherwise), anchored at the map origin. A node
+belongs to level l when all of u is divisible by 2^l; it expands with step
+``unit * 2^l`` where l is the largest level at most the local ASD level that the node
+belongs to. So lattices of neighbouring regions are nested: a node on a region border
+lies on both, and a coarse node walking into a fine region lands on the fine lattice.
+
+Data structures are flat arrays: an open-addressing hash table (lattice key -> node
+id), an array binary heap of (f, node) with lazy deletion, node arrays that double
+when full. Expansion cost is a few hundred ns plus the collision checks.
+f = w_g * g + h with h the Euclidean distance to the goal: w_g = 1 is A*, w_g = 0 Greedy.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from maintplan_cli.pathplan.kernels_ik import realize
+from maintplan_cli.pathplan.kernels_robot import clearance_at, edge_ok, step_at
+
+_OFF = 1 << 20
+_EMPTY = -1
+_BAD = -2  # a lattice point whose state is invalid
+
+
+@njit(cache=True, inline="always")
+def _key(u0, u1, u2):
+    return ((u0 + _OFF) << 42) | ((u1 + _OFF) << 21) | (u2 + _OFF)
+
+
+@njit(cache=True)
+def _ht_find(keys, key):
+    mask = keys.shape[0] - 1
+    h = ((key ^ (key >> 29)) * 0x9E3779B1) & mask
+    while True:
+        k = keys[h]
+        if k == key or k == _EMPTY:
+            return h
+        h = (h + 1) & mask
+
+
+@njit(cache=True)
+def _ht_grow(keys, vals):
+    nk = np.full(keys.shape[0] * 2, _EMPTY, np.int64)
+    nv = np.zeros(keys.shape[0] * 2, np.int64)
+    for i in range(keys.shape[0]):
+        if keys[i] != _EMPTY:
+            h = _ht_find(nk, keys[i])
+            nk[h] = keys[i]
+            nv[h] = vals[i]
+    return nk, nv
+
+
+@njit(cache=True, inline="always")
+def _push(hf, hn, size, f, node):
+    i = size
+    hf[i] = f
+    hn[i] = node
+    while i > 0:
+        p = (i - 1) >> 1
+        if hf[p] <= hf[i]:
+            break
+        hf[p], hf[i] = hf[i], hf[p]
+        hn[p], hn[i] = hn[i], hn[p]
+        i = p
+    return size + 1
+
+
+@njit(cache=True, inline="always")
+def _pop(hf, hn, size):
+    node = hn[0]
+    size -= 1
+    hf[0] = hf[size]
+    hn[0] = hn[size]
+    i = 0
+    while True:
+        l_ = 2 * i + 1
+        if l_ >= size:
+            break
+        c = l_
+        if l_ + 1 < size and hf[l_ + 1] < hf[l_]:
+            c = l_ + 1
+        if hf[i] <= hf[c]:
+            break
+        hf[c], hf[i] = hf[i], hf[c]
+        hn[c], hn[i] = hn[i], hn[c]
+        i = c
+    return node, size
+
+
+@njit(cache=True)
+def _level(u, lmax):
+    """Largest l <= lmax with every coordinate of u divisible by 2^l."""
+    l_ = 0
+    while l_ < lmax:
+        m = 1 << (l_ + 1)
+        if (u[0] % m) != 0 or (u[1] % m) != 0 or (u[2] % m) != 0:
+            break
+        l_ += 1
+    return l_
+
+
+@njit(cache=True)
+def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, spacing, out_stats):
+    """Search from xs to xg; returns (node positions (k, 3), configurations (k, dof)).
+
+    An empty result means no path within ``max_exp`` expansions. ``out_stats`` (4,)
+    receives [expanded, generated, closest distance to the goal reached (m), success].
+    """
+    dof = qs.shape[0]
+    n = M[0].shape[0]
+    F = np.empty((n + 2, 4, 4))
+    P = np.empty((n + 2, 4, 4))
+    C = np.empty((M[7].shape[0], 3))
+    cap = 1 << 12
+    X = np.empty((cap, 3))
+    Q = np.empty((cap, dof))
+    U = np.zeros((cap, 3), np.int64)
+    G = np.empty(cap)
+    par = np.empty(cap, np.int64)
+    closed = np.zeros(cap, np.bool_)
+    keys = np.full(1 << 14, _EMPTY, np.int64)
+    vals = np.zeros(1 << 14, np.int64)
+    n_keys = 0
+    hcap = 1 << 14
+    hf = np.empty(hcap)
+    hn = np.empty(hcap, np.int64)
+    hsize = 0
+    qn = np.empty(dof)
+    u = np.empty(3, np.int64)
+    xt = np.empty(3)
+    # node 0 = start, node 1 = goal (reached through a checked straight edge)
+    X[0] = xs
+    Q[0] = qs
+    X[1] = xg
+    Q[1] = qg
+    G[0] = 0.0
+    G[1] = 1e300
+    par[0] = -1
+    par[1] = -1
+    nn = 2
+    d0 = np.sqrt(np.sum((xs - xg) ** 2))
+    hsize = _push(hf, hn, hsize, d0, 0)
+    best = d0
+    expanded = 0
+    generated = 0
+    found = False
+    while hsize > 0 and expanded < max_exp:
+        i, hsize = _pop(hf, hn, hsize)
+        if closed[i]:
+            continue
+        closed[i] = True
+        if i == 1:
+            found = True
+            break
+        expanded += 1
+        xi = X[i]
+        dg = np.sqrt(np.sum((xi - xg) ** 2))
+        if dg < best:
+            best = dg
+        s_loc = step_at(xi[0], xi[1], xi[2], E)
+        lloc = 0
+        while lloc < lmax_cap and unit * (1 << (lloc + 1)) <= s_loc * 1.0000001:
+            lloc += 1
+        if i == 0:
+            lvl = lloc
+        else:
+            lvl = _level(U[i], lloc)
+        st = unit * (1 << lvl)
+        # the goal is a successor of every node within one lattice diagonal of it
+        if dg <= st * 1.7320509 + 1e-9 and not closed[1]:
+            gn = G[i] + dg
+            if gn < G[1]:
+                ok = realize(xg, Q[i], qn, M, E, F, P, C) and edge_ok(Q[i], qn, M, E, F, P, C, spacing)
+                if ok:
+                    G[1] = gn
+                    par[1] = i
+                    Q[1] = qn
+                    if hsize + 1 >= hcap:
+                        hcap *= 2
+                        hf = np.concatenate((hf, np.empty(hcap - hf.shape[0])))
+                        hn = np.concatenate((hn, np.empty(hcap - hn.shape[0], np.int64)))
+                    hsize = _push(hf, hn, hsize, w_g * gn, 1)
+        m = 1 << lvl
+        # point robot: neighbours inside the node's safe ball need no check at all
+        safe = -1.0
+        if M[14][0] == 0.0:
+            safe = clearance_at(xi[0], xi[1], xi[2], E) - M[8][0] - 1.7321 * E[3][0]
+        if i == 0:  # the start is off the lattice: its successors are its cell's corners
+            nb = 8
+        else:
+            nb = 27
+        for c in range(nb):
+            if i == 0:
+                for r in range(3):
+                    base = int(np.floor((xs[r] - anchor[r]) / (unit * m))) * m
+                    u[r] = base + (m if (c >> r) & 1 else 0)
+            else:
+                if c == 13:
+                    continue
+                u[0] = U[i, 0] + (c // 9 - 1) * m
+                u[1] = U[i, 1] + ((c // 3) % 3 - 1) * m
+                u[2] = U[i, 2] + (c % 3 - 1) * m
+            key = _key(u[0], u[1], u[2])
+            h = _ht_find(keys, key)
+            j = vals[h] if keys[h] == key else _EMPTY
+            if j == _BAD:
+                continue
+            if j >= 0 and closed[j]:
+                continue
+            x0 = anchor[0] + u[0] * unit
+            x1 = anchor[1] + u[1] * unit
+            x2 = anchor[2] + u[2] * unit
+            ec = np.sqrt((x0 - xi[0]) ** 2 + (x1 - xi[1]) ** 2 + (x2 - xi[2]) ** 2)
+            gn = G[i] + ec
+            if j >= 0 and gn >= G[j]:
+                continue
+            generated += 1
+            xt[0], xt[1], xt[2] = x0, x1, x2
+            if ec < safe:
+                qn[0], qn[1], qn[2] = x0, x1, x2
+            elif not realize(xt, Q[i], qn, M, E, F, P, C):
+                if j < 0 and M[14][0] != 2.0:  # state invalid for every parent (no IK branch)
+                    keys[h] = key
+                    vals[h] = _BAD
+                    n_keys += 1
+                continue
+            elif not edge_ok(Q[i], qn, M, E, F, P, C, spacing):
+                continue
+            if j < 0:
+                if nn >= cap:
+                    cap *= 2
+                    X = np.concatenate((X, np.empty((cap - X.shape[0], 3))))
+                    Q = np.concatenate((Q, np.empty((cap - Q.shape[0], dof))))
+                    U = np.concatenate((U, np.zeros((cap - U.shape[0], 3), np.int64)))
+                    G = np.concatenate((G, np.empty(cap - G.shape[0])))
+                    par = np.concatenate((par, np.empty(cap - par.shape[0], np.int64)))
+                    closed = np.concatenate((closed, np.zeros(cap - closed.shape[0], np.bool_)))
+                j = nn
+                nn += 1
+                X[j] = xt
+                U[j] = u
+                keys[h] = key
+                vals[h] = j
+                n_keys += 1
+            Q[j] = qn
+            G[j] = gn
+            par[j] = i
+            if hsize + 1 >= hcap:
+                hcap *= 2
+                hf = np.concatenate((hf, np.empty(hcap - hf.shape[0])))
+                hn = np.concatenate((hn, np.empty(hcap - hn.shape[0], np.int64)))
+            hg = np.sqrt((x0 - xg[0]) ** 2 + (x1 - xg[1]) ** 2 + (x2 - xg[2]) ** 2)
+            hsize = _push(hf, hn, hsize, w_g * gn + hg, j)
+            if 2 * n_keys > keys.shape[0]:
+                keys, vals = _ht_grow(keys, vals)
+    out_stats[0] = expanded
+    out_stats[1] = generated
+    out_stats[2] = best
+    out_stats[3] = 1.0 if found else 0.0
+    if not found:
+        return np.empty((0, 3)), np.empty((0, dof))
+    k = 0
+    j = 1
+    while j >= 0:
+        k += 1
+        j = par[j]
+    PX = np.empty((k, 3))
+    PQ = np.empty((k, dof))
+    j = 1
+    for t in range(k - 1, -1, -1):
+        PX[t] = X[j]
+        PQ[t] = Q[j]
+        j = par[j]
+    return PX, PQ

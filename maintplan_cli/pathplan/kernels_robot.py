@@ -1,0 +1,383 @@
+"""Compiled kinematics and validity kernels (numba), shared by every planner.
+
+A robot reaches the kernels as a *model* tuple of arrays, an environment as an *env*
+tuple (built by :mod:`maintplan_cli.pathplan.model`); the planners' inner loops call
+:func:`realize` (make a planning state concrete: a configuration, IK included),
+:func:`valid_q` (two-stage collision check of one configuration) and
+:func:`edge_valid` (a straight motion at half-voxel spacing).
+
+Model tuple ``M`` (index: content)::
+
+    0 A      (n, 4, 4) fixed transform before joint i        (T_i = A_i J(q_i) B_i)
+    1 B      (n, 4, 4) fixed transform after joint i
+    2 axis   (n, 3)    unit joint axis in the frame after A_i
+    3 jtype  (n,)      0 revolute, 1 prismatic
+    4 base   (4, 4)    robot base in the world
+    5 tool   (4, 4)    TCP in the flange frame (tool + held part)
+    6 lim    (n, 2)    joint limits
+    7 sph    (m, 7)    [kind, frame, t, x, y, z, link]; kind 0 point in frame, 1 at t on
+                       the segment origin(frame-1) -> origin(frame)
+    8 srad   (m,)      sphere radii, m
+    9 pairs  (p, 2)    sphere pairs checked for self-collision
+    10 boxes (b, 4, 4) oriented box pose in its frame (rotation + centre)
+    11 bhalf (b, 3)    box half extents, m
+    12 bframe (b,)     frame of each box
+    13 link_box (L,)   box index of a link or -1 (a link's spheres must enclose its box)
+    14 info  (8,)      [mode, ik_iters, ik_tol, ik_lambda, orient, ...]; mode 0 point robot,
+                       1 arm joint space, 2 arm Cartesian (TCP planning with IK)
+    15 w     (n,)      lever arm of joint j: a bound of |dp| / |dq_j| for any robot point, m
+
+Env tuple ``E``: ``(clear (nx,ny,nz) f4, occ (nx,ny,nz) u1, origin (3,), res (1,),
+step (nx,ny,nz) f4, counters (4,) i8)`` where ``clear = edt_m - 0.5 res`` (the validity rule of
+../shared/data/scenes/README.md) and ``step`` is the local ASD stepsize per voxel.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+
+@njit(cache=True, inline="always")
+def _mul44(a, b, out):
+    for i in range(4):
+        for j in range(4):
+            out[i, j] = a[i, 0] * b[0, j] + a[i, 1] * b[1, j] + a[i, 2] * b[2, j] + a[i, 3] * b[3, j]
+
+
+@njit(cache=True, inline="always")
+def _mul3(a, ia, b, ib, out, io):
+    """out[io] = a[ia] @ b[ib] for stacks of 4x4 matrices (no views: views cost refcounts)."""
+    for i in range(4):
+        a0, a1, a2, a3 = a[ia, i, 0], a[ia, i, 1], a[ia, i, 2], a[ia, i, 3]
+        for j in range(4):
+            out[io, i, j] = a0 * b[ib, 0, j] + a1 * b[ib, 1, j] + a2 * b[ib, 2, j] + a3 * b[ib, 3, j]
+
+
+@njit(cache=True)
+def fk_frames(q, M, F, P):
+    """Frames of one configuration: F[0] base, F[i] after joint i, F[n+1] TCP.
+
+    ``P[i]`` (i < n) is the frame in which joint i rotates (F[i-1] A_i), used by the
+    Jacobian; ``P[n]`` and ``P[n+1]`` are scratch (P has n + 2 entries, no allocation).
+    """
+    A, B, axis, jtype, base, tool = M[0], M[1], M[2], M[3], M[4], M[5]
+    n = A.shape[0]
+    for r in range(4):
+        for c in range(4):
+            F[0, r, c] = base[r, c]
+    J, T = n, n + 1  # scratch slots of P
+    for i in range(n):
+        _mul3(F, i, A, i, P, i)
+        x, y, z = axis[i, 0], axis[i, 1], axis[i, 2]
+        for r in range(4):
+            for c in range(4):
+                P[J, r, c] = 1.0 if r == c else 0.0
+        if jtype[i] == 0:
+            c_, s_ = np.cos(q[i]), np.sin(q[i])
+            v = 1.0 - c_
+            P[J, 0, 0] = c_ + x * x * v
+            P[J, 0, 1] = x * y * v - z * s_
+            P[J, 0, 2] = x * z * v + y * s_
+            P[J, 1, 0] = y * x * v + z * s_
+            P[J, 1, 1] = c_ + y * y * v
+            P[J, 1, 2] = y * z * v - x * s_
+            P[J, 2, 0] = z * x * v - y * s_
+            P[J, 2, 1] = z * y * v + x * s_
+            P[J, 2, 2] = c_ + z * z * v
+        else:
+            P[J, 0, 3] = x * q[i]
+            P[J, 1, 3] = y * q[i]
+            P[J, 2, 3] = z * q[i]
+        _mul3(P, i, P, J, P, T)
+        _mul3(P, T, B, i, F, i + 1)
+    for r in range(4):
+        a0, a1, a2, a3 = F[n, r, 0], F[n, r, 1], F[n, r, 2], F[n, r, 3]
+        for c in range(4):
+            F[n + 1, r, c] = a0 * tool[0, c] + a1 * tool[1, c] + a2 * tool[2, c] + a3 * tool[3, c]
+
+
+@njit(cache=True)
+def sphere_centres(M, F, C):
+    sph = M[7]
+    for k in range(sph.shape[0]):
+        f = int(sph[k, 1])
+        if sph[k, 0] == 0.0:
+            for r in range(3):
+                C[k, r] = F[f, r, 0] * sph[k, 3] + F[f, r, 1] * sph[k, 4] + F[f, r, 2] * sph[k, 5] + F[f, r, 3]
+        else:
+            t = sph[k, 2]
+            for r in range(3):
+                C[k, r] = (1.0 - t) * F[f - 1, r, 3] + t * F[f, r, 3]
+
+
+@njit(cache=True, inline="always")
+def clearance_at(x, y, z, E):
+    """clear[voxel(p)] (m), or -1 outside the map."""
+    clear, origin, res = E[0], E[2], E[3][0]
+    i = int(np.floor((x - origin[0]) / res))
+    j = int(np.floor((y - origin[1]) / res))
+    k = int(np.floor((z - origin[2]) / res))
+    if i < 0 or j < 0 or k < 0 or i >= clear.shape[0] or j >= clear.shape[1] or k >= clear.shape[2]:
+        return -1.0
+    return clear[i, j, k]
+
+
+@njit(cache=True, inline="always")
+def step_at(x, y, z, E):
+    """Local ASD stepsize at p (m); the step of the nearest border voxel outside the map."""
+    st, origin, res = E[4], E[2], E[3][0]
+    i = min(max(int(np.floor((x - origin[0]) / res)), 0), st.shape[0] - 1)
+    j = min(max(int(np.floor((y - origin[1]) / res)), 0), st.shape[1] - 1)
+    k = min(max(int(np.floor((z - origin[2]) / res)), 0), st.shape[2] - 1)
+    return st[i, j, k]
+
+
+@njit(cache=True)
+def box_hits_voxels(T, half, E, cx, cy, cz, rad):
+    """Stage 2: does the oriented box (pose T, half extents) overlap an occupied voxel
+    inside the cube of the sphere (cx, cy, cz, rad)?
+
+    The link's spheres cover its box, and spheres that passed stage 1 cover only free
+    space, so a collision of the box can only lie inside a failed sphere: the exact
+    separating-axis test (15 axes) runs on the occupied voxels of that sphere's cube
+    that also lie in the box's axis-aligned bounds.
+    """
+    occ, origin, res = E[1], E[2], E[3][0]
+    lo0 = lo1 = lo2 = 0
+    hi0 = hi1 = hi2 = 0
+    cc = (cx, cy, cz)
+    for r in range(3):
+        ext = abs(T[r, 0]) * half[0] + abs(T[r, 1]) * half[1] + abs(T[r, 2]) * half[2]
+        a = max(T[r, 3] - ext, cc[r] - rad)
+        b = min(T[r, 3] + ext, cc[r] + rad)
+        if a > b:
+            return False
+        la = int(np.floor((a - origin[r]) / res))
+        hb = int(np.floor((b - origin[r]) / res))
+        if la < 0 or hb >= occ.shape[r]:
+            return True  # leaves the map: the workspace bound is an obstacle
+        if r == 0:
+            lo0, hi0 = la, hb
+        elif r == 1:
+            lo1, hi1 = la, hb
+        else:
+            lo2, hi2 = la, hb
+    h = 0.5 * res
+    absR = np.empty((3, 3))
+    for r in range(3):
+        for c in range(3):
+            absR[r, c] = abs(T[r, c]) + 1e-12
+    d = np.empty(3)
+    for i in range(lo0, hi0 + 1):
+        for j in range(lo1, hi1 + 1):
+            for k in range(lo2, hi2 + 1):
+                if occ[i, j, k] == 0:
+                    continue
+                d[0] = T[0, 3] - (origin[0] + (i + 0.5) * res)
+                d[1] = T[1, 3] - (origin[1] + (j + 0.5) * res)
+                d[2] = T[2, 3] - (origin[2] + (k + 0.5) * res)
+                sep = False
+                for a in range(3):  # world axes (the voxel's)
+                    if abs(d[a]) > h + absR[a, 0] * half[0] + absR[a, 1] * half[1] + absR[a, 2] * half[2]:
+                        sep = True
+                        break
+                if not sep:
+                    for b in range(3):  # box axes
+                        proj = abs(d[0] * T[0, b] + d[1] * T[1, b] + d[2] * T[2, b])
+                        if proj > h * (absR[0, b] + absR[1, b] + absR[2, b]) + half[b]:
+                            sep = True
+                            break
+                if not sep:
+                    for a in range(3):  # cross products e_a x u_b
+                        a1, a2 = (a + 1) % 3, (a + 2) % 3
+                        for b in range(3):
+                            b1, b2 = (b + 1) % 3, (b + 2) % 3
+                            proj = abs(d[a2] * T[a1, b] - d[a1] * T[a2, b])
+                            ra = h * (absR[a2, b] + absR[a1, b])
+                            rb = half[b1] * absR[a, b2] + half[b2] * absR[a, b1]
+                            if proj > ra + rb:
+                                sep = True
+                                break
+                        if sep:
+                            break
+                if not sep:
+                    return True
+    return False
+
+
+@njit(cache=True, inline="always")
+def valid_q(q, M, E, F, P, C):
+    """Two-stage validity of one configuration (point robot: q is the centre).
+
+    The point robot's test is inlined into the planners (one distance-field read);
+    arms go through :func:`valid_arm`. ``E[5][0]`` counts the checks (for t_c).
+    """
+    E[5][0] += 1
+    if M[14][0] == 0.0:
+        return clearance_at(q[0], q[1], q[2], E) > M[8][0]
+    return valid_arm(q, M, E, F, P, C)
+
+
+@njit(cache=True)
+def valid_arm(q, M, E, F, P, C):
+    """Two-stage validity of an arm configuration.
+
+    Stage 1: every sphere's clearance in the distance field; a sphere clearly free
+    passes. Stage 2: a link whose sphere failed is checked with its oriented box
+    against the occupied voxels (links without a box collide). Then joint limits and
+    self-collision between the sphere pairs in ``M[9]``.
+    """
+    srad = M[8]
+    lim = M[6]
+    n = lim.shape[0]
+    for i in range(n):
+        if q[i] < lim[i, 0] or q[i] > lim[i, 1]:
+            return False
+    fk_frames(q, M, F, P)
+    sphere_centres(M, F, C)
+    sph, link_box = M[7], M[13]
+    boxes, bhalf, bframe = M[10], M[11], M[12]
+    T = P[n]  # scratch once FK is done
+    for k in range(sph.shape[0]):
+        c = clearance_at(C[k, 0], C[k, 1], C[k, 2], E)
+        if c <= srad[k]:
+            b = link_box[int(sph[k, 6])]
+            if c < 0.0 or b < 0:
+                return False
+            _mul44(F[int(bframe[b])], boxes[b], T)
+            if box_hits_voxels(T, bhalf[b], E, C[k, 0], C[k, 1], C[k, 2], srad[k]):
+                return False
+    pairs = M[9]
+    for p in range(pairs.shape[0]):
+        a, b = pairs[p, 0], pairs[p, 1]
+        dx = C[a, 0] - C[b, 0]
+        dy = C[a, 1] - C[b, 1]
+        dz = C[a, 2] - C[b, 2]
+        rr = srad[a] + srad[b]
+        if dx * dx + dy * dy + dz * dz < rr * rr:
+            return False
+    return True
+
+
+@njit(cache=True)
+def margin(q, M, E, F, P, C):
+    """min over spheres of (clearance - radius) at q, m (negative: stage 1 fails)."""
+    srad = M[8]
+    if M[14][0] == 0.0:
+        return clearance_at(q[0], q[1], q[2], E) - srad[0]
+    fk_frames(q, M, F, P)
+    sphere_centres(M, F, C)
+    m = 1e300
+    for k in range(C.shape[0]):
+        c = clearance_at(C[k, 0], C[k, 1], C[k, 2], E) - srad[k]
+        if c < m:
+            m = c
+    return m
+
+
+@njit(cache=True)
+def motion_bound(qa, qb, M):
+    """Upper bound (m) of how far any point of the robot moves from qa to qb.
+
+    Point robot: the Euclidean distance. Arm: sum_j w_j |dq_j| with w_j = ``M[15][j]``
+    the lever arm of joint j.
+    """
+    info = M[14]
+    if info[0] == 0.0:
+        s = 0.0
+        for r in range(3):
+            s += (qb[r] - qa[r]) ** 2
+        return np.sqrt(s)
+    w = M[15]
+    s = 0.0
+    for i in range(qa.shape[0]):
+        s += w[i] * abs(qb[i] - qa[i])
+    return s
+
+
+@njit(cache=True)
+def edge_valid(qa, qb, M, E, F, P, C, spacing):
+    """Straight motion qa -> qb sampled so no robot point moves more than ``spacing``.
+
+    The end state qb is checked first (usually the new one), then interior samples in
+    bisection order, which finds collisions early. qa is assumed valid.
+    """
+    L = motion_bound(qa, qb, M)
+    # Safe ball: the clearance is 1-Lipschitz up to the voxel discretisation, so when
+    # every sphere at qa keeps more than L + sqrt(3) res of clearance, no point of the
+    # motion can violate the validity rule (qa itself is assumed valid).
+    if L < margin(qa, M, E, F, P, C) - 1.7321 * E[3][0]:
+        return True
+    nseg = max(int(np.ceil(L / spacing)), 1)
+    if not valid_q(qb, M, E, F, P, C):
+        return False
+    if nseg == 1:
+        return True
+    dof = qa.shape[0]
+    q = np.empty(dof)
+    # bisection (van der Corput) order over the interior samples 1..nseg-1
+    step = 1
+    while step < nseg:
+        step *= 2
+    while step > 1:
+        half = step // 2
+        for i in range(half, nseg, step):
+            t = i / nseg
+            for r in range(dof):
+                q[r] = qa[r] + t * (qb[r] - qa[r])
+            if not valid_q(q, M, E, F, P, C):
+                return False
+        step = half
+    return True
+
+
+@njit(cache=True, inline="always")
+def _edge_point(qa, qb, E, rad, spacing):
+    """edge_valid for the point robot, inlined into the planners (no calls, no tuples)."""
+    dx, dy, dz = qb[0] - qa[0], qb[1] - qa[1], qb[2] - qa[2]
+    L = np.sqrt(dx * dx + dy * dy + dz * dz)
+    E[5][0] += 1
+    if L < clearance_at(qa[0], qa[1], qa[2], E) - rad - 1.7321 * E[3][0]:
+        return True  # safe ball (see edge_valid)
+    nseg = max(int(np.ceil(L / spacing)), 1)
+    for i in range(nseg, 0, -1):
+        t = i / nseg
+        E[5][0] += 1
+        if clearance_at(qa[0] + t * dx, qa[1] + t * dy, qa[2] + t * dz, E) <= rad:
+            return False
+    return True
+
+
+@njit(cache=True, inline="always")
+def edge_ok(qa, qb, M, E, F, P, C, spacing):
+    """The planners' edge test: inlined point-robot path, else :func:`edge_valid`."""
+    if M[14][0] == 0.0:
+        return _edge_point(qa, qb, E, M[8][0], spacing)
+    return edge_valid(qa, qb, M, E, F, P, C, spacing)
+
+
+@njit(cache=True)
+def valid_batch(Q, M, E):
+    """(k, dof) configurations -> (k,) bool."""
+    n = M[0].shape[0]
+    F = np.empty((n + 2, 4, 4))
+    P = np.empty((n + 2, 4, 4))
+    C = np.empty((M[7].shape[0], 3))
+    out = np.empty(Q.shape[0], np.bool_)
+    q = np.empty(Q.shape[1])
+    for i in range(Q.shape[0]):
+        q[:] = Q[i]
+        out[i] = valid_q(q, M, E, F, P, C)
+    return out
+
+
+@njit(cache=True)
+def fk_batch(Q, M):
+    """(k, n) -> (k, n+2, 4, 4): every frame (base, joints, TCP) of every configuration."""
+    n = M[0].shape[0]
+    out = np.empty((Q.shape[0], n + 2, 4, 4))
+    P = np.empty((n + 2, 4, 4))
+    for i in range(Q.shape[0]):
+        fk_frames(Q[i], M, out[i], P)
+    return out

@@ -1,0 +1,189 @@
+"""Compiled RRT and RRT-Connect (numba) whose range is the local ASD stepsize.
+
+The kernels run a *chunk* of iterations on trees held in caller-owned arrays, so the
+Python driver (:mod:`maintplan_cli.pathplan.rrt`) can enforce the time limit between
+chunks, grow the arrays and draw the random numbers from the one seeded generator.
+A planning state x lives in the planning space (TCP position, or the joint vector in
+joint space); each node also stores its configuration q and TCP position.
+Distances are weighted (``wx``): in joint space by the joints' lever arms, so the
+range, like the ASD stepsize, is in metres of robot motion.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from maintplan_cli.pathplan.kernels_ik import realize, tcp_of
+from maintplan_cli.pathplan.kernels_robot import edge_ok, motion_bound, step_at
+
+TRAPPED, ADVANCED, REACHED = 0, 1, 2
+
+
+@njit(cache=True)
+def _nearest(X, n, xt, wx):
+    best, bi = 1e300, 0
+    D = X.shape[1]
+    for i in range(n):
+        s = 0.0
+        for r in range(D):
+            d = (X[i, r] - xt[r]) * wx[r]
+            s += d * d
+            if s >= best:
+                break
+        if s < best:
+            best, bi = s, i
+    return bi, np.sqrt(best)
+
+
+@njit(cache=True)
+def _extend(X, Q, T, Par, n, xt, wx, fixed_step, M, E, spacing, F, P, C, xn, qn, tn):
+    """One RRT extension of a tree of n nodes toward xt; returns (status, new index)."""
+    i, d = _nearest(X, n, xt, wx)
+    step = fixed_step if fixed_step > 0.0 else step_at(T[i, 0], T[i, 1], T[i, 2], E)
+    D = X.shape[1]
+    if d <= step:
+        for r in range(D):
+            xn[r] = xt[r]
+        status = REACHED
+    else:
+        f = step / d
+        for r in range(D):
+            xn[r] = X[i, r] + f * (xt[r] - X[i, r])
+        status = ADVANCED
+    if d < 1e-12:
+        return REACHED, i
+    if not realize(xn, Q[i], qn, M, E, F, P, C):
+        return TRAPPED, -1
+    if M[14][0] == 2.0 and motion_bound(Q[i], qn, M) > 4.0 * min(d, step) + 1e-3:
+        return TRAPPED, -1  # IK jumped to another branch: not a short motion
+    if not edge_ok(Q[i], qn, M, E, F, P, C, spacing):
+        return TRAPPED, -1
+    tcp_of(qn, xn, M, F, P, tn)
+    X[n, :] = xn
+    Q[n, :] = qn
+    T[n, :] = tn
+    Par[n] = i
+    return status, n
+
+
+@njit(cache=True)
+def birrt_chunk(XA, QA, TA, PA, XB, QB, TB, PB, cnt, U, lo, hi, wx, fixed_step, M, E, spacing):
+    """RRT-Connect (Kuffner & LaValle): extend one tree, connect the other, swap.
+
+    cnt : int64 [n_start_tree, n_goal_tree, a_is_goal_tree, i_start_conn, i_goal_conn].
+    U : (k, D) uniforms for k iterations. Returns 1 solved, 0 not yet, 2 arrays full.
+    """
+    D = XA.shape[1]
+    dof = QA.shape[1]
+    n = M[0].shape[0]
+    F = np.empty((n + 2, 4, 4))
+    P = np.empty((n + 2, 4, 4))
+    C = np.empty((M[7].shape[0], 3))
+    xr = np.empty(D)
+    xn = np.empty(D)
+    qn = np.empty(dof)
+    tn = np.empty(3)
+    cap = XA.shape[0]
+    for it in range(U.shape[0]):
+        if cnt[0] >= cap - 2 or cnt[1] >= cap - 2:
+            return 2
+        for r in range(D):
+            xr[r] = lo[r] + U[it, r] * (hi[r] - lo[r])
+        a_goal = cnt[2] == 1
+        if a_goal:
+            st, ia = _extend(XB, QB, TB, PB, cnt[1], xr, wx, fixed_step, M, E, spacing, F, P, C, xn, qn, tn)
+        else:
+            st, ia = _extend(XA, QA, TA, PA, cnt[0], xr, wx, fixed_step, M, E, spacing, F, P, C, xn, qn, tn)
+        if st != TRAPPED and ia >= 0:
+            if a_goal:
+                if ia == cnt[1]:
+                    cnt[1] += 1
+                xt = XB[ia].copy()
+            else:
+                if ia == cnt[0]:
+                    cnt[0] += 1
+                xt = XA[ia].copy()
+            # connect the other tree toward xt
+            while True:
+                if cnt[0] >= cap - 2 or cnt[1] >= cap - 2:
+                    return 2
+                if a_goal:
+                    s2, ib = _extend(XA, QA, TA, PA, cnt[0], xt, wx, fixed_step, M, E, spacing, F, P, C, xn, qn, tn)
+                    if ib == cnt[0]:
+                        cnt[0] += 1
+                else:
+                    s2, ib = _extend(XB, QB, TB, PB, cnt[1], xt, wx, fixed_step, M, E, spacing, F, P, C, xn, qn, tn)
+                    if ib == cnt[1]:
+                        cnt[1] += 1
+                if s2 != ADVANCED:
+                    break
+            if s2 == REACHED and ib >= 0:
+                if a_goal:
+                    cnt[3], cnt[4] = ib, ia
+                else:
+                    cnt[3], cnt[4] = ia, ib
+                return 1
+        cnt[2] = 1 - cnt[2]
+    return 0
+
+
+@njit(cache=True)
+def rrt_chunk(X, Q, T, Par, cnt, U, lo, hi, wx, fixed_step, goal, goal_bias, M, E, spacing, qgoal):
+    """RRT with goal bias; solved when a new node connects to the goal state.
+
+    cnt : int64 [n_nodes, goal_parent]; U : (k, D + 1) uniforms (the last one decides
+    the goal bias). ``qgoal`` is the goal configuration (joint space) or ignored.
+    Returns 1 solved (the goal is appended as node cnt[0]-1), 0 not yet, 2 full.
+    """
+    D = X.shape[1]
+    dof = Q.shape[1]
+    n = M[0].shape[0]
+    F = np.empty((n + 2, 4, 4))
+    P = np.empty((n + 2, 4, 4))
+    C = np.empty((M[7].shape[0], 3))
+    xr = np.empty(D)
+    xn = np.empty(D)
+    qn = np.empty(dof)
+    tn = np.empty(3)
+    cap = X.shape[0]
+    for it in range(U.shape[0]):
+        if cnt[0] >= cap - 2:
+            return 2
+        if U[it, D] < goal_bias:
+            for r in range(D):
+                xr[r] = goal[r]
+        else:
+            for r in range(D):
+                xr[r] = lo[r] + U[it, r] * (hi[r] - lo[r])
+        st, i = _extend(X, Q, T, Par, cnt[0], xr, wx, fixed_step, M, E, spacing, F, P, C, xn, qn, tn)
+        if st == TRAPPED or i < 0:
+            continue
+        if i == cnt[0]:
+            cnt[0] += 1
+        step = fixed_step if fixed_step > 0.0 else step_at(T[i, 0], T[i, 1], T[i, 2], E)
+        d = 0.0
+        for r in range(D):
+            d += ((X[i, r] - goal[r]) * wx[r]) ** 2
+        d = np.sqrt(d)
+        if d <= step:
+            if d < 1e-12:
+                cnt[1] = i
+                return 1
+            if M[14][0] == 1.0:
+                for r in range(dof):
+                    qn[r] = qgoal[r]
+                ok = edge_ok(Q[i], qn, M, E, F, P, C, spacing)
+            else:
+                ok = realize(goal, Q[i], qn, M, E, F, P, C) and edge_ok(Q[i], qn, M, E, F, P, C, spacing)
+            if ok:
+                j = cnt[0]
+                X[j, :] = goal
+                Q[j, :] = qn
+                tcp_of(qn, goal, M, F, P, tn)
+                T[j, :] = tn
+                Par[j] = i
+                cnt[0] += 1
+                cnt[1] = j
+                return 1
+    return 0

@@ -1,0 +1,83 @@
+"""Pack a Robot and a PlanningMap into the array tuples the compiled kernels read.
+
+All arrays are C-contiguous float64 / int64 (float32 / uint8 for the grids), so every
+robot and map shares one compiled specialisation of each kernel.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+#: planning modes of the kernels
+POINT, JOINT, CARTESIAN = 0, 1, 2
+
+
+def _f(a, shape=None) -> np.ndarray:
+    a = np.ascontiguousarray(np.asarray(a, dtype=np.float64))
+    return a.reshape(shape) if shape is not None else a
+
+
+def self_collision_pairs(robot) -> np.ndarray:
+    """Sphere pairs checked for self-collision: links two or more apart (adjacent links
+    excluded), minus pairs already touching at the home configuration (touching by
+    design, like the wrist spheres of a UR5 - the same rule as an SRDF's "default")."""
+    if robot.self_pairs is not None:
+        return robot.self_pairs
+    if robot.is_point or len(robot.spheres) < 2:
+        robot.self_pairs = np.zeros((0, 2), np.int64)
+        return robot.self_pairs
+    from maintplan_cli.pathplan.kernels_robot import fk_batch, sphere_centres
+
+    M = robot_model(robot, mode=JOINT, pairs=np.zeros((0, 2), np.int64))
+    F = fk_batch(_f(robot.home(), (1, -1)), M)[0]
+    C = np.empty((len(robot.spheres), 3))
+    sphere_centres(M, F, C)
+    link = robot.spheres[:, 6].astype(int)
+    i, j = np.triu_indices(len(link), 1)
+    far = np.abs(link[i] - link[j]) >= 2
+    d = np.linalg.norm(C[i] - C[j], axis=1)
+    free = d > robot.sphere_r[i] + robot.sphere_r[j]
+    keep = far & free
+    robot.self_pairs = np.ascontiguousarray(np.column_stack([i[keep], j[keep]]).astype(np.int64)).reshape(-1, 2)
+    return robot.self_pairs
+
+
+def robot_model(robot, mode: int = JOINT, *, target=None, orient: bool = False, ik_iters: int = 60,
+                ik_tol: float = 1e-4, ik_lambda: float = 0.05, pairs=None, self_collision: bool = True, stage2: bool = True) -> tuple:
+    """The model tuple ``M`` of :mod:`kernels_robot` (see its docstring for the layout).
+
+    ``stage2=False`` drops the boxes: a sphere that fails stage 1 is a collision (the
+    pure sphere rule of ../shared/data/scenes/README.md).
+    """
+    if robot.is_point:
+        mode = POINT
+    if pairs is None:
+        pairs = self_collision_pairs(robot) if self_collision else np.zeros((0, 2), np.int64)
+    info = np.zeros(8)
+    info[:5] = [mode, ik_iters, ik_tol, ik_lambda, 1.0 if orient else 0.0]
+    n = robot.A.shape[0]
+    return (
+        _f(robot.A, (n, 4, 4)),
+        _f(robot.B, (n, 4, 4)),
+        _f(robot.axis, (n, 3)),
+        np.ascontiguousarray(robot.jtype, dtype=np.int64).reshape(n),
+        _f(robot.base, (4, 4)),
+        _f(robot.tool, (4, 4)),
+        _f(robot.limits, (n, 2)),
+        _f(robot.spheres, (-1, 7)),
+        _f(robot.sphere_r, (-1,)),
+        np.ascontiguousarray(pairs, dtype=np.int64).reshape(-1, 2),
+        _f(robot.box_pose, (-1, 4, 4)),
+        _f(robot.box_half, (-1, 3)),
+        np.ascontiguousarray(robot.box_frame, dtype=np.int64).reshape(-1),
+        np.ascontiguousarray(robot.link_box if stage2 else -np.ones(n + 2), dtype=np.int64),
+        info,
+        _f(robot.lever_arms(), (-1,)),
+        _f(np.eye(4) if target is None else target, (4, 4)),
+    )
+
+
+def env_tuple(pmap) -> tuple:
+    """The env tuple ``E``: clearance, occupancy, origin, resolution, local step."""
+    return (pmap.clear, pmap.occ_u8, _f(pmap.origin, (3,)), np.array([pmap.resolution], np.float64),
+            np.ascontiguousarray(pmap.step, dtype=np.float32), np.zeros(4, np.int64))

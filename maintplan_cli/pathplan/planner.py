@@ -1,0 +1,162 @@
+"""``plan_path``: one query, any planner, any robot, with the paper's metrics.
+
+The stage entry point. Planning states and spaces:
+
+- point robot (``sphere:R``): the state is the centre, ``cartesian`` only;
+- arm, ``cartesian``: the state is the TCP position; each new node gets an IK
+  solution warm-started from its parent and the whole arm is checked;
+- arm, ``joint``: the state is the joint vector; distances are weighted by the joints'
+  lever arms so the range, like the ASD stepsize, is metres of robot motion.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from maintplan_cli.errors import InputError, NoSolution, UsageError
+from maintplan_cli.pathplan.model import CARTESIAN, JOINT, POINT, env_tuple, robot_model
+
+PLANNERS = ("greedy", "astar", "rrt", "birrt")
+
+
+@dataclass
+class PlanOptions:
+    planner: str = "birrt"
+    step: str | float = "adaptive"
+    space: str = "cartesian"
+    time_limit: float = 1.0
+    goal_bias: float = 0.05
+    max_expansions: int = 5_000_000
+    stage2: bool = True
+    self_collision: bool = True
+    smooth: bool = True
+    orientation: bool = False  # hold the start TCP orientation in Cartesian arm planning
+
+
+@dataclass
+class PlanResult:
+    raw: np.ndarray  # (k, 3) TCP positions
+    raw_q: np.ndarray  # (k, dof) configurations (the positions for a point robot)
+    smoothed: np.ndarray
+    smoothed_q: np.ndarray
+    metrics: dict = field(default_factory=dict)
+
+
+def _fmt(p) -> str:
+    return "(" + ", ".join(f"{v:.4g}" for v in np.asarray(p, float)) + ")"
+
+
+def resolve_state(robot, pmap, value, which: str, *, q_hint=None, options: PlanOptions | None = None):
+    """A query end (TCP position, or a joint vector for an arm) -> (tcp (3,), q (dof,)).
+
+    Raises InputError naming ``which`` (start/goal) when it is outside the map, in
+    collision (with its clearance) or out of IK reach.
+    """
+    v = np.asarray(value, dtype=float).reshape(-1)
+    if robot.is_point:
+        if v.size != 3:
+            raise InputError(f"--{which}: a sphere robot needs x,y,z (m), got {v.size} numbers")
+        q = v
+    elif v.size == robot.dof:
+        q = v
+    elif v.size in (3, 7):
+        T = np.eye(4)
+        T[:3, 3] = v[:3]
+        if v.size == 7:
+            from maintplan_cli.geometry.poses import pose_matrix
+
+            T = pose_matrix(v[:3], v[3:])
+        q0 = robot.home() if q_hint is None else q_hint
+        q = robot.ik(T, q0, orientation=v.size == 7)
+    else:
+        raise InputError(f"--{which}: give x,y,z (+ quaternion x,y,z,w) or {robot.dof} joint values, got {v.size}")
+    tcp = q[:3] if robot.is_point else robot.fk(q)[0, :3, 3]
+    lo, hi = pmap.bounds
+    if np.any(tcp < lo) or np.any(tcp >= hi):
+        raise InputError(f"--{which} {_fmt(tcp)} lies outside the map {_fmt(lo)}..{_fmt(hi)}")
+    from maintplan_cli.pathplan.collision import CollisionChecker
+
+    cc = CollisionChecker(pmap, robot, stage2=options.stage2 if options else True,
+                          self_collision=options.self_collision if options else True)
+    if not cc.check(q[None])[0]:
+        clear = cc.clearance(q[None])[0]
+        raise InputError(f"--{which} {_fmt(tcp)} is in collision: clearance {clear:.4f} m "
+                         f"(needs > 0 beyond the robot's radius; move it or use a smaller robot)")
+    return tcp, q
+
+
+def plan_path(pmap, robot, start, goal, options: PlanOptions | None = None, rng: np.random.Generator | None = None
+              ) -> PlanResult:
+    """Plan one query; raises NoSolution (exit 3) with the closest distance reached.
+
+    ``pmap`` is a :class:`~maintplan_cli.pathplan.world.PlanningMap` (its ``t_pre`` is
+    reported, not counted in t_p); ``start``/``goal`` TCP positions or joint vectors.
+    """
+    from maintplan_cli.pathplan import lattice, rrt, smoothing
+    from maintplan_cli.pathplan.metrics import path_metrics
+
+    o = options or PlanOptions()
+    rng = rng if rng is not None else np.random.default_rng(0)
+    if o.planner not in PLANNERS:
+        raise UsageError(f"--planner {o.planner}: use one of {', '.join(PLANNERS)}")
+    if o.space not in ("cartesian", "joint"):
+        raise UsageError(f"--space {o.space}: use cartesian or joint")
+    pm = pmap.with_step(o.step)
+    mode = POINT if robot.is_point else (JOINT if o.space == "joint" else CARTESIAN)
+    if mode == JOINT and o.planner in ("greedy", "astar"):
+        raise UsageError("--planner greedy/astar search a Cartesian lattice: use --space cartesian or an RRT")
+    xs, qs = resolve_state(robot, pm, start, "start", options=o)
+    xg, qg = resolve_state(robot, pm, goal, "goal", q_hint=qs, options=o)
+    target = robot.fk(qs)[0] if mode == CARTESIAN else None
+    M = robot_model(robot, mode, target=target, orient=o.orientation, self_collision=o.self_collision,
+                    stage2=o.stage2)
+    E = env_tuple(pm)
+    t0 = time.perf_counter()
+    if o.planner in ("greedy", "astar"):
+        X, Q, stats = lattice.search(pm, M, E, xs, qs, xg, qg, greedy=o.planner == "greedy",
+                                     max_expansions=o.max_expansions)
+    else:
+        X, Q, stats = rrt.search(pm, M, E, mode, robot, xs, qs, xg, qg, bidirectional=o.planner == "birrt",
+                                 time_limit=o.time_limit, goal_bias=o.goal_bias, rng=rng)
+    t_p = time.perf_counter() - t0
+    checks = int(E[5][0])
+    if len(X) == 0:
+        raise NoSolution(f"{o.planner} ({o.step} step) found no path from {_fmt(xs)} to {_fmt(xg)} "
+                         f"within the limit; closest distance reached {stats['closest']:.4f} m "
+                         f"after {stats['vertices']} vertices")
+    P = Q if mode == POINT else X
+    raw_tcp = np.asarray(P, float) if mode != JOINT else robot.fk(Q)[:, :3, 3]
+    t1 = time.perf_counter()
+    if o.smooth:
+        SQ = smoothing.smooth(Q, M, E, pm.resolution, rng)
+    else:
+        SQ = smoothing.densify(Q, M, pm.resolution)
+    t_smooth = time.perf_counter() - t1
+    S_tcp = SQ[:, :3].copy() if mode == POINT else robot.fk(SQ)[:, :3, 3]
+    per_check = _check_cost(M, E, Q)
+    m = path_metrics(S_tcp, xs, xg)
+    m.update(t_p=t_p, t_c=min(checks * per_check, t_p), t_smooth=t_smooth, t_pre=pm.t_pre,
+             vertices=int(stats["vertices"]), success=True, checks=checks, raw_length=path_metrics(raw_tcp, xs, xg)["length"])
+    return PlanResult(raw=raw_tcp, raw_q=np.asarray(Q, float), smoothed=S_tcp, smoothed_q=SQ, metrics=m)
+
+
+_COST_CACHE: dict = {}
+
+
+def _check_cost(M, E, Q) -> float:
+    """Mean wall time of one state check on this map and robot (s), measured once on a
+    batch of configurations near the path, to apportion t_c from the check count."""
+    from maintplan_cli.pathplan.kernels_robot import valid_batch
+
+    key = (id(E[0]), M[0].shape[0], M[7].shape[0], int(M[14][0]))
+    if key not in _COST_CACHE:
+        rng = np.random.default_rng(1)
+        B = Q[rng.integers(0, len(Q), 2000)] + rng.normal(0, 1e-3, (2000, Q.shape[1]))
+        valid_batch(B[:10], M, E)
+        t = time.perf_counter()
+        valid_batch(B, M, E)
+        _COST_CACHE[key] = (time.perf_counter() - t) / len(B)
+    return _COST_CACHE[key]

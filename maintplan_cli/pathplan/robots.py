@@ -1,0 +1,207 @@
+"""Robots for planning: a point sphere, or a serial chain from DH parameters or a URDF.
+
+Every chain is stored in one general form, ``T_i = A_i · J(q_i) · B_i``, that covers
+standard DH (``A = I``, ``B = Rz(θ0) Tz(d) Tx(a) Rx(α)``), modified DH (``A = Rx(α) Tx(a)``,
+``B = Rz(θ0) Tz(d)``) and URDF joints (``A = origin``, ``B = I``); the compiled kernels
+(:mod:`kernels_robot`) see only this form. Collision geometry per link: spheres for
+stage 1 and an oriented box for stage 2 (the spheres enclose the box).
+
+Public API (used by fuse, compile-dsl dry runs):
+
+- ``load_robot(spec) -> Robot``: ``sphere:R``, ``ur5``, ``panda``, a DH ``.yaml`` or a ``.urdf``.
+- ``robot.fk(q)``: (k, dof) -> (k, 4, 4) TCP poses in the world.
+- ``robot.ik(T, q0)``: DLS IK warm-started at q0 -> (dof,) or raises InputError.
+- ``robot.attach(length=..., pose=...)``: mount a tool / held part at the flange.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from maintplan_cli.errors import InputError
+
+
+def rot_x(a: float) -> np.ndarray:
+    c, s = np.cos(a), np.sin(a)
+    return np.array([[1, 0, 0, 0], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1.0]])
+
+
+def rot_z(a: float) -> np.ndarray:
+    c, s = np.cos(a), np.sin(a)
+    return np.array([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1.0]])
+
+
+def trans(x: float = 0.0, y: float = 0.0, z: float = 0.0) -> np.ndarray:
+    T = np.eye(4)
+    T[:3, 3] = (x, y, z)
+    return T
+
+
+@dataclass
+class Robot:
+    """A point robot (``dof == 0`` chain, ``radius``) or a serial chain.
+
+    Spheres: rows ``[kind, frame, t, x, y, z, link]`` with radii ``sphere_r`` (see
+    :mod:`kernels_robot`); boxes: ``box_pose`` (b, 4, 4) in frame ``box_frame`` with
+    half extents ``box_half``; ``link_box[link]`` is the box of a link or -1.
+    """
+
+    name: str
+    A: np.ndarray = field(default_factory=lambda: np.zeros((0, 4, 4)))
+    B: np.ndarray = field(default_factory=lambda: np.zeros((0, 4, 4)))
+    axis: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    jtype: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))
+    limits: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
+    base: np.ndarray = field(default_factory=lambda: np.eye(4))
+    tool: np.ndarray = field(default_factory=lambda: np.eye(4))
+    spheres: np.ndarray = field(default_factory=lambda: np.zeros((0, 7)))
+    sphere_r: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    box_pose: np.ndarray = field(default_factory=lambda: np.zeros((0, 4, 4)))
+    box_half: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    box_frame: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))
+    box_link: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))
+    joint_names: list[str] = field(default_factory=list)
+    radius: float = 0.0
+    max_velocity: np.ndarray | None = None
+    max_acceleration: np.ndarray | None = None
+    self_pairs: np.ndarray | None = None
+
+    # ------------------------------------------------------------------ basics
+    @property
+    def is_point(self) -> bool:
+        return self.A.shape[0] == 0
+
+    @property
+    def dof(self) -> int:
+        return 3 if self.is_point else self.A.shape[0]
+
+    @property
+    def link_box(self) -> np.ndarray:
+        lb = -np.ones(self.A.shape[0] + 2, np.int64)
+        for b, link in enumerate(self.box_link):
+            lb[int(link)] = b
+        return lb
+
+    def lever_arms(self) -> np.ndarray:
+        """w_j >= |dp| / |dq_j| for every robot point (sphere centre or TCP), m."""
+        if self.is_point:
+            return np.ones(3)
+        n = self.dof
+        seg = np.array([np.linalg.norm(self.A[i][:3, 3]) + np.linalg.norm(self.B[i][:3, 3]) for i in range(n)])
+        extra = np.linalg.norm(self.tool[:3, 3])
+        if len(self.spheres):
+            extra = max(extra, float(np.max(np.linalg.norm(self.spheres[:, 3:6], axis=1))))
+        if len(self.box_pose):
+            extra = max(extra, float(np.max(np.linalg.norm(self.box_pose[:, :3, 3], axis=1) + np.linalg.norm(self.box_half, axis=1))))
+        w = np.array([seg[i + 1 :].sum() + np.linalg.norm(self.B[i][:3, 3]) + extra for i in range(n)])
+        return np.maximum(w, 1e-3)
+
+    # ------------------------------------------------------------------ kinematics
+    def frames(self, q) -> np.ndarray:
+        """(k, n) -> (k, n+2, 4, 4): base, every joint frame, TCP (vectorised, compiled)."""
+        from maintplan_cli.pathplan.kernels_robot import fk_batch
+        from maintplan_cli.pathplan.model import robot_model
+
+        Q = np.atleast_2d(np.asarray(q, dtype=float))
+        if self.is_point:
+            out = np.tile(np.eye(4), (Q.shape[0], 2, 1, 1))
+            out[:, :, :3, 3] = Q[:, None, :3]
+            return out
+        return fk_batch(Q, robot_model(self, mode=1))
+
+    def fk(self, q) -> np.ndarray:
+        """(k, dof) configurations -> (k, 4, 4) TCP poses (world frame)."""
+        return self.frames(q)[:, -1]
+
+    def ik(self, target, q0=None, *, orientation: bool = True, iters: int = 200, tol: float = 1e-4) -> np.ndarray:
+        """Damped-least-squares IK for one TCP pose (4, 4), warm-started at q0.
+
+        Raises InputError when no solution within the joint limits is found.
+        """
+        from maintplan_cli.pathplan.kernels_ik import ik_batch
+        from maintplan_cli.pathplan.model import robot_model
+
+        T = np.asarray(target, dtype=float).reshape(1, 4, 4)
+        if self.is_point:
+            return T[0, :3, 3].copy()
+        q0 = self.home() if q0 is None else np.asarray(q0, dtype=float)
+        Q, ok = ik_batch(T, q0, robot_model(self, mode=1), iters, tol, 0.05, orientation)
+        if not ok[0]:
+            # restarts from a few spread seeds (deterministic) before giving up
+            seeds = np.linspace(self.limits[:, 0], self.limits[:, 1], 7)[1:-1]
+            for s in seeds:
+                Q, ok = ik_batch(T, s, robot_model(self, mode=1), iters, tol, 0.05, orientation)
+                if ok[0]:
+                    break
+        if not ok[0]:
+            p = np.round(T[0, :3, 3], 4).tolist()
+            raise InputError(f"robot {self.name}: no IK solution reaches TCP {p} within the joint limits")
+        return Q[0]
+
+    def home(self) -> np.ndarray:
+        if self.is_point:
+            return np.zeros(3)
+        lo, hi = self.limits[:, 0], self.limits[:, 1]
+        return np.clip(np.zeros(self.dof), lo, hi) if np.all((lo <= 0) & (hi >= 0)) else 0.5 * (lo + hi)
+
+    def attach(self, *, length: float | None = None, pose: np.ndarray | None = None, radius: float = 0.03,
+               part_radius: float | None = None) -> Robot:
+        """A copy with a tool (and the part it holds) mounted at the flange.
+
+        The tool is a cylinder of ``length`` along the flange z axis, covered with
+        spheres of ``radius`` every radius metres; the new TCP is at its tip. A held
+        part adds one sphere of ``part_radius`` at the tip.
+        """
+        if self.is_point:
+            return self
+        T = np.eye(4) if pose is None else np.asarray(pose, dtype=float)
+        if length is not None:
+            T = T @ trans(z=length)
+        n = self.dof
+        L = float(np.linalg.norm(T[:3, 3]))
+        rows, radii = [list(r) for r in self.spheres], list(self.sphere_r)
+        k = max(int(np.ceil(L / max(radius, 1e-3))), 1)
+        for t in np.linspace(L / k, L, k):
+            p = T[:3, 3] * (t / L) if L > 0 else np.zeros(3)
+            rows.append([0, n, 0, *p, n + 1])
+            radii.append(radius)
+        if part_radius:
+            rows.append([0, n, 0, *T[:3, 3], n + 1])
+            radii.append(part_radius)
+        r = replace(self, tool=self.tool @ T, spheres=np.array(rows, float), sphere_r=np.array(radii, float))
+        r.self_pairs = None
+        return r
+
+
+def point_robot(radius: float) -> Robot:
+    if not radius >= 0:
+        raise InputError(f"--robot sphere:{radius}: the radius must be >= 0 m")
+    return Robot(name=f"sphere:{radius:g}", radius=float(radius), sphere_r=np.array([float(radius)]),
+                 spheres=np.zeros((1, 7)))
+
+
+def load_robot(spec: str, *, base: np.ndarray | None = None) -> Robot:
+    """``sphere:R`` | ``ur5`` | ``panda`` | a DH table (.yaml/.yml) | a URDF (.urdf)."""
+    s = str(spec).strip()
+    if s.startswith("sphere:"):
+        try:
+            return point_robot(float(s.split(":", 1)[1]))
+        except ValueError:
+            raise InputError(f"--robot {s}: expected sphere:R with R a radius in m, e.g. sphere:0.03") from None
+    from maintplan_cli.pathplan import dh
+
+    if s.lower() in dh.BUILTIN:
+        r = dh.builtin(s.lower())
+    elif s.lower().endswith((".yaml", ".yml")):
+        r = dh.load_dh_yaml(s)
+    elif s.lower().endswith(".urdf"):
+        from maintplan_cli.pathplan.urdf import load_urdf
+
+        r = load_urdf(s)
+    else:
+        raise InputError(f"--robot {s}: use sphere:R, ur5, panda, a DH table .yaml or a .urdf file")
+    if base is not None:
+        r.base = np.asarray(base, dtype=float)
+    return r

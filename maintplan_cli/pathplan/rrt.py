@@ -1,0 +1,90 @@
+"""RRT and RRT-Connect drivers: time limit, seeded random numbers, growing trees.
+
+The iterations run in the compiled :mod:`kernels_rrt` in chunks (64 iterations first,
+doubling), so the time limit is checked a few times per millisecond at most and the
+uniform samples come from the one ``numpy.random.Generator`` of ``--seed``.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from maintplan_cli.pathplan.model import JOINT
+
+
+def _trees(cap, D, dof):
+    return [np.empty((cap, D)), np.empty((cap, dof)), np.empty((cap, 3)), np.full(cap, -1, np.int64)]
+
+
+def _grow(tree, n):
+    return [np.concatenate((a, np.empty_like(a[: len(a)]))) for a in tree]
+
+
+def _branch(tree, i):
+    X, Q, _, Par = tree
+    idx = []
+    while i >= 0:
+        idx.append(i)
+        i = Par[i]
+    return X[idx[::-1]], Q[idx[::-1]]
+
+
+def search(pm, M, E, mode, robot, xs, qs, xg, qg, *, bidirectional: bool, time_limit: float, goal_bias: float, rng):
+    """Returns (planning states (k, D), configurations (k, dof), stats)."""
+    from maintplan_cli.pathplan.kernels_rrt import birrt_chunk, rrt_chunk
+
+    dof = len(qs)
+    if mode == JOINT:
+        lo, hi = robot.limits[:, 0].copy(), robot.limits[:, 1].copy()
+        wx = robot.lever_arms()
+        x_s, x_g = np.asarray(qs, float), np.asarray(qg, float)
+    else:
+        lo, hi = pm.bounds
+        wx = np.ones(3)
+        x_s, x_g = np.asarray(xs, float), np.asarray(xg, float)
+    D = len(x_s)
+    fixed = float(pm.fixed_step)
+    spacing = 0.5 * pm.resolution
+    cap = 1024
+    A = _trees(cap, D, dof)
+    A[0][0], A[1][0], A[2][0] = x_s, qs, xs
+    if bidirectional:
+        B = _trees(cap, D, dof)
+        B[0][0], B[1][0], B[2][0] = x_g, qg, xg
+        cnt = np.array([1, 1, 0, -1, -1], np.int64)
+    else:
+        cnt = np.array([1, -1], np.int64)
+    chunk, t0 = 64, time.perf_counter()
+    status = 0
+    while True:
+        U = rng.random((chunk, D + (0 if bidirectional else 1)))
+        if bidirectional:
+            status = birrt_chunk(*A, *B, cnt, U, lo, hi, wx, fixed, M, E, spacing)
+        else:
+            status = rrt_chunk(*A, cnt, U, lo, hi, wx, fixed, x_g, goal_bias, M, E, spacing, np.asarray(qg, float))
+        if status == 1:
+            break
+        if status == 2:
+            A = _grow(A, cnt[0])
+            if bidirectional:
+                B = _grow(B, cnt[1])
+            continue
+        if time.perf_counter() - t0 > time_limit:
+            break
+        chunk = min(chunk * 2, 4096)
+    n_a = int(cnt[0])
+    verts = n_a + (int(cnt[1]) if bidirectional else 0)
+    if status != 1:
+        T = A[2][:n_a]
+        closest = float(np.min(np.linalg.norm(T - np.asarray(xg), axis=1)))
+        return np.empty((0, D)), np.empty((0, dof)), {"vertices": verts, "closest": closest}
+    if bidirectional:
+        xa, qa = _branch(A, int(cnt[3]))
+        xb, qb = _branch(B, int(cnt[4]))
+        X = np.concatenate((xa, xb[::-1][1:]))
+        Q = np.concatenate((qa, qb[::-1][1:]))
+    else:
+        X, Q = _branch(A, int(cnt[1]))
+    return X, Q, {"vertices": verts, "closest": 0.0}
