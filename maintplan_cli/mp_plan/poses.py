@@ -155,11 +155,11 @@ def cone_centre(normals, samples: np.ndarray, rays: np.ndarray) -> np.ndarray | 
 def candidate_directions(query: RelationQuery, ans, *, prefer_axis: bool) -> list[np.ndarray]:
     """Allowed directions in order of preference (see the module docstring)."""
     rays = np.asarray(ans.rays, dtype=float).reshape(-1, 3)
-    samples = query.samples[ans.sample_mask] if ans.sample_mask is not None else np.zeros((0, 3))
     if ans.sdof == "free":
         return [np.array([0.0, 0.0, 1.0])] + [a for a in AXIS_RAYS if a[2] < 1]
     if ans.sdof != "agpp":  # lin, fits: the exact axis rays
         return [r for r in rays]
+    samples = query.allowed_samples(ans)
     mean = cone_centre(ans.normals, samples, rays)
     allowed_axes = [a for a in AXIS_RAYS if any(float(a @ r) > 1 - 1e-9 for r in rays)]
     ref = mean if mean is not None else np.array([0.0, 0.0, 1.0])

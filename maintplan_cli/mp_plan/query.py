@@ -25,13 +25,28 @@ import numpy as np
 from maintplan_cli.artifacts.assembly import AssemblyData, Component, Feature
 from maintplan_cli.geometry.sphere import AXIS_RAYS, ray_keys
 from maintplan_cli.geometry.tol import DEFAULT, Tolerances
+from maintplan_cli.mp_plan.rewrite import rewrite_unscrewed, unscrew_features  # noqa: F401 - re-exported
 from maintplan_cli.relgraph import classify as cl
-from maintplan_cli.relgraph.subspace import AXIS, HALFSPACE, NONE, axis_mask, get_sub_space, halfspaces_mask
+from maintplan_cli.relgraph.subspace import (
+    AXIS,
+    HALFSPACE,
+    axis_cos,
+    axis_mask,
+    get_sub_space,
+    halfspace_eps,
+    halfspaces_mask,
+)
 
 #: allowed random samples used for the rank test: a set that any sample hits is a
 #: solid cone (rank 3), which a few hundred of its samples already show; the exact
 #: rays are always all included.
 RANK_SAMPLES = 512
+
+#: a probe direction at least this far (sine of the angle) inside every half-space
+#: proves a solid cone that the relation graph's 10,000 samples certainly hit (a cap
+#: of 0.1 rad holds ~25 of them), so the sample masks are skipped; thinner cones fall
+#: back to the samples, as the relation graph does.
+SOLID_MARGIN = float(np.sin(0.1))
 
 
 @dataclass
@@ -46,12 +61,14 @@ class Side:
 
 
 @dataclass
-class SideMasks:
+class SideGeom:
+    """getSubSpace of one side over the component's candidate rays."""
+
     rays: np.ndarray  # (r,) bool over the component's candidate rays
-    samples: np.ndarray | None  # (n,) bool over the samples, None = all allowed
-    axes: list[tuple[np.ndarray, np.ndarray]]  # concentric (e, o) signed for the component
+    normals: np.ndarray  # (h, 3) half-space normals, signed for the component
+    axes: list[tuple[np.ndarray, np.ndarray]]  # concentric (e, o)
     screwed: list[tuple[np.ndarray, np.ndarray]]  # screwed (e, o)
-    normals: list[np.ndarray]  # half-space normals
+    samples: np.ndarray | None = None  # (n,) bool over the samples, computed on demand
 
 
 @dataclass
@@ -71,44 +88,27 @@ class Answer:
 
     sdof: str
     rays: np.ndarray  # (k, 3) allowed exact candidate rays
-    sample_mask: np.ndarray | None  # (n,) allowed samples (None: none allowed)
+    normals: np.ndarray  # (h, 3) active half-space normals
+    confined: bool  # an axis or screwed feature holds it: no random sample is allowed
     rotation_axis: np.ndarray | None
     rotation_origin: np.ndarray | None
     active: list[str]  # present neighbours
-    normals: np.ndarray | None = None  # (h, 3) active half-space normals
 
 
-def rewrite_unscrewed(f: Feature) -> Feature:
-    """A twisted-out screw: its screwed feature becomes concentric on the same axis."""
-    if f.ssr != "screwed":
-        return f
-    fg = f.fg if f.fg in ("line", "circle") else "line"
-    return f.model_copy(update={"ssr": "concentric", "fg": fg})
+def _unit(v) -> np.ndarray:
+    e = np.asarray(v, dtype=np.float64)
+    return e / np.linalg.norm(e)
 
 
-#: a congruent plane of a screwed connection whose normal is more than this angle
-#: away from both the screw axis and its perpendicular is a thread flank (ISO metric
-#: flanks sit at 30 deg; seat faces at 0 deg, radial faces at 90 deg)
-FLANK_MARGIN = np.deg2rad(5.0)
-
-
-def unscrew_features(features: list[Feature]) -> list[Feature]:
-    """The features of a connection once its screw is twisted out.
-
-    Screwed features become concentric on the same axis. Meshes give the thread's
-    flanks as congruent planes oblique to the axis; they belong to the screwed relation
-    and go with it (seats perpendicular to the axis and radial faces stay).
-    """
-    axes = [np.asarray(f.axis, dtype=float) / np.linalg.norm(f.axis) for f in features if f.ssr == "screwed"]
-    out = []
-    lo, hi = np.sin(FLANK_MARGIN), np.cos(FLANK_MARGIN)
-    for f in features:
-        if f.ssr == "congruent" and axes:
-            n = np.asarray(f.axis, dtype=float) / np.linalg.norm(f.axis)
-            if any(lo < abs(float(n @ a)) < hi for a in axes):
-                continue
-        out.append(rewrite_unscrewed(f))
-    return out
+def _dedupe(rays: np.ndarray) -> np.ndarray:
+    """Distinct rays, first occurrences in order (a set of rounded keys: np.unique with
+    axis=0 costs ~100 us on a few dozen rays)."""
+    seen, keep = set(), []
+    for i, k in enumerate(map(tuple, ray_keys(rays).tolist())):
+        if k not in seen:
+            seen.add(k)
+            keep.append(i)
+    return rays[keep]
 
 
 class RelationQuery:
@@ -136,70 +136,98 @@ class RelationQuery:
             self.sides[con.b].append(Side(con.a, ci, list(con.features), -1.0, scr))
         self.neighbours = {cid: sorted({s.partner for s in ss}) for cid, ss in self.sides.items()}
         self._rays: dict[str, np.ndarray] = {}
-        self._masks: dict[tuple[str, int, bool], SideMasks] = {}
+        self._geom: dict[tuple[str, int, bool], SideGeom] = {}
         self._cache: dict[tuple, Answer] = {}
         self.n_queries = 0
 
-    # ------------------------------------------------------------------ geometry of a side
+    # ------------------------------------------------------------------ one side
     def candidate_rays(self, cid: str) -> np.ndarray:
         """(r, 3) exact rays of a component: the six axes, its feature axes (both signs),
         cross products of pairs of its planar normals, over all its original sides."""
-        if cid in self._rays:
-            return self._rays[cid]
+        got = self._rays.get(cid)
+        if got is not None:
+            return got
+        feats = [f for s in self.sides[cid] for f in s.features]
         parts = [AXIS_RAYS]
-        normals = []
-        for s in self.sides[cid]:
-            for f in s.features:
-                e = np.asarray(f.axis, dtype=np.float64)
-                e = e / np.linalg.norm(e)
-                parts.append(np.stack([e, -e]))
-                if f.ssr == "congruent":
-                    normals.append(e)
-        if len(normals) >= 2:
-            n = np.array(normals)
-            i, j = np.triu_indices(len(n), k=1)
-            cr = np.cross(n[i], n[j])
-            norm = np.linalg.norm(cr, axis=1)
-            ok = norm > 1e-9
-            cr = cr[ok] / norm[ok, None]
-            parts += [cr, -cr]
-        rays = np.concatenate(parts)
-        _, first = np.unique(ray_keys(rays), axis=0, return_index=True)
-        rays = rays[np.sort(first)]
+        if feats:
+            a = np.array([f.axis for f in feats], dtype=np.float64)
+            a = a / np.linalg.norm(a, axis=1)[:, None]
+            parts += [a, -a]
+            n = a[[f.ssr == "congruent" for f in feats]]
+            if len(n) >= 2:
+                i, j = np.triu_indices(len(n), k=1)
+                x, y = n[i], n[j]
+                cr = np.stack([x[:, 1] * y[:, 2] - x[:, 2] * y[:, 1], x[:, 2] * y[:, 0] - x[:, 0] * y[:, 2],
+                               x[:, 0] * y[:, 1] - x[:, 1] * y[:, 0]], axis=1)
+                norm = np.linalg.norm(cr, axis=1)
+                ok = norm > 1e-9
+                cr = cr[ok] / norm[ok, None]
+                parts += [cr, -cr]
+        rays = _dedupe(np.concatenate(parts))
         self._rays[cid] = rays
         return rays
 
-    def side_masks(self, cid: str, k: int, unscrewed: bool) -> SideMasks:
-        """Masks of side ``k`` of ``cid`` (``unscrewed``: its screwed features rewritten)."""
+    def side_features(self, cid: str, k: int, unscrewed: bool) -> list[Feature]:
+        feats = self.sides[cid][k].features
+        return unscrew_features(feats) if unscrewed else feats
+
+    def side_geom(self, cid: str, k: int, unscrewed: bool) -> SideGeom:
+        """getSubSpace of side ``k`` of ``cid`` (``unscrewed``: its screw twisted out)."""
         key = (cid, k, unscrewed)
-        got = self._masks.get(key)
-        if got is not None:
-            return got
-        side = self.sides[cid][k]
-        rays = self.candidate_rays(cid)
-        rmask = np.ones(len(rays), dtype=bool)
-        normals, axes, screwed = [], [], []
-        for f in unscrew_features(side.features) if unscrewed else side.features:
-            e = np.asarray(f.axis, dtype=np.float64)
-            e = e / np.linalg.norm(e)
-            sub = get_sub_space(f.ssr, f.fg, f.origin, e, blind=f.blind, sign=side.sign)
-            if sub.kind == HALFSPACE:
-                normals.append(sub.e)
-            elif sub.kind == AXIS:
-                axes.append((sub.e, sub.origin))
-                rmask &= axis_mask(rays, sub.e, sub.both_ways, self.tol)
-            elif sub.kind == NONE:
-                screwed.append((sub.e, sub.origin))
-                rmask[:] = False
-        smask = None
-        if normals:
-            rmask &= halfspaces_mask(rays, np.array(normals), self.tol)
-            smask = halfspaces_mask(self.samples, np.array(normals), self.tol)
-        if axes or screwed:  # measure zero: no random sample lies on an axis
-            smask = np.zeros(self.n_samples, dtype=bool)
-        got = SideMasks(rmask, smask, axes, screwed, normals)
-        self._masks[key] = got
+        got = self._geom.get(key)
+        if got is None:
+            if unscrewed:
+                self._build(cid, [k], True)
+            else:
+                self._build(cid, list(range(len(self.sides[cid]))), False)
+            got = self._geom[key]
         return got
+
+    def _build(self, cid: str, ks: list[int], unscrewed: bool) -> None:
+        """Side geometries of ``ks``: the getSubSpace cells of all their features at once.
+
+        The cells are those of ``relgraph.subspace.get_sub_space`` (congruent: the
+        half-space of ``e``; concentric line/circle: the axis, one way when ``blind``;
+        concentric plane/point: ``+e``; screwed: no translation), ``e`` signed for the
+        component, tested with its tolerances: ``d . e >= -sin(tol)`` for half-spaces,
+        ``|d . e| >= cos(tol)`` (one way: ``d . e >= cos(tol)``) for axes.
+        """
+        rays = self.candidate_rays(cid)
+        feats, owner, signs = [], [], []
+        for k in ks:
+            fs = self.side_features(cid, k, unscrewed)
+            feats += fs
+            owner += [k] * len(fs)
+            signs += [self.sides[cid][k].sign] * len(fs)
+        E = np.array([f.axis for f in feats], dtype=np.float64).reshape(-1, 3)
+        E = E / np.linalg.norm(E, axis=1)[:, None] * np.array(signs)[:, None]
+        org = np.array([f.origin for f in feats], dtype=np.float64).reshape(-1, 3)
+        kind = np.array([0 if f.ssr == "congruent" else 1 if f.ssr == "concentric" else 2 for f in feats], dtype=int)
+        both = np.array([f.ssr == "concentric" and f.fg in ("line", "circle") and not f.blind for f in feats])
+        dots = rays @ E.T
+        cos_t = axis_cos(self.tol)
+        ok = np.where(kind == 0, dots >= -halfspace_eps(self.tol),
+                      np.where(both, np.abs(dots) >= cos_t, dots >= cos_t) & (kind == 1))
+        owner_arr = np.array(owner, dtype=int)
+        for k in ks:
+            cols = owner_arr == k
+            idx = np.flatnonzero(cols)
+            self._geom[(cid, k, unscrewed)] = SideGeom(
+                ok[:, cols].all(axis=1),
+                E[cols & (kind == 0)],
+                [(E[i], org[i]) for i in idx if kind[i] == 1],
+                [(E[i], org[i]) for i in idx if kind[i] == 2],
+            )
+
+    def side_samples(self, cid: str, k: int, unscrewed: bool) -> np.ndarray:
+        """(n,) bool: the samples side ``k`` allows (none when an axis or screw holds it)."""
+        g = self.side_geom(cid, k, unscrewed)
+        if g.samples is None:
+            if g.axes or g.screwed:
+                g.samples = np.zeros(self.n_samples, dtype=bool)
+            else:
+                g.samples = halfspaces_mask(self.samples, g.normals, self.tol)
+        return g.samples
 
     def _active(self, cid: str, state: State) -> list[tuple[int, bool]]:
         out = []
@@ -210,54 +238,69 @@ class RelationQuery:
         return out
 
     # ------------------------------------------------------------------ Eq. (1) + sdof
+    def _dimension(self, normals: np.ndarray, ok_rays: np.ndarray, confined: bool) -> int:
+        """Rank of the allowed set, as the relation graph computes it (see SOLID_MARGIN)."""
+        if confined or len(normals) == 0:
+            return cl.dimension(ok_rays) if confined else 3
+        uniq = _dedupe(normals)
+        centre = uniq.sum(axis=0)
+        probes = ok_rays
+        norm = float(np.linalg.norm(centre))
+        if norm > 1e-9:
+            probes = np.concatenate([(centre / norm)[None, :], ok_rays])
+        if len(probes) and float((probes @ uniq.T).min(axis=1).max()) >= SOLID_MARGIN:
+            return 3
+        smask = halfspaces_mask(self.samples, uniq, self.tol)
+        if smask.any():
+            return cl.dimension(np.concatenate([self.samples[smask][:RANK_SAMPLES], ok_rays]))
+        return cl.dimension(ok_rays)
+
     def query(self, cid: str, state: State, *, extra_removed: tuple[str, ...] = ()) -> Answer:
         """sdof and allowed directions of ``cid`` in ``state`` (minus ``extra_removed``)."""
-        act = [(k, u) for k, u in self._active(cid, state) if self.sides[cid][k].partner not in extra_removed]
+        act = self._active(cid, state)
+        if extra_removed:
+            act = [(k, u) for k, u in act if self.sides[cid][k].partner not in extra_removed]
         key = (cid, tuple(act))
         got = self._cache.get(key)
         if got is not None:
             return got
         self.n_queries += 1
         rays = self.candidate_rays(cid)
-        partners = [self.sides[cid][k].partner for k, _ in act]
         if not act:
-            ans = Answer("free", rays, None, None, None, [])
+            ans = Answer("free", rays, np.zeros((0, 3)), False, None, None, [])
             self._cache[key] = ans
             return ans
         rmask = np.ones(len(rays), dtype=bool)
-        smask: np.ndarray | None = None
-        conc, scr, normals = [], [], []
+        normals, conc, scr = [], [], []
         for k, u in act:
-            m = self.side_masks(cid, k, u)
-            normals += m.normals
-            rmask &= m.rays
-            if m.samples is not None:
-                smask = m.samples.copy() if smask is None else (smask & m.samples)
-            conc += m.axes
-            scr += m.screwed
-        if smask is None:
-            smask = np.ones(self.n_samples, dtype=bool)
+            g = self.side_geom(cid, k, u)
+            rmask &= g.rays
+            normals.append(g.normals)
+            conc += g.axes
+            scr += g.screwed
+        n = np.concatenate(normals)
         ok_rays = rays[rmask]
-        if smask.any():
-            picked = self.samples[smask][:RANK_SAMPLES]
-            allowed = np.concatenate([picked, ok_rays])
-        else:
-            smask = None
-            allowed = ok_rays
-        dim = cl.dimension(allowed)
+        confined = bool(conc or scr)
+        dim = self._dimension(n, ok_rays, confined)
         sdof, rax, rorg = cl.classify(dim, ok_rays, conc, scr, True, self.tol)
-        ans = Answer(sdof, ok_rays, smask, rax, rorg, partners, np.array(normals).reshape(-1, 3))
+        partners = [self.sides[cid][k].partner for k, _ in act]
+        ans = Answer(sdof, ok_rays, n, confined, rax, rorg, partners)
         self._cache[key] = ans
         return ans
+
+    def allowed_samples(self, ans: Answer) -> np.ndarray:
+        """(k, 3) the samples inside an answer's disassembly space (for poses)."""
+        if ans.confined:
+            return np.zeros((0, 3))
+        if len(ans.normals) == 0:
+            return self.samples
+        return self.samples[halfspaces_mask(self.samples, ans.normals, self.tol)]
 
     def group_query(self, members: list[str], state: State) -> Answer:
         """Joint disassembly space of a connected group: its relations to the rest only."""
         inside = set(members)
-        rays = np.concatenate([self.candidate_rays(m) for m in sorted(inside)])
-        _, first = np.unique(ray_keys(rays), axis=0, return_index=True)
-        rays = rays[np.sort(first)]
+        rays = _dedupe(np.concatenate([self.candidate_rays(m) for m in sorted(inside)]))
         rmask = np.ones(len(rays), dtype=bool)
-        smask = np.ones(self.n_samples, dtype=bool)
         partners, conc, scr, normals = set(), [], [], []
         for m in sorted(inside):
             for k, u in self._active(m, state):
@@ -265,32 +308,29 @@ class RelationQuery:
                 if s.partner in inside:
                     continue
                 partners.add(s.partner)
-                sm = self.side_masks(m, k, u)
-                for ff in unscrew_features(s.features) if u else s.features:
-                    e = np.asarray(ff.axis, dtype=np.float64)
-                    sub = get_sub_space(ff.ssr, ff.fg, ff.origin, e / np.linalg.norm(e), blind=ff.blind, sign=s.sign)
+                for f in self.side_features(m, k, u):
+                    sub = get_sub_space(f.ssr, f.fg, f.origin, _unit(f.axis), blind=f.blind, sign=s.sign)
                     if sub.kind == HALFSPACE:
-                        rmask &= halfspaces_mask(rays, sub.e[None, :], self.tol)
+                        normals.append(sub.e)
                     elif sub.kind == AXIS:
+                        conc.append((sub.e, sub.origin))
                         rmask &= axis_mask(rays, sub.e, sub.both_ways, self.tol)
                     else:
+                        scr.append((sub.e, sub.origin))
                         rmask[:] = False
-                if sm.samples is not None:
-                    smask &= sm.samples
-                conc += sm.axes
-                scr += sm.screwed
-                normals += sm.normals
+        n = np.array(normals, dtype=np.float64).reshape(-1, 3)
         if not partners:
-            return Answer("free", rays, None, None, None, [])
+            return Answer("free", rays, n, False, None, None, [])
+        if len(n):
+            rmask &= halfspaces_mask(rays, n, self.tol)
         ok_rays = rays[rmask]
-        allowed = np.concatenate([self.samples[smask][:RANK_SAMPLES], ok_rays]) if smask.any() else ok_rays
-        dim = cl.dimension(allowed)
+        confined = bool(conc or scr)
+        dim = self._dimension(n, ok_rays, confined)
         # a group has no single rotation axis to keep: screwed relations fix it
         sdof, rax, rorg = cl.classify(dim, ok_rays, conc if dim == 1 else [], scr, True, self.tol)
         if scr and dim == 0:
             sdof = "fix"
-        return Answer(sdof, ok_rays, smask if smask.any() else None, rax, rorg, sorted(partners),
-                      np.array(normals).reshape(-1, 3))
+        return Answer(sdof, ok_rays, n, confined, rax, rorg, sorted(partners))
 
     # ------------------------------------------------------------------ who blocks what
     def blocker_sets(self, cid: str, state: State) -> list[frozenset[str]]:
@@ -298,27 +338,25 @@ class RelationQuery:
 
         Notes
         -----
-        For every direction d of the direction set (candidate rays and samples), the
-        neighbours whose side of the connection excludes d are B(d); removing B(d)
-        frees d. The minimal sets among all B(d) are the ways to free the component
-        (a set cover read straight off the per-side masks, one bit per neighbour).
+        For a direction d, the neighbours whose side of the connection excludes d are
+        B(d); removing B(d) frees d. The minimal sets among all B(d) are the ways to free
+        the component (a set cover read off the per-side masks, one bit per neighbour).
+        The component's candidate rays suffice: the half-spaces are closed, so every
+        direction on the boundary of an open cell of their arrangement is excluded by
+        at most the neighbours that exclude the cell, and the cell's boundary holds a
+        candidate ray (a cross product of two of its normals, or the normal itself when
+        only one plane bounds it); axis constraints are candidate rays themselves.
         """
         act = self._active(cid, state)
         if not act:
             return [frozenset()]
         partners = [self.sides[cid][k].partner for k, _ in act]
-        nr = len(self.candidate_rays(cid))
         if len(act) > 62:  # codes are int64 bit sets
             return [frozenset(partners)]
-        code = np.zeros(nr + self.n_samples, dtype=np.int64)
+        code = np.zeros(len(self.candidate_rays(cid)), dtype=np.int64)
         for bit, (k, u) in enumerate(act):
-            m = self.side_masks(cid, k, u)
-            blocked = np.empty(nr + self.n_samples, dtype=bool)
-            blocked[:nr] = ~m.rays
-            blocked[nr:] = False if m.samples is None else ~m.samples
-            code |= blocked.astype(np.int64) << bit
-        uniq = np.unique(code)
-        sets = [frozenset(p for b, p in enumerate(partners) if (int(c) >> b) & 1) for c in uniq]
+            code |= (~self.side_geom(cid, k, u).rays).astype(np.int64) << bit
+        sets = [frozenset(p for b, p in enumerate(partners) if (int(c) >> b) & 1) for c in set(code.tolist())]
         sets.sort(key=lambda s: (len(s), sorted(s)))
         minimal: list[frozenset[str]] = []
         for s in sets:
@@ -333,9 +371,8 @@ class RelationQuery:
             s = self.sides[cid][k]
             if s.partner != partner:
                 continue
-            for ff in unscrew_features(s.features) if u else s.features:
-                e = np.asarray(ff.axis, dtype=np.float64) * s.sign
-                e = e / np.linalg.norm(e)
+            for ff in self.side_features(cid, k, u):
+                e = _unit(ff.axis) * s.sign
                 if ff.ssr == "congruent":
                     words.append(f"congruent, blocks {axis_name(-e)}")
                 elif ff.ssr == "concentric":
@@ -365,8 +402,7 @@ def side_allows(query: RelationQuery, cid: str, partner: str, unscrewed: set[str
             continue
         u = s.screwed and (cid in unscrewed or partner in unscrewed)
         for ff in unscrew_features(s.features) if u else s.features:
-            e = np.asarray(ff.axis, dtype=np.float64)
-            sub = get_sub_space(ff.ssr, ff.fg, ff.origin, e / np.linalg.norm(e), blind=ff.blind, sign=s.sign)
+            sub = get_sub_space(ff.ssr, ff.fg, ff.origin, _unit(ff.axis), blind=ff.blind, sign=s.sign)
             if sub.kind == HALFSPACE:
                 ok &= bool(halfspaces_mask(d[None, :], sub.e[None, :], query.tol)[0])
             elif sub.kind == AXIS:
