@@ -148,7 +148,11 @@ def discover(root: Path, config: Path | None = None, *, seed: int = 0,
 
 
 def generate(root: Path, n: int, seed: int, size: int | tuple[int, int] = (4, 12)) -> list[Path]:
-    """Write ``n`` synthetic assemblies (relgraph's generator, seeded) as ``root/gen_XXXXX/assembly.yaml``."""
+    """Write ``n`` synthetic assemblies (relgraph's generator, seeded) as ``root/gen_XXXXX/assembly.json``.
+
+    JSON rather than YAML: a thousand models are read back by the batch, and JSON parses
+    about 20x faster than the duplicate-key-checking YAML loader.
+    """
     import numpy as np
 
     from maintplan_cli.artifacts.assembly import Assembly, AssemblyData
@@ -175,6 +179,6 @@ def generate(root: Path, n: int, seed: int, size: int | tuple[int, int] = (4, 12
             art = Assembly.model_validate({"kind": "maintplan.assembly", "schema_version": 1, "data": made})
         folder = root / f"gen_{i:05d}"
         folder.mkdir()
-        write_artifact(folder / "assembly.yaml", art.model_copy(update={"params": {"seed": seed, "index": i}}))
+        write_artifact(folder / "assembly.json", art.model_copy(update={"params": {"seed": seed, "index": i}}))
         written.append(folder)
     return written

@@ -58,11 +58,14 @@ def invoke(argv: list[str]) -> tuple[int, str, str]:
     """Run ``maintplan ARGV`` in-process; (exit code, stdout, stderr). Bugs come back as exit 1 + traceback."""
     from maintplan_cli.cli.main import app
     from maintplan_cli.errors import MaintplanError
+    from maintplan_cli.pipeline.stages import click_group
 
+    # the click group is built once: typer's app(...) rebuilds it (type hints of every command) per call
+    group = click_group(app)
     out, err = io.StringIO(), io.StringIO()
     with redirect_stdout(out), redirect_stderr(err):
         try:
-            rv = app(argv, standalone_mode=False)
+            rv = group.main(args=list(argv), prog_name="maintplan", standalone_mode=False)
             code = rv if isinstance(rv, int) else 0
         except SystemExit as exc:
             code = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
