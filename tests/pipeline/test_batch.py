@@ -138,3 +138,21 @@ def test_shared_mesh_assemblies(shared_data, tmp_path):
     rows = load_rows(tmp_path / "r" / "results.jsonl")
     assert [(r["job"], r["target"]) for r in rows] == [("peg_hole", "hole"), ("peg_hole", "peg")]
     assert all(r["status"] == "ok" and r["counts"]["components"] == 2 for r in rows), rows
+
+
+def test_generated_dataset_is_seeded_and_runs(tmp_path):
+    ds = tmp_path / "gen"
+    assert batch(str(ds), "--generate", "3", "--seed", "5", "--quiet").exit_code == 0
+    again = tmp_path / "gen2"
+    assert batch(str(again), "--generate", "3", "--seed", "5", "--quiet").exit_code == 0
+    names = sorted(p.name for p in ds.iterdir())
+    assert names == ["gen_00000", "gen_00001", "gen_00002"]
+    for n in names:
+        assert (ds / n / "assembly.json").read_text() == (again / n / "assembly.json").read_text()
+    res = batch(str(ds), "--generate", "3", "--quiet")
+    assert res.exit_code == 1 and "not empty" in res.stderr
+    res = batch(str(ds), "-o", str(tmp_path / "r"), "--max-targets", "1", "--workers", "1", "--quiet", "--json",
+                "--no-html")
+    assert res.exit_code == 0, res.stderr
+    summary = json.loads(res.stdout)
+    assert summary["rows"] == 3 and summary["ok"] == 3, summary
