@@ -54,6 +54,7 @@ class _Checker:
         self.issues: list[Issue] = []
         self.load_files = load_files
         self.units = Units()
+        self.tools, self.poses, self.path_refs = program.tools(), program.poses(), program.path_refs()
 
     def err(self, loc: ast.Loc, msg: str, length: int = 1) -> None:
         if len(self.issues) < MAX_ERRORS:
@@ -202,15 +203,15 @@ class _Checker:
             self.component(p.component)
         for m in p.members:
             self.component(m, "carried component")
-        if p.tool is not None and p.tool.text not in self.p.tools():
-            self.err(p.tool.loc, f"unknown tool {p.tool.text!r}{_hint(p.tool.text, self.p.tools())} "
+        if p.tool is not None and p.tool.text not in self.tools:
+            self.err(p.tool.loc, f"unknown tool {p.tool.text!r}{_hint(p.tool.text, self.tools)} "
                      f"(declare it: tool {p.tool.text};)", len(p.tool.text))
-        poses = self.p.poses()
+        poses = self.poses
         for n in (p.from_, p.to):
             if n is not None and n.text not in poses:
                 self.err(n.loc, f"undefined pose {n.text!r}{_hint(n.text, poses)}", len(n.text))
-        if p.via is not None and p.via.text not in self.p.path_refs():
-            self.err(p.via.loc, f"undefined path {p.via.text!r}{_hint(p.via.text, self.p.path_refs())}", len(p.via.text))
+        if p.via is not None and p.via.text not in self.path_refs:
+            self.err(p.via.loc, f"undefined path {p.via.text!r}{_hint(p.via.text, self.path_refs)}", len(p.via.text))
         for key in ("force", "torque", "rotate"):
             v = getattr(p, key)
             if v is not None and not math.isfinite(v):

@@ -10,6 +10,7 @@ the first :data:`MAX_ERRORS` problems in bounded time.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 
 from antlr4 import CommonTokenStream, InputStream, Token
@@ -40,8 +41,32 @@ class Issue:
     length: int = 1
 
 
+#: recovery may skip at most this many tokens in total: beyond it the input is not a
+#: program with mistakes but something else, and lexing it all would cost ~20 s per MB
+MAX_SKIPPED_TOKENS = 2000
+
+
 class _TooMany(Exception):
     pass
+
+
+class _BoundedRecovery(DefaultErrorStrategy):
+    """ANTLR's recovery, but giving up after :data:`MAX_SKIPPED_TOKENS` skipped tokens."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.skipped = 0
+        self.gave_up_at = None
+
+    def consumeUntil(self, recognizer, set_):  # noqa: N802 - ANTLR API
+        ttype = recognizer.getTokenStream().LA(1)
+        while ttype != Token.EOF and ttype not in set_:
+            self.skipped += 1
+            if self.skipped > MAX_SKIPPED_TOKENS:
+                self.gave_up_at = recognizer.getCurrentToken()
+                raise _TooMany()
+            recognizer.consume()
+            ttype = recognizer.getTokenStream().LA(1)
 
 
 def token_name(ttype: int) -> str:
@@ -122,7 +147,48 @@ def _parser(text: str):
     return parser, stream
 
 
+# the lexer's view of where a block comment can start: outside complete strings and line comments
+_SCAN = re.compile(r'//[^\n]*|"(?:[^"\\\r\n]|\\["\\nt])*"|/\*')
+
+
+def unterminated_comment(text: str) -> int | None:
+    """Offset of a ``/*`` that no ``*/`` closes, or None.
+
+    ANTLR's lexer would retry such a comment to the end of the file at every ``/*``
+    (quadratic on garbage); finding it first in linear time bounds the work.
+    """
+    pos = 0
+    while True:
+        m = _SCAN.search(text, pos)
+        if m is None:
+            return None
+        if m.group() == "/*":
+            end = text.find("*/", m.end())
+            if end < 0:
+                return m.start()
+            pos = end + 2
+        else:
+            pos = m.end()
+
+
+def _offset_loc(text: str, offset: int) -> tuple[int, int]:
+    line = text.count("\n", 0, offset) + 1
+    return line, offset - (text.rfind("\n", 0, offset) + 1) + 1
+
+
 def parse_program(text: str, *, build: bool = True) -> ParseResult:
+    """Parse ``text``; an unclosed ``/*`` is reported and only the text before it parsed."""
+    cut = unterminated_comment(text)
+    if cut is None:
+        return _parse(text, build)
+    line, col = _offset_loc(text, cut)
+    first = Issue(line, col, "unterminated /* comment (close it with */)", 2)
+    before = _parse(text[:cut], False)
+    issues = [i for i in before.issues if (i.line, i.col) < (line, col)][: MAX_ERRORS - 1]
+    return ParseResult(None, issues + [first], "LL")
+
+
+def _parse(text: str, build: bool) -> ParseResult:
     """Parse ``text``; returns the AST (or None) and the syntax issues, sorted by position.
 
     Parameters
@@ -147,13 +213,17 @@ def parse_program(text: str, *, build: bool = True) -> ParseResult:
         stream.seek(0)
         parser.reset()
         parser._interp.predictionMode = PredictionMode.LL
-        parser._errHandler = DefaultErrorStrategy()
+        parser._errHandler = strategy = _BoundedRecovery()
         listener = CollectingErrorListener()
         parser.addErrorListener(listener)
         try:
             tree = parser.program()
         except _TooMany:
             tree = None
+            tok = strategy.gave_up_at
+            if tok is not None and len(listener.issues) < listener.cap:
+                listener.issues.append(Issue(tok.line, tok.column + 1, f"stopped after {MAX_SKIPPED_TOKENS} tokens "
+                                             "that do not form statements (is this a program file?)"))
         except RecursionError:
             listener.issues.append(_too_deep(parser))
             tree = None
