@@ -58,7 +58,7 @@ def register(app: typer.Typer) -> None:
             from maintplan_cli.artifacts.mpset import MPSet
             from maintplan_cli.errors import InputError, NoSolution
             from maintplan_cli.fuse import FilterOptions, FuseOptions, fuse_beliefs
-            from maintplan_cli.fuse.inputs import find_assembly, load_geometry, parse_vec, scene_camera
+            from maintplan_cli.fuse.inputs import find_assembly, load_geometry, parse_vec, scene_camera, scene_obstacles
             from maintplan_cli.fuse.output import write_beliefs
 
             check_format(fmt)
@@ -87,6 +87,7 @@ def register(app: typer.Typer) -> None:
                 cam = scene_camera(scene_art.data, camera)
             reach = None
             placement = None
+            obstacles = scene_obstacles(scene_art.data, scene) if scene_art is not None else None
             if scene_art is not None:
                 from maintplan_cli.fuse.reach import reach_checker
 
@@ -102,7 +103,7 @@ def register(app: typer.Typer) -> None:
             res = fuse_beliefs(
                 mp.data, det.data, components=geo.ids, cad_poses=geo.cad_poses, meshes=geo.meshes,
                 attributes=geo.attributes, camera=cam, kb=knowledge, reach=reach, placement=placement, options=opts,
-                columns=columns,
+                columns=columns, obstacles=obstacles,
             )
             t_fuse = time.perf_counter() - t1
             for w in res.warnings:

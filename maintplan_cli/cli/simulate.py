@@ -53,7 +53,14 @@ def register(app: typer.Typer) -> None:
             from maintplan_cli.artifacts.detections import Detections
             from maintplan_cli.artifacts.io import display, read_artifact, refs, write_artifact
             from maintplan_cli.errors import InputError
-            from maintplan_cli.fuse.inputs import _kind_of, find_assembly, load_geometry, parse_vec, scene_camera
+            from maintplan_cli.fuse.inputs import (
+                _kind_of,
+                find_assembly,
+                load_geometry,
+                parse_vec,
+                scene_camera,
+                scene_obstacles,
+            )
             from maintplan_cli.fuse.simulate import SimOptions, default_camera, simulate_detections
             from maintplan_cli.fuse.simulate import look_at as make_camera
 
@@ -87,10 +94,13 @@ def register(app: typer.Typer) -> None:
                 T = np.eye(4)
                 T[:3, 3] = parse_vec(vec, 3, "--displace")
                 moved[comp] = T
+            occluders = None
             if scene is not None:
                 from maintplan_cli.artifacts.scene import Scene
 
-                cam = scene_camera(read_artifact(scene, Scene).data, camera)
+                scene_data = read_artifact(scene, Scene).data
+                cam = scene_camera(scene_data, camera)
+                occluders = scene_obstacles(scene_data, scene)
                 if cam is None:
                     raise InputError(f"{display(scene)}: data.cameras is empty (add a camera or use --eye)")
             elif eye is not None:
@@ -104,7 +114,7 @@ def register(app: typer.Typer) -> None:
                 angle_noise=float(np.radians(angle_noise_deg)), absent=frozenset(gone), displaced=moved,
             )
             rng = np.random.default_rng(seed)
-            data, seen = simulate_detections(geo.meshes, ids, cam, rng, opts, geo.cad_poses)
+            data, seen = simulate_detections(geo.meshes, ids, cam, rng, opts, geo.cad_poses, occluders)
             params = {
                 "seed": seed, "frames": frames, "dt": dt, "fov_deg": fov_deg, "eye": eye, "look_at": look_at,
                 "camera": camera, "p_hit": p_hit, "p_jitter": p_jitter, "miss_rate": miss_rate, "fp_rate": fp_rate,

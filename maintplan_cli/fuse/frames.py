@@ -13,6 +13,7 @@ detection counts even when its frame's ``visible`` list omits the component.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from itertools import repeat
 
 import numpy as np
 
@@ -56,7 +57,7 @@ def dense_frames(data: DetectionsData | FrameColumns, ids: list[str], p_miss: fl
         elif vis:
             P[t, [index[c] for c in vis if c in index]] = p_miss
     seen_mask = ~np.isnan(P)
-    idx = np.fromiter((index.get(c, -1) for c in cols.component), dtype=np.int64, count=len(cols.component))
+    idx = np.fromiter(map(index.get, cols.component, repeat(-1)), dtype=np.int64, count=len(cols.component))
     known = idx >= 0
     unknown: dict[str, int] = {}
     if not known.all():

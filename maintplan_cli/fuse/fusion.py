@@ -104,6 +104,7 @@ def fuse_beliefs(
     placement: Pose | None = None,
     options: FuseOptions | None = None,
     columns=None,
+    obstacles: dict[str, object] | None = None,
 ) -> FuseResult:
     """Fuse CAD with vision detections and judge visibility and accessibility per primitive.
 
@@ -123,6 +124,8 @@ def fuse_beliefs(
     reach : callable (position_world, direction_world) -> (ok, detail); None = not checked
     placement : assembly pose in the world frame (for ``reach``)
     options : thresholds
+    obstacles : name -> trimesh.Trimesh, static scene meshes in the assembly frame that
+        hide components and block tools but are never removed (``scene:<name>``)
     columns : the frames as ``FrameColumns`` (from ``read_detection_columns``); then
         ``detections.frames`` is not read (large files skip building a model per detection)
 
@@ -193,7 +196,7 @@ def fuse_beliefs(
     checks = {"filter": f"clamp={opts.filter.clamp}, p_trust={opts.filter.p_trust}, p_reject={opts.filter.p_reject}"}
     table = None
     if camera is not None and placed:
-        table = visibility_table(placed, camera, opts.samples)
+        table = visibility_table(placed, camera, opts.samples, occluders=obstacles)
         checks["visibility"] = f"ray casts from the camera, {opts.samples} samples per component, min fraction {opts.min_visible}"
     else:
         checks["visibility"] = "belief only (no camera)" if camera is None else "belief only (no meshes)"
@@ -204,6 +207,7 @@ def fuse_beliefs(
     verdict = judge.judge_all(
         mpset, plan, states=dict(zip(ids, states)), final=dict(zip(ids, final.tolist())), table=table,
         meshes=placed, kb=kb, reach=reach, placement=placement, absent=absent, components=set(ids),
+        obstacles=obstacles or {},
         poses=primitive_poses, opts=opts, checks=checks,
     )
     data = BeliefsData(

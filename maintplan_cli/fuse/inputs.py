@@ -104,3 +104,24 @@ def parse_vec(text: str, n: int, what: str) -> np.ndarray:
     if v.shape != (n,) or not np.all(np.isfinite(v)):
         raise InputError(f"{what} {text!r}: expected {n} finite comma-separated numbers")
     return v
+
+
+def scene_obstacles(scene, scene_path: str | Path) -> dict:
+    """The scene's static meshes (boxes or mesh files) as ``scene:<name>`` -> trimesh, assembly frame."""
+    import trimesh
+
+    from maintplan_cli.geometry.meshes import load_mesh
+
+    place = scene.assembly.pose.matrix() if scene.assembly is not None else np.eye(4)
+    to_asm = np.linalg.inv(place)
+    out = {}
+    for i, sm in enumerate(scene.static):
+        if sm.box is not None:
+            mesh = trimesh.creation.box(extents=np.asarray(sm.box, dtype=float))
+        elif sm.mesh is not None:
+            mesh = load_mesh(Path(scene_path).parent / sm.mesh, scale=sm.unit_to_m, where=f"{scene_path}: static[{i}].mesh")
+        else:
+            continue
+        mesh.apply_transform(to_asm @ sm.pose.matrix())
+        out[f"scene:{sm.name}"] = mesh
+    return out

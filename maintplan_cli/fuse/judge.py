@@ -76,9 +76,14 @@ def _try_fix(plan: PlanStates, pid: str, blockers: list[str], why: str) -> list[
 
 
 def judge_all(mpset, plan: PlanStates, *, states, final, table, meshes, kb, reach, placement, absent, components,
-              poses, opts, checks) -> Verdict:
-    """Judge every primitive; see the module notes. ``poses``: primitive id -> moved SymbolicPose."""
-    world = CollisionWorld(meshes) if meshes else None
+              poses, opts, checks, obstacles=None) -> Verdict:
+    """Judge every primitive; see the module notes. ``poses``: primitive id -> moved SymbolicPose.
+
+    ``obstacles``: static scene meshes (always present, never removed by the plan).
+    """
+    obstacles = obstacles or {}
+    world = CollisionWorld({**obstacles, **meshes}) if meshes else None
+    fixed = set(obstacles)
     shrink = float(kb.data.motion.fcl_shrink) if kb is not None else 1e-4
     checks["accessibility"] = (
         "tool envelopes from the knowledge base, python-fcl against the present components" if world
@@ -103,7 +108,7 @@ def judge_all(mpset, plan: PlanStates, *, states, final, table, meshes, kb, reac
             continue
         # (2) visibility at the disassembly state
         if table is not None and p.component in table.counted:
-            present = plan.present(pid, components, absent)
+            present = plan.present(pid, components, absent) | fixed
             ok, frac, blockers = table.judge(p.component, present, opts.min_visible)
             if not ok:
                 removed = sorted(plan.moved_before(pid))
@@ -150,7 +155,7 @@ def judge_all(mpset, plan: PlanStates, *, states, final, table, meshes, kb, reac
                 ext = part_extent(np.vstack(verts) if verts else np.zeros((0, 3)), approach, pose.direction)
                 collide_cache[pid] = world.colliding(tool, approach, pose.direction, pose.distance,
                                                      shrink=shrink, ignore=own, extent=ext)
-            present = plan.present(pid, components, absent)
+            present = plan.present(pid, components, absent) | fixed
             hits = [c for c in collide_cache[pid] if c in present]
             if hits:
                 fixes = _try_fix(plan, pid, hits, "blocks the tool at")

@@ -97,6 +97,7 @@ def simulate_detections(
     rng: np.random.Generator,
     options: SimOptions | None = None,
     cad_poses: dict[str, np.ndarray] | None = None,
+    occluders: dict[str, object] | None = None,
 ) -> tuple[DetectionsData, list[str]]:
     """Simulate detection frames (see module notes).
 
@@ -108,6 +109,7 @@ def simulate_detections(
     rng : the run's generator (from --seed)
     options : simulator parameters
     cad_poses : id -> (4, 4) CAD pose (identity when absent), the poses reported
+    occluders : static scene meshes (assembly frame) that can hide components
 
     Returns
     -------
@@ -122,8 +124,8 @@ def simulate_detections(
         if c in o.displaced:
             placed[c] = m.copy()
             placed[c].apply_transform(o.displaced[c])
-    table = visibility_table(placed, camera)
-    there = {c for c in components if c not in o.absent}
+    table = visibility_table(placed, camera, occluders=occluders)
+    there = {c for c in components if c not in o.absent} | set(occluders or {})
     seen = []
     for c in components:
         if c not in table.counted:

@@ -110,7 +110,8 @@ class VisibilityTable:
         return self.judge(target, present, 0.0)[1]
 
 
-def visibility_table(meshes: dict[str, object], camera: CameraModel, samples: int = SAMPLES) -> VisibilityTable:
+def visibility_table(meshes: dict[str, object], camera: CameraModel, samples: int = SAMPLES,
+                     occluders: dict[str, object] | None = None) -> VisibilityTable:
     """Cast one batch of rays from the camera to every component's samples (see module notes).
 
     Parameters
@@ -118,6 +119,8 @@ def visibility_table(meshes: dict[str, object], camera: CameraModel, samples: in
     meshes : component id -> trimesh.Trimesh in the assembly frame (at its downstream pose)
     camera : the camera, assembly frame
     samples : points per component
+    occluders : more meshes that may hide components but are not judged themselves
+        (the scene's static meshes: table, machine housing), assembly frame
     """
     import trimesh
 
@@ -132,8 +135,11 @@ def visibility_table(meshes: dict[str, object], camera: CameraModel, samples: in
         owner.append(np.full(len(p), k))
     P = np.vstack(pts)
     own = np.concatenate(owner)
-    scene = trimesh.util.concatenate([meshes[c] for c in ids])
-    face_owner = np.concatenate([np.full(len(meshes[c].faces), k) for k, c in enumerate(ids)])
+    extra = {o: m for o, m in (occluders or {}).items() if o not in meshes}
+    ids_all = ids + list(extra)
+    every = {**meshes, **extra}
+    scene = trimesh.util.concatenate([every[c] for c in ids_all])
+    face_owner = np.concatenate([np.full(len(every[c].faces), k) for k, c in enumerate(ids_all)])
     origin = camera.origin
     vec = P - origin
     dist = np.linalg.norm(vec, axis=1)
@@ -156,7 +162,7 @@ def visibility_table(meshes: dict[str, object], camera: CameraModel, samples: in
     for r, o in pairs:
         k = int(own[r])
         masks = table.hidden_by[ids[k]]
-        name = ids[int(o)]
+        name = ids_all[int(o)]
         if name not in masks:
             masks[name] = np.zeros(len(table.counted[ids[k]]), dtype=bool)
         masks[name][int(r) - int(starts[k])] = True
