@@ -56,6 +56,10 @@ FLANK_SIN = math.sin(math.radians(15.0))
 #: between neighbouring samples, a sharp edge by more.
 LOCAL_FLAT_COS = math.cos(math.radians(3.0))
 SMOOTH_COS = math.cos(math.radians(40.0))
+#: a planar contact is at least this many sample spacings wide: two faces that meet
+#: only along an edge (bricks side by side, a corner) leave a band of touching samples
+#: about 1.5 spacings wide, which is a line, not a face contact.
+EDGE_WIDTH = 3.0
 #: at least this many planar groups before small ones are offered to the axis fit.
 FACETED_MIN = 6
 #: normal bins of the fallback point contacts.
@@ -140,6 +144,18 @@ def _locally_curved(A: PartSurface, idx: np.ndarray) -> np.ndarray:
     return turn.any(axis=1)
 
 
+def _width(points: np.ndarray, normals: np.ndarray) -> float:
+    """Narrowest in-plane width of a planar patch, m (sqrt(12) x the smaller in-plane std)."""
+    if len(points) < 3:
+        return 0.0
+    n = normals.mean(axis=0)
+    n /= np.linalg.norm(n)
+    q = points - points.mean(axis=0)
+    q = q - np.outer(q @ n, n)
+    lam = np.linalg.eigvalsh(q.T @ q / len(q))
+    return float(np.sqrt(12.0 * max(lam[1], 0.0)))
+
+
 def _greedy_bins(normals: np.ndarray, cos_t: float) -> np.ndarray:
     """Label samples by greedy normal clustering (first unlabelled sample seeds a bin)."""
     labels = np.full(len(normals), -1, dtype=np.int64)
@@ -184,8 +200,8 @@ def pair_features(A: PartSurface, B: PartSurface, tol: Tolerances = DEFAULT) -> 
     flat, curved = idx[~bent], idx[bent]
     labels = _greedy_bins(A.normals[flat], PLANE_COS)
     clusters = [flat[labels == k] for k in range(labels.max() + 1 if len(flat) else 0)]
-    small = [c for c in clusters if len(c) < min_n]
-    clusters = [c for c in clusters if len(c) >= min_n]
+    small = [c for c in clusters if len(c) < min_n or _width(A.points[c], A.normals[c]) < EDGE_WIDTH * A.spacing]
+    clusters = [c for c in clusters if len(c) >= min_n and _width(A.points[c], A.normals[c]) >= EDGE_WIDTH * A.spacing]
     # Faceted surfaces of revolution (a thread cut into flat triangles) look like many
     # small planes around an axis: offer the small ones to the axis fit as well.
     biggest = max((len(c) for c in clusters), default=0)
@@ -194,6 +210,8 @@ def pair_features(A: PartSurface, B: PartSurface, tol: Tolerances = DEFAULT) -> 
     consumed: set[int] = set()
     if len(pool) >= min_n:
         owner = np.full(len(A.points), -1, dtype=np.int64)
+        for c in small:
+            owner[c] = -2  # flat but tiny or a mere edge band: never a contact on its own
         for k in facet_like:
             owner[clusters[k]] = k
         comp = _patches(A.points[pool], 3.0 * A.spacing)
@@ -206,7 +224,7 @@ def pair_features(A: PartSurface, B: PartSurface, tol: Tolerances = DEFAULT) -> 
                 feats.append(got)
                 consumed |= {int(o) for o in np.unique(owner[sel]) if o >= 0}
                 continue
-            rest = sel[owner[sel] < 0]
+            rest = sel[owner[sel] == -1]
             if len(rest) >= min_n:
                 feats += _point_features(A, rest, min_n)
     for k, sel in enumerate(clusters):
