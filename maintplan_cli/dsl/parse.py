@@ -20,6 +20,7 @@ from antlr4.error.Errors import ParseCancellationException
 from antlr4.error.ErrorStrategy import BailErrorStrategy, DefaultErrorStrategy
 
 from maintplan_cli.dsl.build import build_program
+from maintplan_cli.dsl.fastlex import FastTokenSource
 from maintplan_cli.dsl.generated.ManipulationProgramLexer import ManipulationProgramLexer
 from maintplan_cli.dsl.generated.ManipulationProgramParser import ManipulationProgramParser
 
@@ -138,10 +139,17 @@ class ParseResult:
     mode: str  # "SLL" or "LL" (which pass produced the tree)
 
 
-def _parser(text: str):
-    lexer = ManipulationProgramLexer(InputStream(text))
-    lexer.removeErrorListeners()
-    stream = CommonTokenStream(lexer)
+def make_lexer(text: str, lexer: str = "fast"):
+    """The token source: the regex one (default) or ANTLR's generated lexer (``"antlr"``)."""
+    if lexer == "fast":
+        return FastTokenSource(text)
+    lex = ManipulationProgramLexer(InputStream(text))
+    lex.removeErrorListeners()
+    return lex
+
+
+def _parser(text: str, lexer: str = "fast"):
+    stream = CommonTokenStream(make_lexer(text, lexer))
     parser = ManipulationProgramParser(stream)
     parser.removeErrorListeners()
     return parser, stream
@@ -176,20 +184,8 @@ def _offset_loc(text: str, offset: int) -> tuple[int, int]:
     return line, offset - (text.rfind("\n", 0, offset) + 1) + 1
 
 
-def parse_program(text: str, *, build: bool = True) -> ParseResult:
-    """Parse ``text``; an unclosed ``/*`` is reported and only the text before it parsed."""
-    cut = unterminated_comment(text)
-    if cut is None:
-        return _parse(text, build)
-    line, col = _offset_loc(text, cut)
-    first = Issue(line, col, "unterminated /* comment (close it with */)", 2)
-    before = _parse(text[:cut], False)
-    issues = [i for i in before.issues if (i.line, i.col) < (line, col)][: MAX_ERRORS - 1]
-    return ParseResult(None, issues + [first], "LL")
-
-
-def _parse(text: str, build: bool) -> ParseResult:
-    """Parse ``text``; returns the AST (or None) and the syntax issues, sorted by position.
+def parse_program(text: str, *, build: bool = True, lexer: str = "fast", sll: bool = True) -> ParseResult:
+    """Parse ``text``; an unclosed ``/*`` is reported and only the text before it parsed.
 
     Parameters
     ----------
@@ -197,17 +193,34 @@ def _parse(text: str, build: bool) -> ParseResult:
         The whole program.
     build : bool
         Build the AST (False only checks the syntax, for benchmarks).
+    lexer : str
+        ``"fast"`` (regex token source) or ``"antlr"`` (the generated lexer); same tokens.
+    sll : bool
+        Try SLL prediction with bail-out first (False: LL with recovery only, for benchmarks).
     """
-    parser, stream = _parser(text)
-    parser._interp.predictionMode = PredictionMode.SLL
-    parser._errHandler = BailErrorStrategy()
+    cut = unterminated_comment(text)
+    if cut is None:
+        return _parse(text, build, lexer, sll)
+    line, col = _offset_loc(text, cut)
+    first = Issue(line, col, "unterminated /* comment (close it with */)", 2)
+    before = _parse(text[:cut], False, lexer, sll)
+    issues = [i for i in before.issues if (i.line, i.col) < (line, col)][: MAX_ERRORS - 1]
+    return ParseResult(None, issues + [first], "LL")
+
+
+def _parse(text: str, build: bool, lexer: str, sll: bool) -> ParseResult:
+    parser, stream = _parser(text, lexer)
+    tree = None
     mode = "SLL"
-    try:
-        tree = parser.program()
-    except ParseCancellationException:
-        tree = None
-    except RecursionError:
-        return ParseResult(None, [_too_deep(parser)], mode)
+    if sll:
+        parser._interp.predictionMode = PredictionMode.SLL
+        parser._errHandler = BailErrorStrategy()
+        try:
+            tree = parser.program()
+        except ParseCancellationException:
+            tree = None
+        except RecursionError:
+            return ParseResult(None, [_too_deep(parser)], mode)
     if tree is None:
         mode = "LL"
         stream.seek(0)
