@@ -135,3 +135,15 @@ def test_print_commands_and_unknown_stage(tmp_path):
     assert first.startswith("maintplan relgraph ") and "--samples 500" in first and "--seed 0" in first
     res = run(str(cfg), "-o", str(tmp_path / "out"), "--stage", "teleport")
     assert res.exit_code == 2 and "--stage teleport: unknown stage" in res.stderr
+
+
+def test_makefile_chain_has_a_file_target_per_stage():
+    """The Makefile's demo chain names every stage output with the stage that writes it."""
+    import re
+
+    from maintplan_cli.pipeline.stages import CHAIN
+    from tests.conftest import REPO
+
+    text = (REPO / "Makefile").read_text()
+    rules = dict(re.findall(r"^\$\(OUT\)/(\S+):.*\n\t\$\(STAGE\) (\S+)", text, re.M))
+    assert rules == {**{s.output: s.name for s in CHAIN}, "report.html": "report"}
