@@ -170,3 +170,39 @@ def test_fast_json_writer_equals_the_ordinary_one(tmp_path):
     assert read_artifact(out, Beliefs).data == art.data
     write_beliefs(tmp_path / "b.yaml", art)
     assert read_artifact(tmp_path / "b.yaml", Beliefs).data == art.data
+
+
+def test_assembly_found_through_the_mpset_inputs(tmp_path):
+    from maintplan_cli.artifacts.io import refs
+
+    mp = tmp_path / "mp.json"
+    doc = screwed_block_mpset()
+    doc["inputs"] = [r.model_dump() for r in refs(mp, MODEL, roles=["assembly"])]
+    mp.write_text(json.dumps(doc))
+    det = simulate(tmp_path)
+    out = tmp_path / "bel.json"
+    r = runner.invoke(app, ["fuse", str(mp), str(det), "-o", str(out), "-q", "--json"])
+    assert r.exit_code == 0, r.output
+    summary = json.loads(r.output)
+    assert summary["components"]["accepted"] == 4 and summary["excluded"] == []
+    doc["inputs"] = []
+    mp.write_text(json.dumps(doc))
+    r = runner.invoke(app, ["fuse", str(mp), str(det), "-o", str(out), "-q"])
+    assert r.exit_code == 1 and "names no assembly model in its inputs (give --assembly)" in r.output
+
+
+def test_camera_hidden_primitives_exit_3_naming_the_blocker(tmp_path, mp):
+    # a camera under the base sees nothing of the screws: hidden by the base and block
+    det = tmp_path / "det.json"
+    r = runner.invoke(app, ["simulate-detections", str(MODEL), "-o", str(det), "--eye", "0,0,-0.5", "--look-at", "0,0,0",
+                            "--frames", "10", "-q"])
+    assert r.exit_code == 0, r.output
+    d = json.loads(det.read_text())
+    assert d["data"]["frames"][0]["visible"] == ["base"]
+    # claim every component was seen, so the filter accepts them and visibility decides
+    for fr in d["data"]["frames"]:
+        fr["detections"] = [{"component": c, "p": 0.95} for c in ("base", "block", "screw_1", "screw_2")]
+    det.write_text(json.dumps(d))
+    r, out = fuse(tmp_path, mp, det)
+    assert r.exit_code == 3 and not out.exists()
+    assert "twist:screw_1: occluded by base" in r.output and "not removed by the plan: base" in r.output
