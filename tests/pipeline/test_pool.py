@@ -19,3 +19,28 @@ def test_pool_survives_timeouts_crashes_and_exceptions():
     assert seen["j1"] == (None, "timeout after 3 s")
     assert seen["j3"][0] is None and seen["j3"][1].startswith("raised ValueError: bad data in j3")
     assert seen["j4"] == (None, "worker died (exit 7)")
+
+
+class FakeClient:
+    def __init__(self, versions):
+        self.versions = versions
+
+    def run(self, fn):
+        return dict(self.versions)
+
+    def scheduler_info(self):
+        return {"workers": {w: {"nthreads": 2} for w in self.versions}}
+
+
+def test_dask_workers_with_another_version_are_refused():
+    import pytest
+
+    from maintplan_cli import __version__
+    from maintplan_cli.errors import InputError
+    from maintplan_cli.pipeline.dask_engine import check_versions
+
+    assert check_versions(FakeClient({"tcp://a:1": __version__, "tcp://b:1": __version__})) == 4
+    with pytest.raises(InputError, match=r"tcp://b:1 has 0\.0\.1; this is .*install the same version"):
+        check_versions(FakeClient({"tcp://a:1": __version__, "tcp://b:1": "0.0.1"}))
+    with pytest.raises(InputError, match="no workers"):
+        check_versions(FakeClient({}))
