@@ -33,6 +33,11 @@ from maintplan_cli.mp_plan.query import Answer, RelationQuery, State
 #: fewer deeper down, where alternatives rarely change the plan's size but multiply
 #: its cost (one set per level keeps a 1,000-part tower linear).
 OPTION_CAP = (8, 4, 2, 1)
+#: sub-assemblies are tried for C_da and its direct blockers only: deeper down the
+#: connected groups of a dense assembly are many and rarely the cheapest way out
+GROUP_DEPTH = 1
+#: neighbour sets tried at most per level (failures included) before giving up there
+MAX_ATTEMPTS = 12
 
 
 @dataclass
@@ -169,7 +174,7 @@ class Planner:
                     f"add a transition with sdof: {ans.sdof} (or list it under blocked)"
                 )
             nxt = self._clear_blockers(x, br, stack, depth)
-            if nxt is None:
+            if nxt is None and depth <= GROUP_DEPTH:
                 nxt = self._remove_group(x, br, stack)
             if nxt is None:
                 self._failed.add(key)
@@ -188,7 +193,10 @@ class Planner:
         best: Branch | None = None
         best_score = None
         failed_on: list[str] = []
-        for s, _ in usable[:cap]:
+        found = 0
+        for s, _ in usable[:MAX_ATTEMPTS]:
+            if found >= cap:
+                break
             if best_score is not None and len(br.steps) + len(s) + 1 > best_score[0]:
                 continue  # every member costs at least one primitive, x one more
             cand: Branch | None = br
@@ -199,6 +207,7 @@ class Planner:
                     break
             if cand is None:
                 continue
+            found += 1
             sc = _score(cand)
             if best_score is None or sc < best_score:
                 best, best_score = cand, sc

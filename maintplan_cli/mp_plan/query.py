@@ -68,6 +68,7 @@ class SideGeom:
     normals: np.ndarray  # (h, 3) half-space normals, signed for the component
     axes: list[tuple[np.ndarray, np.ndarray]]  # concentric (e, o)
     screwed: list[tuple[np.ndarray, np.ndarray]]  # screwed (e, o)
+    axis_both: list[bool] = field(default_factory=list)  # per axis: both ways allowed
     samples: np.ndarray | None = None  # (n,) bool over the samples, computed on demand
 
 
@@ -217,6 +218,7 @@ class RelationQuery:
                 E[cols & (kind == 0)],
                 [(E[i], org[i]) for i in idx if kind[i] == 1],
                 [(E[i], org[i]) for i in idx if kind[i] == 2],
+                [bool(both[i]) for i in idx if kind[i] == 1],
             )
 
     def side_samples(self, cid: str, k: int, unscrewed: bool) -> np.ndarray:
@@ -308,17 +310,15 @@ class RelationQuery:
                 if s.partner in inside:
                     continue
                 partners.add(s.partner)
-                for f in self.side_features(m, k, u):
-                    sub = get_sub_space(f.ssr, f.fg, f.origin, _unit(f.axis), blind=f.blind, sign=s.sign)
-                    if sub.kind == HALFSPACE:
-                        normals.append(sub.e)
-                    elif sub.kind == AXIS:
-                        conc.append((sub.e, sub.origin))
-                        rmask &= axis_mask(rays, sub.e, sub.both_ways, self.tol)
-                    else:
-                        scr.append((sub.e, sub.origin))
-                        rmask[:] = False
-        n = np.array(normals, dtype=np.float64).reshape(-1, 3)
+                g = self.side_geom(m, k, u)
+                normals.append(g.normals)
+                for (e, o), both in zip(g.axes, g.axis_both):
+                    conc.append((e, o))
+                    rmask &= axis_mask(rays, e, both, self.tol)
+                if g.screwed:
+                    scr += g.screwed
+                    rmask[:] = False
+        n = np.concatenate(normals) if normals else np.zeros((0, 3))
         if not partners:
             return Answer("free", rays, n, False, None, None, [])
         if len(n):

@@ -1,0 +1,105 @@
+"""mp-plan figures (issue 4): processing time per component on the Table I samples
+(<= 0.1 ms; paper 4-10 ms) and the removal of a deep component of a generated
+1,000-component assembly including the re-queries (<= 1 s).
+
+Run alone: ``python -m tests.bench.run mp_plan``. Medians over several runs; the machine
+is shared, so wall-clock and process (CPU) time are both printed, with min and max.
+"processing" is the paper's t_pro: the processor (rules 4-5, transitions, re-queries)
+from a fresh query object; "with poses" adds the concrete poses, precedences and
+efforts of ``plan_primitives`` (no meshes: the fcl sweep is left out).
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+PER_COMPONENT_TARGET_MS = 0.1
+DEEP_TARGET_S = 1.0
+SAMPLES = {"block": "block", "puzzle": "puzzle_1", "screwed_block": "block", "valve": "valve"}
+
+
+def _median(fn, runs: int) -> dict:
+    wall, cpu = [], []
+    for _ in range(runs):
+        t, c = time.perf_counter(), time.process_time()
+        fn()
+        wall.append(time.perf_counter() - t)
+        cpu.append(time.process_time() - c)
+    return {"wall_median_s": float(np.median(wall)), "wall_min_s": float(np.min(wall)),
+            "wall_max_s": float(np.max(wall)), "cpu_median_s": float(np.median(cpu))}
+
+
+def bench_samples(runs: int) -> dict:
+    from maintplan_cli.artifacts.assembly import Assembly
+    from maintplan_cli.artifacts.io import read_artifact
+    from maintplan_cli.mp_plan.build import plan_primitives
+    from maintplan_cli.mp_plan.kb import load_kb
+    from maintplan_cli.mp_plan.planner import Planner
+    from maintplan_cli.mp_plan.query import RelationQuery
+    from maintplan_cli.relgraph.sda import build_relation_graph
+    from tests.conftest import SAMPLES as DIR
+
+    kb = load_kb()
+    out = {}
+    for name, target in SAMPLES.items():
+        asm = read_artifact(DIR / name / "assembly.yaml", Assembly).data
+        rg = build_relation_graph(asm, n_samples=10_000, rng=np.random.default_rng(0))
+        dirs = rg.directions.to_numpy()
+        n = len(asm.components)
+
+        def processor(rg=rg, dirs=dirs, target=target):
+            return Planner(RelationQuery(rg.assembly, dirs, rg.n_samples), kb, target).plan()
+
+        processor()
+        pro = _median(processor, runs)
+        full = _median(lambda rg=rg, target=target: plan_primitives(rg, target, kb), max(3, runs // 4))
+        out[name] = {"components": n, "primitives": len(processor()),
+                     "processing_ms_per_component": pro["wall_median_s"] * 1e3 / n,
+                     "processing_cpu_ms_per_component": pro["cpu_median_s"] * 1e3 / n,
+                     "processing_min_ms_per_component": pro["wall_min_s"] * 1e3 / n,
+                     "with_poses_ms_per_component": full["wall_median_s"] * 1e3 / n}
+    return out
+
+
+def bench_deep(runs: int, n_components: int = 1000) -> dict:
+    from maintplan_cli.mp_plan.build import plan_primitives
+    from maintplan_cli.mp_plan.kb import load_kb
+    from maintplan_cli.mp_plan.planner import Planner
+    from maintplan_cli.mp_plan.query import RelationQuery
+    from maintplan_cli.relgraph.generator import generate_assembly
+    from maintplan_cli.relgraph.sda import build_relation_graph
+
+    kb = load_kb()
+    asm = generate_assembly(n_components, np.random.default_rng(0))
+    rg = build_relation_graph(asm, n_samples=10_000, rng=np.random.default_rng(0))
+    dirs = rg.directions.to_numpy()
+    # the deepest: the bottom-layer plate whose plan is longest
+    bottom = [c.id for c in asm.components if c.id.startswith("plate_0_")]
+    sizes = {t: len(Planner(RelationQuery(rg.assembly, dirs, rg.n_samples), kb, t).plan()) for t in bottom[:6]}
+    target = max(sorted(sizes), key=lambda t: sizes[t])
+    full = _median(lambda: plan_primitives(rg, target, kb), runs)
+    q = RelationQuery(rg.assembly, dirs, rg.n_samples)
+    Planner(q, kb, target).plan()
+    return {"components": len(asm.components), "connections": len(asm.connections), "target": target,
+            "primitives": sizes[target], "re_queries": q.n_queries, **full}
+
+
+def run(quick: bool = False) -> dict:
+    runs = 5 if quick else 25
+    samples = bench_samples(runs)
+    print(f"{'sample':<14}{'|C|':>4}{'|MP|':>5}{'t_pro ms/comp':>15}{'(min)':>9}{'cpu':>9}{'+poses':>9}")
+    for name, r in samples.items():
+        print(f"{name:<14}{r['components']:>4}{r['primitives']:>5}{r['processing_ms_per_component']:>15.4f}"
+              f"{r['processing_min_ms_per_component']:>9.4f}{r['processing_cpu_ms_per_component']:>9.4f}"
+              f"{r['with_poses_ms_per_component']:>9.4f}")
+    worst = max(r["processing_ms_per_component"] for r in samples.values())
+    print(f"processing per component, worst sample median: {worst:.4f} ms "
+          f"(target <= {PER_COMPONENT_TARGET_MS} ms; paper 4-10 ms)")
+    deep = bench_deep(3 if quick else 7)
+    print(f"deep removal: {deep['target']} in {deep['components']} components / {deep['connections']} connections: "
+          f"{deep['primitives']} primitives, {deep['re_queries']} re-queries, "
+          f"{deep['wall_median_s']:.3f} s median wall (min {deep['wall_min_s']:.3f}, cpu {deep['cpu_median_s']:.3f}) "
+          f"(target <= {DEEP_TARGET_S} s)")
+    return {"samples": samples, "deep": deep}
