@@ -191,3 +191,45 @@ def load_dh_yaml(path: str | Path) -> Robot:
     if doc.get("tool_length"):
         r = r.attach(length=float(doc["tool_length"]))
     return r
+
+
+def robot_from_reference(meta: dict) -> Robot:
+    """The UR5 of ../shared/data/scenes/bin_1cm_ur5_problem.json with its sphere model.
+
+    Spheres: ``["o", i, 0, r]`` at the origin of DH frame i; ``["seg", i, t, r]`` at
+    fraction t of a link segment; ``["tool", 6, s, r]`` s m along the tool axis. No
+    boxes (the reference validity rule is spheres only), joint bounds as given.
+
+    Notes
+    -----
+    The README says a "seg i" sphere lies between the origins of frames i-1 and i; read
+    that way, q_start and q_goal of the problem collide with the table (the "seg 1"
+    spheres sit 3 cm above z = 0 with r = 6 cm). Between frames i and i+1 (shoulder ->
+    elbow for i = 1, elbow -> wrist for i = 2: the upper arm and forearm, radii 6 and
+    5 cm) both are valid with clearance, so that is the reading used here.
+
+    """
+    u, pr = meta["ur5"], meta["problem"]
+    rows = [[a, al, d, 0.0] for a, al, d in zip(u["dh_a"], u["dh_alpha"], u["dh_d"])]
+    lo, hi = pr.get("joint_bounds", [-np.pi, np.pi])
+    r = chain_from_dh(rows, convention="standard", limits=[[lo, hi]] * len(rows), name="ur5-reference",
+                      max_velocity=[3.15] * 6, max_acceleration=[8.0] * 6)
+    r.base = trans(*u.get("base", [0, 0, 0]))
+    r.tool = trans(z=float(pr.get("tool_length", u.get("tool_length", 0.0))))
+    sph, rad = [], []
+    n = len(rows)
+    for kind, i, t, radius in pr["spheres"]:
+        if kind == "o":
+            sph.append([0, i, 0, 0, 0, 0, i])
+        elif kind == "seg":
+            sph.append([1, i + 1, t, 0, 0, 0, i + 1])
+        elif kind == "tool":
+            sph.append([0, n, 0, 0, 0, t, n + 1])
+        else:
+            raise InputError(f"reference problem: unknown sphere kind {kind!r} (o, seg or tool)")
+        rad.append(radius)
+    r.spheres, r.sphere_r = np.array(sph, float), np.array(rad, float)
+    r.box_pose, r.box_half = np.zeros((0, 4, 4)), np.zeros((0, 3))
+    r.box_frame, r.box_link = np.zeros(0, np.int64), np.zeros(0, np.int64)
+    r.self_pairs = None
+    return r

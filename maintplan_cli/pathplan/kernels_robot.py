@@ -23,7 +23,7 @@ Model tuple ``M`` (index: content)::
     11 bhalf (b, 3)    box half extents, m
     12 bframe (b,)     frame of each box
     13 link_box (L,)   box index of a link or -1 (a link's spheres must enclose its box)
-    14 info  (8,)      [mode, ik_iters, ik_tol, ik_lambda, orient, ...]; mode 0 point robot,
+    14 info  (8,)      [mode, ik_iters, ik_tol, ik_lambda, orient, all A_i = I, ...]; mode 0 point robot,
                        1 arm joint space, 2 arm Cartesian (TCP planning with IK)
     15 w     (n,)      lever arm of joint j: a bound of |dp| / |dq_j| for any robot point, m
 
@@ -67,9 +67,26 @@ def fk_frames(q, M, F, P):
         for c in range(4):
             F[0, r, c] = base[r, c]
     J, T = n, n + 1  # scratch slots of P
+    info = M[14]
     for i in range(n):
-        _mul3(F, i, A, i, P, i)
+        if info[5] != 0.0:  # every A_i is the identity (standard DH): P_i = F_i
+            for r in range(4):
+                for c in range(4):
+                    P[i, r, c] = F[i, r, c]
+        else:
+            _mul3(F, i, A, i, P, i)
         x, y, z = axis[i, 0], axis[i, 1], axis[i, 2]
+        if jtype[i] == 0 and x == 0.0 and y == 0.0 and z == 1.0:
+            # P_i Rz(q): only the first two columns change (16 flops instead of 64)
+            c_, s_ = np.cos(q[i]), np.sin(q[i])
+            for r in range(4):
+                p0, p1 = P[i, r, 0], P[i, r, 1]
+                P[T, r, 0] = c_ * p0 + s_ * p1
+                P[T, r, 1] = -s_ * p0 + c_ * p1
+                P[T, r, 2] = P[i, r, 2]
+                P[T, r, 3] = P[i, r, 3]
+            _mul3(P, T, B, i, F, i + 1)
+            continue
         for r in range(4):
             for c in range(4):
                 P[J, r, c] = 1.0 if r == c else 0.0
@@ -297,39 +314,68 @@ def motion_bound(qa, qb, M):
 
 
 @njit(cache=True)
-def edge_valid(qa, qb, M, E, F, P, C, spacing):
-    """Straight motion qa -> qb sampled so no robot point moves more than ``spacing``.
+def advance_margin(q, M, E, F, P, C):
+    """How far (m of robot motion) every robot point may move from q with the motion
+    certainly valid: min(env clearance beyond radius - sqrt(3) res, self-pair gap / 2).
 
-    The end state qb is checked first (usually the new one), then interior samples in
-    bisection order, which finds collisions early. qa is assumed valid.
+    The distance field is 1-Lipschitz up to the voxel discretisation (sqrt(3) res), and
+    a pair's gap shrinks at most twice as fast as either sphere moves. <= 0: no
+    certificate (q may still be valid through stage 2).
+    """
+    fk_frames(q, M, F, P)
+    sphere_centres(M, F, C)
+    srad = M[8]
+    m = 1e300
+    for k in range(C.shape[0]):
+        c = clearance_at(C[k, 0], C[k, 1], C[k, 2], E) - srad[k]
+        if c < m:
+            m = c
+    m -= 1.7321 * E[3][0]
+    pairs = M[9]
+    for p in range(pairs.shape[0]):
+        a, b = pairs[p, 0], pairs[p, 1]
+        d = np.sqrt((C[a, 0] - C[b, 0]) ** 2 + (C[a, 1] - C[b, 1]) ** 2 + (C[a, 2] - C[b, 2]) ** 2)
+        g = 0.5 * (d - srad[a] - srad[b])
+        if g < m:
+            m = g
+    return m
+
+
+@njit(cache=True)
+def edge_valid(qa, qb, M, E, F, P, C, spacing):
+    """Straight motion qa -> qb (qa valid): conservative advancement.
+
+    From each certified configuration the motion advances by its certificate
+    (:func:`advance_margin`) without checks; where the certificate is shorter than
+    ``spacing`` it advances by ``spacing`` and checks that configuration with the full
+    two-stage test. So every configuration at most ``spacing`` apart along the motion
+    is valid, at a fraction of the checks of uniform sampling in free space.
     """
     L = motion_bound(qa, qb, M)
-    # Safe ball: the clearance is 1-Lipschitz up to the voxel discretisation, so when
-    # every sphere at qa keeps more than L + sqrt(3) res of clearance, no point of the
-    # motion can violate the validity rule (qa itself is assumed valid).
-    if L < margin(qa, M, E, F, P, C) - 1.7321 * E[3][0]:
-        return True
-    nseg = max(int(np.ceil(L / spacing)), 1)
-    if not valid_q(qb, M, E, F, P, C):
-        return False
-    if nseg == 1:
+    if L <= 0.0:
         return True
     dof = qa.shape[0]
     q = np.empty(dof)
-    # bisection (van der Corput) order over the interior samples 1..nseg-1
-    step = 1
-    while step < nseg:
-        step *= 2
-    while step > 1:
-        half = step // 2
-        for i in range(half, nseg, step):
-            t = i / nseg
+    for r in range(dof):
+        q[r] = qa[r]
+    t = 0.0
+    while True:
+        E[5][0] += 1
+        m = advance_margin(q, M, E, F, P, C)
+        if m >= (1.0 - t) * L:
+            return True  # the rest of the motion, qb included, is certified
+        if m > spacing:
+            t += 0.999999 * m / L
             for r in range(dof):
                 q[r] = qa[r] + t * (qb[r] - qa[r])
-            if not valid_q(q, M, E, F, P, C):
-                return False
-        step = half
-    return True
+            continue
+        t += spacing / L
+        if t >= 1.0:
+            return valid_q(qb, M, E, F, P, C)
+        for r in range(dof):
+            q[r] = qa[r] + t * (qb[r] - qa[r])
+        if not valid_q(q, M, E, F, P, C):
+            return False
 
 
 @njit(cache=True, inline="always")

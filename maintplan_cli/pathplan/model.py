@@ -55,6 +55,8 @@ def robot_model(robot, mode: int = JOINT, *, target=None, orient: bool = False, 
         pairs = self_collision_pairs(robot) if self_collision else np.zeros((0, 2), np.int64)
     info = np.zeros(8)
     info[:5] = [mode, ik_iters, ik_tol, ik_lambda, 1.0 if orient else 0.0]
+    n_ = robot.A.shape[0]
+    info[5] = 1.0 if n_ and np.allclose(robot.A, np.eye(4)) else 0.0  # standard DH: skip A_i
     n = robot.A.shape[0]
     return (
         _f(robot.A, (n, 4, 4)),
