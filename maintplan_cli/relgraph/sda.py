@@ -17,20 +17,23 @@ neighbours; a twisted-out screw is modelled by turning its ``screwed`` feature i
 
 from __future__ import annotations
 
+import base64
+import zlib
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from maintplan_cli.artifacts.arrays import encode_array
+from maintplan_cli.artifacts.arrays import EncodedArray, encode_array
 from maintplan_cli.artifacts.assembly import AssemblyData
 from maintplan_cli.artifacts.common import AXES
 from maintplan_cli.artifacts.relgraph import ComponentDoF, DisassemblySpace, Edge, RelGraphData, SpaceSummary
-from maintplan_cli.geometry.sphere import AXIS_RAYS, marsaglia_sphere, ray_keys, unique_rays
+from maintplan_cli.geometry.sphere import AXIS_RAYS, marsaglia_sphere, ray_keys
 from maintplan_cli.geometry.tol import DEFAULT, Tolerances
 from maintplan_cli.relgraph import classify as cl
 from maintplan_cli.relgraph.subspace import AXIS, HALFSPACE, NONE, SubSpace, axis_mask, get_sub_space, halfspaces_mask
 
 DEFAULT_SAMPLES = 10_000
+_AXIS_KEYS = [tuple(k) for k in ray_keys(AXIS_RAYS).tolist()]
 #: allowed random samples beyond which the allowed set is taken as solid (dimension 3)
 RANK_SAMPLES = 8
 
@@ -42,16 +45,28 @@ class _Constraints:
     subspaces: list[SubSpace] = field(default_factory=list)
     neighbours: list[str] = field(default_factory=list)
     _rays: np.ndarray | None = None
+    _keys: list[tuple] | None = None
 
     def normals(self) -> np.ndarray:
         hs = [s.e for s in self.subspaces if s.kind == HALFSPACE]
         return np.array(hs, dtype=np.float64).reshape(-1, 3)
 
     def rays(self) -> np.ndarray:
-        """Cached :func:`candidate_rays`."""
+        """Cached distinct :func:`candidate_rays` (first-occurrence order)."""
         if self._rays is None:
-            self._rays = candidate_rays(self)
+            rays = candidate_rays(self)
+            keys = ray_keys(rays)
+            seen: dict[tuple, int] = {}
+            for i, k in enumerate(map(tuple, keys.tolist())):
+                seen.setdefault(k, i)
+            self._rays = rays[list(seen.values())]
+            self._keys = list(seen)
         return self._rays
+
+    def keys(self) -> list[tuple]:
+        """Rounded keys of :meth:`rays` (for look-ups in a direction set)."""
+        self.rays()
+        return self._keys
 
     def axes(self) -> list[SubSpace]:
         return [s for s in self.subspaces if s.kind == AXIS]
@@ -68,16 +83,40 @@ def _unit(v, where: str) -> np.ndarray:
     return e / n
 
 
+def _cell(ssr: str, fg: str, blind: bool, _memo: dict = {}) -> tuple[str, bool, bool]:  # noqa: B006
+    """(kind, both_ways, rotation) of a getSubSpace cell, computed once per cell."""
+    key = (ssr, fg, blind)
+    got = _memo.get(key)
+    if got is None:
+        sub = get_sub_space(ssr, fg, np.zeros(3), np.array([0.0, 0.0, 1.0]), blind=blind)
+        got = _memo[key] = (sub.kind, sub.both_ways, sub.rotation)
+    return got
+
+
 def _constraints(assembly: AssemblyData, skip: set[int] | None = None) -> dict[str, _Constraints]:
     """getSubSpace for every feature of every connection, from both ends."""
     out = {c.id: _Constraints() for c in assembly.components}
+    feats = [(ci, fi, f) for ci, con in enumerate(assembly.connections) if not (skip and ci in skip)
+             for fi, f in enumerate(con.features)]
+    if not feats:
+        return out
+    axes = np.array([f.axis for _, _, f in feats], dtype=np.float64)
+    origins = np.array([f.origin for _, _, f in feats], dtype=np.float64)
+    norm = np.sqrt(np.einsum("ij,ij->i", axes, axes))
+    bad = ~(np.isfinite(norm) & (norm > 0))
+    if bad.any():
+        ci, fi, _ = feats[int(np.flatnonzero(bad)[0])]
+        raise ValueError(f"connections[{ci}].features[{fi}].axis: zero or non-finite axis")
+    axes /= norm[:, None]
+    for k, (ci, _, f) in enumerate(feats):
+        con = assembly.connections[ci]
+        kind, both, rot = _cell(f.ssr, f.fg, f.blind)
+        e, o = axes[k], origins[k]
+        out[con.a].subspaces.append(SubSpace(kind, e, both, rot, o))
+        out[con.b].subspaces.append(SubSpace(kind, -e, both, rot, o))
     for ci, con in enumerate(assembly.connections):
         if skip and ci in skip:
             continue
-        for fi, f in enumerate(con.features):
-            e = _unit(f.axis, f"connections[{ci}].features[{fi}].axis")
-            for cid, sign in ((con.a, 1.0), (con.b, -1.0)):
-                out[cid].subspaces.append(get_sub_space(f.ssr, f.fg, f.origin, e, blind=f.blind, sign=sign))
         out[con.a].neighbours.append(con.b)
         out[con.b].neighbours.append(con.a)
     return out
@@ -115,18 +154,6 @@ def _cross(u: np.ndarray, v: np.ndarray) -> np.ndarray:
     )
 
 
-def _distinct(rays: np.ndarray) -> np.ndarray:
-    """Distinct rows of ``rays`` in first-occurrence order (a stable lexsort on rounded keys)."""
-    if len(rays) < 2:
-        return rays
-    keys = ray_keys(rays)
-    order = np.lexsort(keys.T[::-1])
-    k = keys[order]
-    first = np.ones(len(k), dtype=bool)
-    first[1:] = np.any(k[1:] != k[:-1], axis=1)
-    return rays[np.sort(order[first])]
-
-
 class DirectionIndex:
     """A stored direction set ``(N, 3)``: ``n_samples`` Marsaglia samples, then exact rays.
 
@@ -137,12 +164,17 @@ class DirectionIndex:
         self.directions = np.asarray(directions, dtype=np.float64)
         self.n_samples = int(n_samples)
         self.samples = self.directions[: self.n_samples]
-        keys = ray_keys(self.directions[self.n_samples :])
+        keys = ray_keys(self.directions[self.n_samples :]).tolist()
         self._lookup = {tuple(k): self.n_samples + i for i, k in enumerate(keys)}
 
     def indices_of(self, rays: np.ndarray) -> np.ndarray:
         """Stored indices of exact ``rays`` (k, 3); rays not in the set get -1."""
-        return np.array([self._lookup.get(tuple(k), -1) for k in ray_keys(rays)], dtype=np.int64)
+        return self.indices_of_keys(map(tuple, ray_keys(rays).tolist()))
+
+    def indices_of_keys(self, keys) -> np.ndarray:
+        """Stored indices of rays given by their :func:`ray_keys` tuples (-1: not stored)."""
+        get = self._lookup.get
+        return np.array([get(k, -1) for k in keys], dtype=np.int64)
 
 
 def make_direction_set(
@@ -151,8 +183,13 @@ def make_direction_set(
     """S = marsagliaSphere(n) followed by the union of every component's candidate rays."""
     samples = marsaglia_sphere(n_samples, rng)
     cons = _cons if _cons is not None else _constraints(assembly)
-    cands = [c.rays() for c in cons.values()]
-    uniq, _ = unique_rays(np.concatenate([AXIS_RAYS, *cands]))
+    first: dict[tuple, np.ndarray] = {}
+    for k, r in zip(map(tuple, ray_keys(AXIS_RAYS).tolist()), AXIS_RAYS):
+        first.setdefault(k, r)
+    for c in cons.values():
+        for k, r in zip(c.keys(), c.rays()):
+            first.setdefault(k, r)
+    uniq = np.array(list(first.values()), dtype=np.float64).reshape(-1, 3)
     return DirectionIndex(np.concatenate([samples, uniq]), n_samples)
 
 
@@ -175,8 +212,7 @@ def _space(
             s_mask = np.zeros(index.n_samples, dtype=bool)
         else:
             s_mask = halfspaces_mask(index.samples, normals, tol)
-    # one row per distinct ray (the candidate list repeats e.g. the coordinate axes)
-    ok_rays = _distinct(rays[r_mask])
+    ok_rays = rays[r_mask]
     n_hit = int(np.count_nonzero(s_mask))
     allowed = np.concatenate([index.samples[s_mask], ok_rays]) if n_hit else ok_rays
     # Random samples inside a set of measure zero (within 1e-6 rad of a plane) are
@@ -187,12 +223,14 @@ def _space(
     sdof, rot_axis, rot_origin = cl.classify(dim, ok_rays, conc, scr, bool(cons.subspaces), tol)
     if not full:
         return None, sdof
-    idx = np.concatenate([np.flatnonzero(s_mask), index.indices_of(ok_rays)])
+    keys = cons.keys()
+    ok_keys = [keys[i] for i in np.flatnonzero(r_mask).tolist()]
+    idx = np.concatenate([np.flatnonzero(s_mask), index.indices_of_keys(ok_keys)])
     idx = np.unique(idx[idx >= 0]).astype(np.int32)
     n_allowed, mean, half = cl.summarize(allowed)
     ext = cl.extreme_rays(ok_rays, dim, normals, len(axes), tol)
-    axis_keys = {tuple(k) for k in ray_keys(ok_rays)}
-    free_axes = [name for name, k in zip(AXES, ray_keys(AXIS_RAYS)) if tuple(k) in axis_keys]
+    ok_set = set(ok_keys)
+    free_axes = [name for name, k in zip(AXES, _AXIS_KEYS) if k in ok_set]
     space = DisassemblySpace(
         indices=encode_array(idx),
         extreme_rays=[[float(x) for x in r] for r in ext],
@@ -282,29 +320,39 @@ def build_relation_graph(
     edges = []
     memo: dict[tuple, str] = {}
     for ci, con in enumerate(assembly.connections):
-        single = _Constraints()
-        for f in con.features:
-            e = _unit(f.axis, f"connections[{ci}].axis")
-            single.subspaces.append(get_sub_space(f.ssr, f.fg, f.origin, e, blind=f.blind, sign=1.0))
         # Eq. (1) of one connection depends on its features up to a common translation
-        o0 = np.asarray(con.features[0].origin, dtype=float)
+        o0 = con.features[0].origin
         key = tuple(
-            (f.ssr, f.fg, f.blind, *ray_keys(np.asarray(f.axis, dtype=float)[None])[0],
-             *np.round(np.asarray(f.origin, dtype=float) - o0, 9))
-            for f in con.features
+            (f.ssr, f.fg, f.blind, *f.axis, *(round(a - b, 9) for a, b in zip(f.origin, o0))) for f in con.features
         )
         sdof = memo.get(key)
         if sdof is None:
+            single = _Constraints()
+            for fi, f in enumerate(con.features):
+                e = _unit(f.axis, f"connections[{ci}].features[{fi}].axis")
+                single.subspaces.append(get_sub_space(f.ssr, f.fg, f.origin, e, blind=f.blind, sign=1.0))
             _, sdof = _space(single, index, tol, full=False)
             memo[key] = sdof
         edges.append(Edge(a=con.a, b=con.b, features=con.features, sdof=sdof))
     return RelGraphData(
         assembly=assembly,
         n_samples=n_samples,
-        directions=encode_array(index.directions),
+        directions=_encode_stored(index.directions),
         components=comps,
         connections=edges,
     )
+
+
+def _encode_stored(arr: np.ndarray) -> EncodedArray:
+    """EncodedArray with zlib level 0 (stored blocks).
+
+    Random unit vectors in float64 do not compress (level 1 saves ~7 % and costs
+    ~5 ms per 10,000 directions, most of Algorithm 1's time on a small assembly);
+    the stream is still plain zlib, so ``to_numpy`` reads it like any other.
+    """
+    a = np.ascontiguousarray(arr, dtype="<f8")
+    payload = base64.b64encode(zlib.compress(a.tobytes(), 0)).decode("ascii")
+    return EncodedArray(dtype="float64", shape=list(a.shape), data=payload)
 
 
 def directions_of(data: RelGraphData) -> DirectionIndex:

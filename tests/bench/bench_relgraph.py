@@ -1,0 +1,105 @@
+"""relgraph figures (issue 3), in-process library time, medians.
+
+* Algorithm 1 per component at n = 10,000 on the four sample assemblies (target
+  <= 1 ms; the paper's t_pre is 58 ms per component on an i5-6200U);
+* a generated 1,000-component, ~3,000-connection stack, all in (target <= 2 s);
+* growth over 100 / 1,000 / 10,000 components (should be linear: flat per-component);
+* contact extraction from the meshes of a generated 50-part stack (target <= 10 s).
+
+Run alone: ``python -m tests.bench.run relgraph``. The machine is shared, so min and
+max are printed beside the medians.
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import numpy as np
+
+PER_COMPONENT_TARGET_MS = 1.0
+STACK_TARGET_S = 2.0
+MESH_TARGET_S = 10.0
+SAMPLES = Path(__file__).resolve().parents[2] / "sample_assemblies"
+
+
+def _timed(fn, runs: int) -> tuple[float, float, float, object]:
+    ts, out = [], None
+    for _ in range(runs):
+        t = time.perf_counter()
+        out = fn()
+        ts.append(time.perf_counter() - t)
+    return float(np.median(ts)), float(np.min(ts)), float(np.max(ts)), out
+
+
+def bench_samples(runs: int) -> dict:
+    from maintplan_cli.artifacts.assembly import Assembly
+    from maintplan_cli.artifacts.io import read_artifact
+    from maintplan_cli.relgraph.sda import build_relation_graph
+
+    rows = {}
+    for name in ("block", "puzzle", "screwed_block", "valve"):
+        asm = read_artifact(SAMPLES / name / "assembly.yaml", Assembly).data
+        med, lo, hi, _ = _timed(lambda asm=asm: build_relation_graph(asm, n_samples=10_000, rng=np.random.default_rng(0)), runs)
+        n = len(asm.components)
+        rows[name] = {"components": n, "connections": len(asm.connections), "total_ms": med * 1e3,
+                      "per_component_ms": med * 1e3 / n, "min_ms": lo * 1e3 / n, "max_ms": hi * 1e3 / n}
+    return rows
+
+
+def bench_stacks(sizes: tuple[int, ...], runs: int) -> dict:
+    from maintplan_cli.relgraph.generator import generate_assembly
+    from maintplan_cli.relgraph.sda import build_relation_graph
+
+    rows = {}
+    for n in sizes:
+        asm = generate_assembly(n, np.random.default_rng(0))
+        r = runs if n <= 1000 else 1
+        med, lo, hi, _ = _timed(lambda asm=asm: build_relation_graph(asm, n_samples=10_000, rng=np.random.default_rng(0)), r)
+        rows[n] = {"components": n, "connections": len(asm.connections), "total_s": med, "min_s": lo, "max_s": hi,
+                   "per_component_ms": med * 1e3 / n}
+    return rows
+
+
+def bench_mesh_extraction(n_parts: int, runs: int) -> dict:
+    from maintplan_cli.relgraph.contacts import extract_assembly
+    from maintplan_cli.relgraph.generator import generate_assembly_meshes
+
+    model, meshes = generate_assembly_meshes(n_parts, np.random.default_rng(0))
+    faces = sum(len(m.faces) for m in meshes.values())
+    med, lo, hi, derived = _timed(lambda: extract_assembly(meshes), runs)
+    same = {frozenset((c.a, c.b)) for c in derived.connections} == {frozenset((c.a, c.b)) for c in model.connections}
+    return {"parts": n_parts, "faces": faces, "connections_found": len(derived.connections),
+            "connections_model": len(model.connections), "same_pairs": same, "total_s": med, "min_s": lo, "max_s": hi}
+
+
+def run(quick: bool = False) -> dict:
+    runs = 3 if quick else 7
+    samples = bench_samples(runs)
+    print(f"{'sample':<14}{'|C|':>5}{'|SDoF|':>8}{'ms/comp':>10}{'min':>8}{'max':>8}   (target <= "
+          f"{PER_COMPONENT_TARGET_MS} ms; paper 58 ms)")
+    for name, r in samples.items():
+        print(f"{name:<14}{r['components']:>5}{r['connections']:>8}{r['per_component_ms']:>10.3f}"
+              f"{r['min_ms']:>8.3f}{r['max_ms']:>8.3f}")
+    stacks = bench_stacks((100, 1000) if quick else (100, 1000, 10_000), 3 if quick else 5)
+    print(f"\n{'stack |C|':<12}{'|SDoF|':>8}{'total s':>10}{'min':>8}{'max':>8}{'ms/comp':>10}")
+    for n, r in stacks.items():
+        print(f"{n:<12}{r['connections']:>8}{r['total_s']:>10.3f}{r['min_s']:>8.3f}{r['max_s']:>8.3f}"
+              f"{r['per_component_ms']:>10.3f}")
+    big = stacks[1000]
+    print(f"1,000 components / {big['connections']} connections: {big['total_s']:.2f} s (target <= {STACK_TARGET_S} s)")
+    mesh = bench_mesh_extraction(50, 1 if quick else 3)
+    print(f"\ncontact extraction, {mesh['parts']}-part stack ({mesh['faces']} faces): {mesh['total_s']:.2f} s "
+          f"(min {mesh['min_s']:.2f}, max {mesh['max_s']:.2f}; target <= {MESH_TARGET_S} s); "
+          f"{mesh['connections_found']} connections found, model has {mesh['connections_model']}, "
+          f"same pairs: {mesh['same_pairs']}")
+    worst = max(r["per_component_ms"] for r in samples.values())
+    return {
+        "samples": samples,
+        "stacks": {str(k): v for k, v in stacks.items()},
+        "mesh_extraction": mesh,
+        "per_component_ms_worst_sample": worst,
+        "per_component_ok": worst <= PER_COMPONENT_TARGET_MS,
+        "stack_1000_ok": big["total_s"] <= STACK_TARGET_S,
+        "mesh_50_ok": mesh["total_s"] <= MESH_TARGET_S,
+    }
