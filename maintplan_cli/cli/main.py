@@ -25,6 +25,7 @@ COMMAND_MODULES = [
     "simulate",
     "voxelize",
     "asd",
+    "pathplan",
     "compile_dsl",
     "run",
     "batch",
