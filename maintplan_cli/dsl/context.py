@@ -27,6 +27,14 @@ MESH_SUFFIXES = (".stl", ".obj", ".ply", ".off", ".glb", ".gltf", ".step", ".stp
 _CACHE: dict[tuple[str, str, int, int], object] = {}
 
 
+def preload() -> None:
+    """Import the artifact models a header can name (part of start-up, not of a check)."""
+    from maintplan_cli.artifacts import io, registry  # noqa: F401 - io pulls in yaml
+
+    for kind in KIND_OF.values():
+        registry.model_for(kind)
+
+
 def load_reference(path: Path, key: str):
     """The artifact named by header item ``key`` (or the mesh stems of an assembly folder).
 

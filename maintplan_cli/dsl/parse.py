@@ -252,6 +252,23 @@ def _parse(text: str, build: bool, lexer: str, sll: bool) -> ParseResult:
     return ParseResult(program, [], mode)
 
 
+_WARM = """program w; assembly "a"; robot "r"; target t; units m;
+tool g "d"; pose a = [0, 0, 0] quat [0, 0, 0, 1] in assembly; path p = "q";
+if belief(t) >= 0.5 { move to a via p; retry 2 { twist c with g from a to a along [0, 0, 1] torque 1 rotate 1
+: rot(c) -> fits(c); } pull c carrying d with g from a to a force 1 : fits(c) -> free(c); }
+else if belief(t) < 0.1 { put c with g from a to a : free(c) -> fits(c); } else { abort "x"; }
+"""
+
+
+def warm_up() -> None:
+    """Parse a program with every construct once: fills ANTLR's shared prediction DFA cache.
+
+    ANTLR builds its DFA lazily, so the first parse of a process pays for it; a
+    long-running user (an editor, a robot controller node) calls this at start-up.
+    """
+    parse_program(_WARM)
+
+
 def _too_deep(parser) -> Issue:
     tok = parser.getCurrentToken()
     line, col = (tok.line, tok.column + 1) if tok is not None else (1, 1)
