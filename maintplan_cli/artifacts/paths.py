@@ -24,6 +24,8 @@ class PathMetrics(Strict):
     smoothness: float | None = Field(description="kappa: total turning angle of the smoothed path, rad")
     vertices: int = Field(description="|V|: expanded nodes (Greedy/A*) or tree nodes (RRTs)")
     success: bool
+    checks: int = Field(default=0, description="state checks made (validity tests and advancement steps); "
+                        "t_p, t_c, t_smooth and t_pre are in the artifact's timing as '<name>.t_p' etc.")
 
 
 class PlannedPath(Strict):

@@ -160,3 +160,38 @@ def _check_cost(M, E, Q) -> float:
         valid_batch(B, M, E)
         _COST_CACHE[key] = (time.perf_counter() - t) / len(B)
     return _COST_CACHE[key]
+
+
+def plan_line(pmap, robot, start, goal, options: PlanOptions | None = None, name: str = "line") -> PlanResult:
+    """A primitive's own straight Cartesian motion: IK along the line (warm-started),
+    every sample-to-sample motion checked at half-voxel spacing; no search."""
+    from maintplan_cli.pathplan.collision import CollisionChecker
+    from maintplan_cli.pathplan.metrics import path_metrics
+
+    o = options or PlanOptions()
+    t0 = time.perf_counter()
+    xs, qs = resolve_state(robot, pmap, start, "start", options=o)
+    xg = np.asarray(goal, float)[:3]
+    k = max(int(np.ceil(np.linalg.norm(xg - xs) / (0.5 * pmap.resolution))), 1)
+    X = xs + np.linspace(0, 1, k + 1)[:, None] * (xg - xs)
+    if robot.is_point:
+        Q = X.copy()
+    else:
+        from maintplan_cli.pathplan.kernels_ik import ik_batch
+
+        T = np.tile(robot.fk(qs)[0], (len(X), 1, 1))
+        T[:, :3, 3] = X
+        Q, ok = ik_batch(T, qs, robot_model(robot, JOINT), 100, 1e-4, 0.05, False)
+        if not ok.all():
+            bad = X[int(np.argmin(ok))]
+            raise NoSolution(f"{name}: no IK solution along the straight motion at {_fmt(bad)}")
+    cc = CollisionChecker(pmap, robot, stage2=o.stage2, self_collision=o.self_collision)
+    if not cc.check_motion(Q):
+        free = cc.check(Q)
+        bad = X[int(np.argmin(free))] if not free.all() else X[-1]
+        raise NoSolution(f"{name}: the straight motion collides near {_fmt(bad)} (closest distance reached "
+                         f"{np.linalg.norm(bad - xg):.4f} m)")
+    m = path_metrics(X, xs, xg)
+    m.update(t_p=time.perf_counter() - t0, t_c=0.0, t_smooth=0.0, t_pre=pmap.t_pre, vertices=len(X), success=True,
+             checks=len(X), raw_length=m["length"])
+    return PlanResult(raw=X, raw_q=Q, smoothed=X, smoothed_q=Q, metrics=m)

@@ -1,0 +1,200 @@
+"""The pathplan stage between artifacts: read map, robot and queries, plan, write.
+
+``run_pathplan(request)`` is what ``maintplan pathplan`` and the ``run`` pipeline
+call. Timings go to the artifact's ``timing`` only (``<query>.t_p`` etc.), so the
+same inputs and seed give a byte-identical artifact.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Optional
+
+import numpy as np
+
+from maintplan_cli.errors import InputError, NoSolution
+
+
+@dataclass
+class PathplanRequest:
+    map: Path
+    output: Path
+    robot: Optional[str] = None
+    start: Optional[str] = None
+    goal: Optional[str] = None
+    queries: Optional[Path] = None
+    sequence: Optional[Path] = None
+    mpset: Optional[Path] = None
+    scene: Optional[Path] = None
+    planner: str = "birrt"
+    step: str = "adaptive"
+    space: str = "cartesian"
+    time_limit: float = 5.0
+    goal_bias: float = 0.05
+    unknown: str = "occupied"
+    tool_length: float = 0.0
+    part_radius: float = 0.0
+    pairwise: bool = False
+    smooth: bool = True
+    seed: int = 0
+    fmt: Optional[str] = None
+
+
+def _r(a, nd: int = 6) -> list:
+    return np.round(np.asarray(a, float), nd).tolist()
+
+
+def _mpset_path(req: PathplanRequest, seq_art) -> Path:
+    from maintplan_cli.artifacts.io import resolve_input
+
+    if req.mpset is not None:
+        return req.mpset
+    for ref in seq_art.inputs:
+        if ref.role == "mpset" or ref.path.endswith(("mpset.json", ".mp.json", "mpset.yaml")):
+            return resolve_input(req.sequence, ref)
+    raise InputError(f"{req.sequence}: its inputs name no MP set; pass --mpset")
+
+
+def run_pathplan(req: PathplanRequest, progress: Callable[[str], None] = lambda s: None) -> dict:
+    from maintplan_cli.artifacts.io import read_artifact, refs, write_artifact
+    from maintplan_cli.pathplan import queries as qmod
+    from maintplan_cli.pathplan.planner import PlanOptions, plan_line, plan_path
+    from maintplan_cli.pathplan.robots import load_robot
+    from maintplan_cli.pathplan.world import load_map, load_reference_problem
+
+    scene = placement = base = None
+    if req.scene is not None:
+        from maintplan_cli.artifacts.scene import Scene
+
+        scene = read_artifact(req.scene, Scene)
+        placement = scene.data.assembly.pose if scene.data.assembly else None
+        base = scene.data.base.matrix()
+    ref_meta = None
+    if Path(req.map).suffix in (".json", ".npy") and _is_reference(req.map):
+        pm, ref_meta = load_reference_problem(Path(req.map).with_suffix(".json"))
+    else:
+        pm = load_map(req.map, unknown=req.unknown)
+    spec = req.robot or (scene.data.robot if scene else None) or "sphere:0.03"
+    robot = load_robot(spec, base=base)
+    if not robot.is_point and (req.tool_length or req.part_radius):
+        robot = robot.attach(length=req.tool_length or None, part_radius=req.part_radius or None)
+    opts = PlanOptions(planner=req.planner, step=req.step, space=req.space, time_limit=req.time_limit,
+                       goal_bias=req.goal_bias, smooth=req.smooth)
+    rng = np.random.default_rng(req.seed)
+    inputs = [req.map, req.scene, req.queries, req.sequence]
+    roles = ["map", "scene", "queries", "sequence"]
+    params = {"robot": spec, "planner": req.planner, "step": req.step, "space": req.space, "seed": req.seed,
+              "time_limit": req.time_limit, "goal_bias": req.goal_bias, "unknown": req.unknown,
+              "tool_length": req.tool_length, "part_radius": req.part_radius, "smooth": req.smooth}
+
+    mp = None
+    if req.sequence is not None:
+        from maintplan_cli.artifacts.mpset import MPSet
+        from maintplan_cli.artifacts.sequence import Sequence
+
+        seq = read_artifact(req.sequence, Sequence)
+        mp_path = _mpset_path(req, seq)
+        mp = read_artifact(mp_path, MPSet)
+        inputs.append(mp_path)
+        roles.append("mpset")
+        qs = qmod.from_sequence(seq, mp, placement)
+    elif req.mpset is not None:
+        from maintplan_cli.artifacts.mpset import MPSet
+
+        mp = read_artifact(req.mpset, MPSet)
+        inputs.append(req.mpset)
+        roles.append("mpset")
+        qs = []
+    elif req.queries is not None:
+        qs = qmod.from_file(req.queries)
+    elif req.start is not None:
+        qs = [qmod.Query("query", qmod.parse_vector(req.start, "--start"), qmod.parse_vector(req.goal, "--goal"))]
+    elif scene is not None and scene.data.queries:
+        qs = [qmod.Query(q.name, list(q.start), list(q.goal)) for q in scene.data.queries]
+    elif ref_meta is not None:
+        pr = ref_meta.get("problem")
+        if pr and not robot.is_point:
+            qs = [qmod.Query(ref_meta["name"], pr["q_start"], pr["q_goal"])]
+        else:
+            qs = [qmod.Query(ref_meta["name"], ref_meta["start"], ref_meta["goal"])]
+    else:
+        raise InputError("no query: give --start/--goal, --queries, --sequence or a --scene with queries")
+
+    timing = {"t_pre": pm.t_pre}
+    if req.pairwise:
+        return _pairwise(req, pm, robot, mp, placement, seq if req.sequence else None, opts, rng, inputs, roles,
+                         params, timing, progress)
+
+    from maintplan_cli.artifacts.paths import Paths
+    from maintplan_cli.pathplan.trajectory import trajectory_for
+
+    out_paths = []
+    for q in qs:
+        progress(f"planning {q.name}")
+        if q.kind == "primitive":
+            res = plan_line(pm, robot, q.start, q.goal, opts, name=q.name)
+        else:
+            res = plan_path(pm, robot, q.start, q.goal, opts, rng)
+        m = res.metrics
+        for k in ("t_p", "t_c", "t_smooth"):
+            timing[f"{q.name}.{k}"] = float(m[k])
+        item = {
+            "name": q.name, "kind": q.kind, "primitive": q.primitive,
+            "planner": "line" if q.kind == "primitive" else req.planner, "step": str(req.step), "space": req.space,
+            "start": [float(v) for v in q.start], "goal": [float(v) for v in q.goal],
+            "raw": _r(res.raw), "smoothed": _r(res.smoothed),
+            "trajectory": trajectory_for(robot, res.smoothed_q),
+            "metrics": {"length": m["length"], "deviation": m["deviation"], "smoothness": m["smoothness"],
+                        "vertices": m["vertices"], "success": True, "checks": m["checks"]},
+        }
+        if not robot.is_point:
+            item["raw_joints"], item["smoothed_joints"] = _r(res.raw_q, 9), _r(res.smoothed_q, 9)
+        out_paths.append(item)
+    map_ref = refs(req.output, req.map)[0].path
+    art = Paths(data={"robot": robot.name, "map": map_ref, "paths": out_paths},
+                inputs=refs(req.output, *inputs, roles=roles), params=params, timing=timing)
+    write_artifact(req.output, art, fmt=req.fmt)
+    return {"output": str(req.output), "paths": len(out_paths),
+            "length": round(sum(p["metrics"]["length"] for p in out_paths), 6)}
+
+
+def _is_reference(path) -> bool:
+    import json
+
+    p = Path(path).with_suffix(".json")
+    try:
+        doc = json.loads(p.read_text())
+    except (OSError, ValueError):
+        return False
+    return isinstance(doc, dict) and "kind" not in doc and ("origin" in doc or "q_start" in doc)
+
+
+def _pairwise(req, pm, robot, mp, placement, seq, opts, rng, inputs, roles, params, timing, progress) -> dict:
+    """Plan between every pair of approach poses: costs[i][j] = smoothed path length (m)."""
+    from maintplan_cli.artifacts.io import refs, write_artifact
+    from maintplan_cli.artifacts.sequence import CostMatrix
+    from maintplan_cli.pathplan.planner import plan_path
+    from maintplan_cli.pathplan.queries import pairwise_ends
+
+    start = seq.data.start if seq is not None else None
+    ids, pts = pairwise_ends(mp, placement, start)
+    n = len(ids)
+    C = [[0.0] * n for _ in range(n)]
+    for i in range(n):
+        for j in range(i + 1, n):
+            progress(f"planning {ids[i]} -> {ids[j]}")
+            if np.linalg.norm(pts[i] - pts[j]) < 1e-9:
+                cost = 0.0
+            else:
+                try:
+                    cost = float(plan_path(pm, robot, pts[i], pts[j], opts, rng).metrics["length"])
+                except NoSolution:
+                    cost = None
+            C[i][j] = C[j][i] = cost
+    params = dict(params, pairwise=True)
+    art = CostMatrix(data={"ids": ids, "costs": C, "unit": "m"}, inputs=refs(req.output, *inputs, roles=roles),
+                     params=params, timing=timing)
+    write_artifact(req.output, art, fmt=req.fmt)
+    return {"output": str(req.output), "ids": len(ids), "unreachable": sum(c is None for r in C for c in r)}
