@@ -53,6 +53,26 @@ class FuseResult:
     unresolved: list[Exclusion]
 
 
+def _quat(T: np.ndarray) -> np.ndarray:
+    """[x, y, z, w] (w >= 0) of the rotation part of (4, 4) ``T`` (Bar-Itzhack's eigenvector method, numpy)."""
+    R = np.asarray(T, dtype=float)[:3, :3]
+    K = np.array([
+        [R[0, 0] - R[1, 1] - R[2, 2], R[1, 0] + R[0, 1], R[2, 0] + R[0, 2], R[2, 1] - R[1, 2]],
+        [R[1, 0] + R[0, 1], R[1, 1] - R[0, 0] - R[2, 2], R[2, 1] + R[1, 2], R[0, 2] - R[2, 0]],
+        [R[2, 0] + R[0, 2], R[2, 1] + R[1, 2], R[2, 2] - R[0, 0] - R[1, 1], R[1, 0] - R[0, 1]],
+        [R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1], R[0, 0] + R[1, 1] + R[2, 2]],
+    ]) / 3.0
+    _, vecs = np.linalg.eigh(K)
+    q = vecs[:, -1]
+    q = -q if q[3] < 0 else q
+    return np.where(np.abs(q) < 1e-15, 0.0, q) + 0.0  # no -0.0: equal poses serialise identically
+
+
+def _pose(T: np.ndarray) -> Pose:
+    """Pose of a (4, 4) transform without scipy (see :mod:`.posefusion` on import cost)."""
+    return Pose(position=[float(x) for x in np.asarray(T)[:3, 3]], quaternion=[float(x) for x in _quat(T)])
+
+
 def _probability(v, what: str) -> float:
     try:
         v = float(v)
@@ -114,8 +134,8 @@ def fuse_beliefs(
     detections : the frames (checked by ``read_detections``)
     components : component ids of the assembly (filter column order)
     cad_poses : id -> (4, 4) CAD pose in the assembly frame (identity when absent)
-    meshes : id -> trimesh.Trimesh in the assembly frame at the CAD pose (as
-        ``relgraph.io.load_model(...).meshes`` gives them); a fused component's mesh is
+    meshes : id -> mesh (``fuse.meshes.TriMesh`` or trimesh.Trimesh) in the assembly
+        frame at the CAD pose (as ``relgraph.io.load_model(...).meshes`` gives them); a fused component's mesh is
         moved by T_fused inv(T_cad). Components without a mesh neither hide nor block and
         are judged by belief alone
     attributes : id -> component attributes (``prior`` is read from them)
@@ -124,7 +144,7 @@ def fuse_beliefs(
     reach : callable (position_world, direction_world) -> (ok, detail); None = not checked
     placement : assembly pose in the world frame (for ``reach``)
     options : thresholds
-    obstacles : name -> trimesh.Trimesh, static scene meshes in the assembly frame that
+    obstacles : name -> mesh, static scene meshes in the assembly frame that
         hide components and block tools but are never removed (``scene:<name>``)
     columns : the frames as ``FrameColumns`` (from ``read_detection_columns``); then
         ``detections.frames`` is not read (large files skip building a model per detection)
@@ -173,7 +193,7 @@ def fuse_beliefs(
         beliefs.append(
             ComponentBelief(
                 id=c, probability=prob[:, i].tolist(), log_odds=logodds[:, i].tolist(), state=states[i],
-                p_trust=float(trust[i]), pose_source=source, pose=Pose.from_matrix(down[c]), prior=float(prior[i]),
+                p_trust=float(trust[i]), pose_source=source, pose=_pose(down[c]), prior=float(prior[i]),
                 updates=int(updates[i]), first_accepted=int(first[i]) if first[i] >= 0 else None, pose_offset=offset,
             )
         )
@@ -184,13 +204,14 @@ def fuse_beliefs(
             delta = down[p.component] @ np.linalg.inv(cad[p.component])
             primitive_poses[p.id] = moved_symbolic_pose(p.pose, delta)
 
+    from maintplan_cli.fuse.meshes import TriMesh
+
     placed = {}
     for c, m in (meshes or {}).items():
         if c in down:
-            placed[c] = m
+            placed[c] = TriMesh.of(m)
             if down[c] is not cad[c]:
-                placed[c] = m.copy()
-                placed[c].apply_transform(down[c] @ np.linalg.inv(cad[c]))
+                placed[c] = placed[c].transformed(down[c] @ np.linalg.inv(cad[c]))
     if camera is None and detections.camera is not None:
         camera = CameraModel(detections.camera.matrix(), detections.fov_deg, detections.max_range)
     checks = {"filter": f"clamp={opts.filter.clamp}, p_trust={opts.filter.p_trust}, p_reject={opts.filter.p_reject}"}

@@ -69,14 +69,23 @@ def find_assembly(artifact_path: str | Path, inputs) -> Path | None:
 
 
 def load_geometry(path: str | Path) -> Geometry:
-    """Read an assembly model and its meshes (relgraph's loader: metres, assembly frame)."""
+    """Read an assembly model (relgraph's reader) and its meshes in metres, assembly frame, CAD pose.
+
+    Meshes load through :func:`maintplan_cli.fuse.meshes.load` (numpy for STL).
+    """
+    from maintplan_cli.fuse.meshes import load
     from maintplan_cli.relgraph.io import load_model
 
     model = load_model(Path(path))
     asm = model.assembly
     poses = {c.id: (c.pose.matrix() if c.pose is not None else np.eye(4)) for c in asm.components}
     attrs = {c.id: dict(c.attributes) for c in asm.components}
-    return Geometry(Path(path), asm, model.meshes, poses, attrs)
+    meshes = {}
+    for i, c in enumerate(asm.components):
+        if c.mesh is not None:
+            m = load(model.base_dir / c.mesh, asm.unit_to_m, where=f"components[{i}].mesh {c.mesh}")
+            meshes[c.id] = m if c.pose is None else m.transformed(poses[c.id])
+    return Geometry(Path(path), asm, meshes, poses, attrs)
 
 
 def scene_camera(scene, name: str | None = None) -> CameraModel | None:
@@ -107,21 +116,18 @@ def parse_vec(text: str, n: int, what: str) -> np.ndarray:
 
 
 def scene_obstacles(scene, scene_path: str | Path) -> dict:
-    """The scene's static meshes (boxes or mesh files) as ``scene:<name>`` -> trimesh, assembly frame."""
-    import trimesh
-
-    from maintplan_cli.geometry.meshes import load_mesh
+    """The scene's static meshes (boxes or mesh files) as ``scene:<name>`` -> TriMesh, assembly frame."""
+    from maintplan_cli.fuse.meshes import box, load
 
     place = scene.assembly.pose.matrix() if scene.assembly is not None else np.eye(4)
     to_asm = np.linalg.inv(place)
     out = {}
     for i, sm in enumerate(scene.static):
         if sm.box is not None:
-            mesh = trimesh.creation.box(extents=np.asarray(sm.box, dtype=float))
+            mesh = box(sm.box)
         elif sm.mesh is not None:
-            mesh = load_mesh(Path(scene_path).parent / sm.mesh, scale=sm.unit_to_m, where=f"{scene_path}: static[{i}].mesh")
+            mesh = load(Path(scene_path).parent / sm.mesh, sm.unit_to_m, where=f"{scene_path}: static[{i}].mesh")
         else:
             continue
-        mesh.apply_transform(to_asm @ sm.pose.matrix())
-        out[f"scene:{sm.name}"] = mesh
+        out[f"scene:{sm.name}"] = mesh.transformed(to_asm @ sm.pose.matrix())
     return out

@@ -1,8 +1,11 @@
 """Pose fusion: the probability-weighted mean of accepted detections replaces the CAD pose.
 
-Position: weighted arithmetic mean. Rotation: the weighted chordal L2 mean on SO(3)
-(``scipy.spatial.transform.Rotation.mean``, the quaternion-average eigenvector
-method), which is independent of each quaternion's sign.
+Position: weighted arithmetic mean. Rotation: the weighted chordal L2 mean on SO(3),
+the eigenvector of the largest eigenvalue of sum_i w_i q_i q_i^T (Markley et al.,
+2007), which is independent of each quaternion's sign. This is what
+``scipy.spatial.transform.Rotation.mean`` computes (the tests check they agree); it is
+written out here in numpy because importing ``scipy.spatial`` costs ~0.5 s of CPU, a
+quarter of the end-to-end budget of ``maintplan fuse``.
 
 Only detections that speak for the component (p > 0.5) enter the mean, and only for
 a component whose belief is accepted; the fused pose is used when it differs from the
@@ -32,6 +35,23 @@ class FusedPose:
         return self.offset[0] > tol_position or self.offset[1] > tol_angle
 
 
+def quat_matrix(q: np.ndarray) -> np.ndarray:
+    """(3, 3) rotation of a unit quaternion [x, y, z, w]."""
+    from maintplan_cli.geometry.poses import pose_matrix
+
+    return pose_matrix((0.0, 0.0, 0.0), q)[:3, :3]
+
+
+def mean_quaternion(quaternions, weights) -> np.ndarray:
+    """(4,) unit [x, y, z, w], w >= 0: weighted chordal L2 mean of (k, 4) quaternions on SO(3)."""
+    Q = np.asarray(quaternions, dtype=float)
+    Q = Q / np.linalg.norm(Q, axis=1, keepdims=True)
+    M = (Q * np.asarray(weights, dtype=float)[:, None]).T @ Q
+    _, vecs = np.linalg.eigh(M)
+    q = vecs[:, -1]
+    return -q if q[3] < 0 else q
+
+
 def mean_pose(positions, quaternions, weights) -> np.ndarray:
     """Weighted mean pose of k poses.
 
@@ -45,12 +65,10 @@ def mean_pose(positions, quaternions, weights) -> np.ndarray:
     -------
     (4, 4) float transform.
     """
-    from scipy.spatial.transform import Rotation
-
     w = np.asarray(weights, dtype=float)
     T = np.eye(4)
     T[:3, 3] = np.average(np.asarray(positions, dtype=float), axis=0, weights=w)
-    T[:3, :3] = Rotation.from_quat(np.asarray(quaternions, dtype=float)).mean(weights=w).as_matrix()
+    T[:3, :3] = quat_matrix(mean_quaternion(quaternions, w))
     return T
 
 

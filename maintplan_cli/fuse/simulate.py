@@ -51,7 +51,7 @@ def default_camera(meshes: dict[str, object], fov_deg: float = 60.0) -> CameraMo
     From the direction (1, -1, 2) at 2.5 bounding-box diagonals, so the whole assembly
     fits in a 60 degree cone and the top faces are seen obliquely.
     """
-    bounds = np.array([m.bounds for m in meshes.values()]) if meshes else np.array([[[-0.1] * 3, [0.1] * 3]])
+    bounds = np.array([np.asarray(m.bounds) for m in meshes.values()]) if meshes else np.array([[[-0.1] * 3, [0.1] * 3]])
     lo, hi = bounds[:, 0].min(axis=0), bounds[:, 1].max(axis=0)
     centre = 0.5 * (lo + hi)
     diag = max(float(np.linalg.norm(hi - lo)), 1e-3)
@@ -103,7 +103,7 @@ def simulate_detections(
 
     Parameters
     ----------
-    meshes : id -> trimesh.Trimesh in the assembly frame at the CAD pose
+    meshes : id -> mesh (TriMesh or trimesh.Trimesh) in the assembly frame at the CAD pose
     components : all component ids (those without a mesh are always "visible")
     camera : camera in the assembly frame
     rng : the run's generator (from --seed)
@@ -118,12 +118,13 @@ def simulate_detections(
     o = options or SimOptions()
     cad = {c: np.asarray((cad_poses or {}).get(c, np.eye(4)), dtype=float) for c in components}
     truth = {c: o.displaced[c] @ cad[c] if c in o.displaced else cad[c] for c in components}
+    from maintplan_cli.fuse.meshes import TriMesh
+
     placed = {}
     for c, m in meshes.items():
-        placed[c] = m
+        placed[c] = TriMesh.of(m)
         if c in o.displaced:
-            placed[c] = m.copy()
-            placed[c].apply_transform(o.displaced[c])
+            placed[c] = placed[c].transformed(o.displaced[c])
     table = visibility_table(placed, camera, occluders=occluders)
     there = {c for c in components if c not in o.absent} | set(occluders or {})
     seen = []

@@ -2,7 +2,7 @@
 
 Every component gets sample points on its surface. One batch of rays from the camera
 centre to all sample points of all components is cast against the whole assembly
-(trimesh, Embree when installed) with every hit kept; a hit on component ``o`` closer
+(Embree, else trimesh: :func:`.meshes.ray_hits`) with every hit kept; a hit on component ``o`` closer
 than the sample point means ``o`` hides that point. This is independent of the
 disassembly state, so it is computed once: the visibility of a component in a state is
 then a boolean reduction over the components still present (:meth:`VisibilityTable.judge`).
@@ -116,13 +116,13 @@ def visibility_table(meshes: dict[str, object], camera: CameraModel, samples: in
 
     Parameters
     ----------
-    meshes : component id -> trimesh.Trimesh in the assembly frame (at its downstream pose)
+    meshes : component id -> mesh (TriMesh or trimesh.Trimesh), assembly frame, downstream pose
     camera : the camera, assembly frame
     samples : points per component
     occluders : more meshes that may hide components but are not judged themselves
         (the scene's static meshes: table, machine housing), assembly frame
     """
-    import trimesh
+    from maintplan_cli.fuse.meshes import TriMesh, concatenate, ray_hits
 
     ids = list(meshes)
     table = VisibilityTable()
@@ -130,7 +130,7 @@ def visibility_table(meshes: dict[str, object], camera: CameraModel, samples: in
         return table
     pts, owner = [], []
     for k, c in enumerate(ids):
-        p, _ = sample_surface(meshes[c], samples)
+        p, _ = sample_surface(TriMesh.of(meshes[c]), samples)
         pts.append(p)
         owner.append(np.full(len(p), k))
     P = np.vstack(pts)
@@ -138,17 +138,15 @@ def visibility_table(meshes: dict[str, object], camera: CameraModel, samples: in
     extra = {o: m for o, m in (occluders or {}).items() if o not in meshes}
     ids_all = ids + list(extra)
     every = {**meshes, **extra}
-    scene = trimesh.util.concatenate([every[c] for c in ids_all])
-    face_owner = np.concatenate([np.full(len(every[c].faces), k) for k, c in enumerate(ids_all)])
+    scene, face_owner = concatenate([TriMesh.of(every[c]) for c in ids_all])
     origin = camera.origin
     vec = P - origin
     dist = np.linalg.norm(vec, axis=1)
     dirs = vec / np.maximum(dist, 1e-12)[:, None]
     origins = np.broadcast_to(origin, P.shape).copy()
-    locs, ray_idx, tri_idx = scene.ray.intersects_location(origins, dirs, multiple_hits=True)
-    hit_d = np.linalg.norm(locs - origin, axis=1) if len(locs) else np.zeros(0)
-    before = hit_d < dist[ray_idx] - LIFT / 2  # hits strictly between the camera and the point
-    ray_idx, hit_owner = ray_idx[before], face_owner[tri_idx[before]]
+    # hits strictly between the camera and the point (the point is lifted off its face)
+    ray_idx, tri_idx, _ = ray_hits(scene, origins, dirs, dist - LIFT / 2)
+    hit_owner = face_owner[tri_idx]
     self_hit = np.zeros(len(P), dtype=bool)
     self_hit[ray_idx[hit_owner == own[ray_idx]]] = True
     view = camera.in_view(P)

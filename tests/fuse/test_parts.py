@@ -99,3 +99,20 @@ def test_reach_workspace_and_ik():
     assert not ok and "no IK solution" in detail
     ok, detail = reach([2.0, 0.0, 0.1], [0, 0, 1])
     assert not ok and "outside the scene workspace" in detail
+
+
+def test_rotation_mean_equals_scipys_and_quaternion_extraction_round_trips():
+    from maintplan_cli.fuse.fusion import _quat
+    from maintplan_cli.fuse.posefusion import mean_quaternion, quat_matrix
+
+    rng = np.random.default_rng(4)
+    for _ in range(20):
+        R = Rotation.from_rotvec(rng.normal(size=3)) * Rotation.from_rotvec(rng.normal(scale=0.3, size=(7, 3)))
+        w = rng.uniform(0.5, 1.0, size=7)
+        q = mean_quaternion(R.as_quat() * rng.choice([-1, 1], size=(7, 1)), w)
+        ref = R.mean(weights=w).as_quat()
+        assert min(np.abs(q - ref).max(), np.abs(q + ref).max()) < 1e-9
+        T = np.eye(4)
+        T[:3, :3] = quat_matrix(q)
+        np.testing.assert_allclose(quat_matrix(_quat(T)), T[:3, :3], atol=1e-12)
+        assert _quat(T)[3] >= 0
