@@ -27,6 +27,10 @@ def _r(values) -> list[float]:
     return [round(float(v), POSITION_DIGITS) + 0.0 for v in values]
 
 
+def _s(value: float | None) -> float | None:
+    return None if value is None else round(float(value), POSITION_DIGITS) + 0.0
+
+
 def _pose_names(prim) -> tuple[str, str]:
     base = f"{prim.component}.{prim.op}"
     return f"{base}.approach", f"{base}.target"
@@ -91,8 +95,11 @@ def compile_program(sequence, mpset, *, paths=None, beliefs=None, files: dict[st
     legs, own, tail = _paths_by_primitive(paths)
 
     header = ast.Header(name=_n(name or mpset.target))
-    header.comments = [f"// maintplan program: frees {mpset.target} with {len(prims)} manipulation primitives",
+    header.comments = [f"// maintplan program for target {mpset.target}: {len(prims)} manipulation primitives",
                        f"// compiled from {source} (solver {sequence.solver}, cost {sequence.cost:.3f} s)"]
+    excluded = list(getattr(sequence, "excluded", None) or [])
+    if excluded:
+        header.comments.append(f"// left out by the sequence: {', '.join(excluded)}")
     for key in ast.HEADER_FILES:
         if files and files.get(key):
             header.items.append(ast.HeaderItem(key=key, values=[_n(files[key])]))
@@ -135,8 +142,8 @@ def compile_program(sequence, mpset, *, paths=None, beliefs=None, files: dict[st
         stmt = ast.Primitive(
             op=prim.op, component=_n(prim.component), members=[_n(m) for m in (prim.members or []) if m != prim.component],
             tool=_n(prim.tool), from_=_n(a), to=_n(b), via=_n(own_path) if own_path else None,
-            along=ast.Vector(_r(prim.pose.direction)), force=prim.force, torque=prim.torque,
-            rotate=prim.pose.rotation,
+            along=ast.Vector(_r(prim.pose.direction)), force=_s(prim.force), torque=_s(prim.torque),
+            rotate=_s(prim.pose.rotation),
             transition=ast.Transition(_n(prim.pre), _n(prim.component), _n(prim.post), _n(prim.component)),
         )
         body.append(move)

@@ -18,6 +18,10 @@ import numpy as np
 
 from maintplan_cli.errors import InputError
 
+#: around a primitive's pose the tool touches the part: 5 cm covers a gripper's or a
+#: screwdriver's tip and the voxels of the part itself at the usual 1-2 cm resolutions
+CONTACT_RADIUS = 0.05
+
 
 @dataclass
 class Verdict:
@@ -43,7 +47,8 @@ def densify(points: np.ndarray, spacing: float) -> np.ndarray:
 class Replayer:
     """Checks TCP point sequences (world frame, m) against one map and one robot."""
 
-    def __init__(self, map_path, robot_spec: str, base: np.ndarray | None = None, unknown: str = "occupied") -> None:
+    def __init__(self, map_path, robot_spec: str, base: np.ndarray | None = None, unknown: str = "occupied",
+                 contact_radius: float = CONTACT_RADIUS) -> None:
         from maintplan_cli.mapping.grid import VoxelGrid
         from maintplan_cli.pathplan.robots import load_robot
         from maintplan_cli.pathplan.world import build_map
@@ -52,11 +57,23 @@ class Replayer:
         self.pmap = build_map(grid.occupied(unknown), grid.origin, grid.resolution, source=str(map_path))
         self.robot = load_robot(robot_spec, base=base)
         self.spacing = 0.5 * grid.resolution
+        self.contact_radius = contact_radius
         self.q = None  # warm start of the arm's IK: the previous configuration
 
-    def check(self, points, *, contact: bool = False) -> Verdict:
-        """Replay ``points`` (densified); ``contact`` skips collisions (the tool touches the part)."""
+    def check(self, points, *, contact: bool = False, contact_points=None) -> Verdict:
+        """Replay ``points`` (densified).
+
+        ``contact`` skips collisions for the whole motion (a primitive: the tool touches
+        the part); points closer than :attr:`contact_radius` to one of ``contact_points``
+        (the primitives' poses) are only checked for reachability, since in the map the
+        part the tool is about to touch is an obstacle like any other.
+        """
         pts = densify(points, self.spacing)
+        near = np.zeros(len(pts), dtype=bool)
+        if contact_points is not None and len(contact_points):
+            cp = np.asarray(contact_points, dtype=float).reshape(-1, 3)
+            d = np.linalg.norm(pts[:, None, :] - cp[None, :, :], axis=2).min(axis=1)
+            near = d <= self.contact_radius
         lo, hi = self.pmap.bounds
         inside = np.all((pts >= lo) & (pts < hi), axis=1)
         if not inside.all():
@@ -66,7 +83,7 @@ class Replayer:
             if contact:
                 return Verdict("ok", checked=len(pts))
             clear = self.pmap.clearance(pts)
-            bad = clear <= self.robot.radius
+            bad = (clear <= self.robot.radius) & ~near
             if bad.any():
                 i = int(np.argmax(bad))
                 return Verdict("collision", i, f"TCP {np.round(pts[i], 4).tolist()} is {max(clear[i], 0):.4f} m from "
@@ -88,13 +105,14 @@ class Replayer:
         from maintplan_cli.pathplan.model import env_tuple, robot_model
 
         ok = valid_batch(np.asarray(Q, dtype=float), robot_model(self.robot), env_tuple(self.pmap))
-        ok = np.asarray(ok, dtype=bool)
+        ok = np.asarray(ok, dtype=bool) | near
         if not ok.all():
             i = int(np.argmin(ok))
             return Verdict("collision", i, f"the arm collides at TCP {np.round(pts[i], 4).tolist()}", i)
         return Verdict("ok", checked=len(pts))
 
 
-def make_replayer(map_path, robot_spec: str, base: np.ndarray | None = None) -> Replayer:
+def make_replayer(map_path, robot_spec: str, base: np.ndarray | None = None,
+                  contact_radius: float = CONTACT_RADIUS) -> Replayer:
     """The dry-run checker for ``map_path`` (a ``maintplan.voxelmap``) and a robot spec."""
-    return Replayer(map_path, robot_spec, base)
+    return Replayer(map_path, robot_spec, base, contact_radius=contact_radius)

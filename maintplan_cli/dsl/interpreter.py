@@ -35,6 +35,15 @@ class Interpreter:
         self.path_refs = program.path_refs()
         self.steps: list[dict] = []
         self.tcp: np.ndarray | None = None  # last commanded TCP position (world, m)
+        self._contacts: np.ndarray | None = None
+
+    def contacts(self) -> np.ndarray:
+        """World positions of every pose a twist/pull/put starts or ends at (contact poses)."""
+        if self._contacts is None:
+            pts = [self.world(n.text) for st in ast.walk(self.p.body)
+                   if isinstance(st, ast.Primitive) and st.op != "move" for n in (st.from_, st.to) if n is not None]
+            self._contacts = np.asarray(pts, dtype=float).reshape(-1, 3)
+        return self._contacts
 
     # ------------------------------------------------------------------ values
     def world(self, pose_name: str) -> list[float]:
@@ -111,7 +120,7 @@ class Interpreter:
                         statement=primitive_text(st), primitive=st.primitive_id, skills=calls)
         pts = self.motion_points(st)
         if self.replayer is not None and len(pts):
-            verdict = self.replayer.check(pts, contact=st.op != "move")
+            verdict = self.replayer.check(pts, contact=st.op != "move", contact_points=self.contacts())
             step["checked_points"] = verdict.checked
             if verdict.status != "ok":
                 step["status"], step["detail"] = verdict.status, verdict.detail

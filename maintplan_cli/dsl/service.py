@@ -84,16 +84,19 @@ def compile_command(sequence: Path, out: Path, *, paths: Path | None = None, mps
     mp = read_artifact(mpset, MPSet)
     found_mp = inputs_by_kind(mpset, mp)
     beliefs = beliefs or found.get("maintplan.beliefs")
+    bel = read_artifact(beliefs, Beliefs) if beliefs is not None else None
+    found_bel = inputs_by_kind(beliefs, bel) if bel is not None else {}
     pa = read_artifact(paths, Paths) if paths is not None else None
     found_pa = inputs_by_kind(paths, pa) if pa is not None else {}
-    scene = scene or found.get("maintplan.scene") or found_mp.get("maintplan.scene") or found_pa.get("maintplan.scene")
+    scene = scene or next((f.get("maintplan.scene") for f in (found, found_mp, found_bel, found_pa)
+                           if f.get("maintplan.scene")), None)
     relgraph = found_mp.get("maintplan.relgraph")
     assembly = None
     if relgraph is not None:
         from maintplan_cli.artifacts.relgraph import RelGraph
 
         assembly = inputs_by_kind(relgraph, read_artifact(relgraph, RelGraph)).get("maintplan.assembly")
-    bel = read_artifact(beliefs, Beliefs) if beliefs is not None else None
+    assembly = assembly or found_bel.get("maintplan.assembly")
     sc = read_artifact(scene, Scene) if scene is not None else None
     if robot is None:
         robot = pa.data.robot if pa is not None else (sc.data.robot if sc is not None else None)

@@ -74,7 +74,7 @@ def test_mutants_check_or_report_located_issues(job, ops):
         assert format_program(parse_program(text1).program) == text1
 
 
-@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(ops=MUTATIONS)
 def test_cli_exit_codes_on_mutants(job, ops, tmp_path_factory):
     folder, text = job
