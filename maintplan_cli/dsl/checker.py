@@ -27,6 +27,9 @@ MAX_RETRY = 10
 #: deepest allowed nesting of if/retry blocks
 MAX_DEPTH = 32
 FRAMES = ("assembly", "world")
+#: angle (rad) by which a motion may leave the disassembly cone or a twist its axis:
+#: 1 mrad absorbs the compiler's rounding of directions to 1e-6 (and float noise)
+ANGLE_TOL = 1e-3
 
 
 @dataclass
@@ -257,6 +260,8 @@ class _Checker:
             source = "the relation graph says" if comp not in state else "after the previous primitive it is"
             self.err(t.pre.loc, f"transition {t.pre.text}({comp}) -> {t.post.text}({comp}) contradicts the relation "
                      f"graph: {source} {current}({comp})", len(t.pre.text))
+        if comp not in state and p.along is not None and len(p.along.values) == 3:
+            self.direction(p, comp)
         moved = [comp] + [m.text for m in p.members]
         for c in moved:
             state[c] = t.post.text
@@ -264,6 +269,29 @@ class _Checker:
             for nb in self.ctx.neighbours.get(c, ()):
                 if nb not in moved and state.get(nb) != "free":
                     state[nb] = None  # unknown until nb's own primitive states it
+
+    def direction(self, p: ast.Primitive, comp: str) -> None:
+        """The motion must lie in the disassembly space W_D of the relation graph (Eq. 1);
+        a twist must turn about the component's rotation axis."""
+        mean, half, axis = self.ctx.spaces.get(comp, (None, None, None))
+        d = p.along.values
+        n = math.sqrt(sum(v * v for v in d))
+        if not n or not all(math.isfinite(v) for v in d):
+            return
+        d = [v / n for v in d]
+
+        def angle(u) -> float:
+            c = sum(a * b for a, b in zip(d, u)) / max(math.sqrt(sum(v * v for v in u)), 1e-300)
+            return math.acos(max(-1.0, min(1.0, c)))
+
+        shown = "[" + ", ".join(f"{v:.3g}" for v in p.along.values) + "]"
+        if p.op == "twist":
+            if axis is not None and min(angle(axis), math.pi - angle(axis)) > ANGLE_TOL:
+                self.err(p.along.loc, f"twist axis {shown} is not the rotation axis {list(axis)} of {comp!r} in the "
+                         "relation graph")
+        elif mean is not None and half is not None and angle(mean) > half + ANGLE_TOL:
+            self.err(p.along.loc, f"{p.op} direction {shown} leaves the disassembly space of {comp!r} (the relation "
+                     f"graph allows {math.degrees(half):.3g} deg about {[round(v, 3) for v in mean]})")
 
     def run(self) -> None:
         self.header()

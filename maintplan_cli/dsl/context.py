@@ -78,6 +78,8 @@ class Context:
     components: set[str] | None = None  # assembly components (None: unknown, unchecked)
     sdof: dict[str, str] = field(default_factory=dict)  # relation graph: component -> sdof
     neighbours: dict[str, set[str]] = field(default_factory=dict)  # relation graph edges
+    #: relation graph: component -> (mean disassembly direction, cone half-angle rad, rotation axis)
+    spaces: dict[str, tuple] = field(default_factory=dict)
     beliefs: dict[str, float] | None = None  # component -> latest bel(C)
     paths: dict[str, object] | None = None  # path name -> PlannedPath
     placement: object | None = None  # assembly pose in the world (scene), geometry.poses.Pose
@@ -92,6 +94,8 @@ class Context:
                 self.components = {c.id for c in value.data.components}
         elif key == "relgraph":
             self.sdof = {c.id: c.sdof for c in value.data.components}
+            self.spaces = {c.id: (c.space.summary.mean_direction, c.space.summary.half_angle, c.rotation_axis)
+                           for c in value.data.components}
             for e in value.data.connections:
                 self.neighbours.setdefault(e.a, set()).add(e.b)
                 self.neighbours.setdefault(e.b, set()).add(e.a)

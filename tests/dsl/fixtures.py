@@ -60,7 +60,8 @@ def write_valve(folder: Path, *, obstacle: bool = False, paths: bool = True) -> 
     write_artifact(f["assembly"], asm)
     rg = RelGraph(data={
         "assembly": asm.data, "n_samples": 0, "directions": encode_array(np.array([[0, 0, 1.0]])),
-        "components": [{"id": c, "sdof": SDOF[c], "free_axes": ["+z"], "space": _space()} for c in COMPONENTS],
+        "components": [{"id": c, "sdof": SDOF[c], "free_axes": ["+z"], "space": _space(),
+                        "rotation_axis": [0, 0, 1.0] if c.startswith("screw") else None} for c in COMPONENTS],
         "connections": [{"a": a, "b": b, "features": feat, "sdof": SDOF[a]} for a, b in EDGES],
     }, inputs=refs(f["relgraph"], f["assembly"]), params={"seed": 0})
     write_artifact(f["relgraph"], rg)

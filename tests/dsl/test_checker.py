@@ -45,6 +45,10 @@ def _at(text: str, needle: str, nth: int = 0) -> tuple[int, int]:
         ('mpset "mpset.json"', 'mpset "beliefs.json"', '"beliefs.json"', "kind is 'maintplan.beliefs'"),
         ("units m, N, Nm, rad", "units m, N, Nm, grad", "grad", "unknown unit 'grad'"),
         (">= 0.9 {", ">= 1.9 {", "1.9", "not a probability"),
+        ("along [0, 0, 1] force 15", "along [0, 1, 1] force 15", "[0, 1, 1]",
+         "pull direction [0, 1, 1] leaves the disassembly space of 'airhose_1'"),
+        ("along [0, 0, 1] torque 0.8", "along [1, 0, 0] torque 0.8", "[1, 0, 0]",
+         "twist axis [1, 0, 0] is not the rotation axis [0.0, 0.0, 1.0] of 'screw_1'"),
     ],
 )
 def test_semantic_errors_point_at_the_token(valve_program, old, new, needle, message):
