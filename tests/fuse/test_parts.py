@@ -116,3 +116,18 @@ def test_rotation_mean_equals_scipys_and_quaternion_extraction_round_trips():
         T[:3, :3] = quat_matrix(q)
         np.testing.assert_allclose(quat_matrix(_quat(T)), T[:3, :3], atol=1e-12)
         assert _quat(T)[3] >= 0
+
+
+def test_embree_and_trimesh_ray_backends_agree():
+    from maintplan_cli.fuse.meshes import _ray_hits_trimesh, box, concatenate, ray_hits
+
+    T = np.eye(4)
+    T[2, 3] = 3.0
+    m, _ = concatenate([box([1, 1, 1]), box([1, 1, 1], T)])
+    o = np.array([[0, 0, -5.0], [0.2, 0.1, -5], [3, 3, -5]])
+    d = np.tile([0, 0, 1.0], (3, 1))
+    lim = np.array([10, 6.9, 10.0])
+    a, b = ray_hits(m, o, d, lim), _ray_hits_trimesh(m, o, d, lim)
+    key = lambda h: sorted(zip(h[0].tolist(), h[1].tolist()))  # noqa: E731
+    assert key(a) == key(b) and len(a[0]) == 6
+    np.testing.assert_allclose(np.sort(a[2]), np.sort(b[2]), atol=1e-6)
