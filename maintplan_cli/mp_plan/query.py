@@ -101,6 +101,13 @@ def _unit(v) -> np.ndarray:
     return e / np.linalg.norm(e)
 
 
+def _cross(x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """Row-wise cross product with broadcasting (np.cross costs ~20x more on small arrays)."""
+    x, y = np.broadcast_arrays(np.atleast_2d(x), np.atleast_2d(y))
+    return np.stack([x[:, 1] * y[:, 2] - x[:, 2] * y[:, 1], x[:, 2] * y[:, 0] - x[:, 0] * y[:, 2],
+                     x[:, 0] * y[:, 1] - x[:, 1] * y[:, 0]], axis=1)
+
+
 def _dedupe(rays: np.ndarray) -> np.ndarray:
     """Distinct rays, first occurrences in order (a set of rounded keys: np.unique with
     axis=0 costs ~100 us on a few dozen rays)."""
@@ -157,9 +164,7 @@ class RelationQuery:
             n = a[[f.ssr == "congruent" for f in feats]]
             if len(n) >= 2:
                 i, j = np.triu_indices(len(n), k=1)
-                x, y = n[i], n[j]
-                cr = np.stack([x[:, 1] * y[:, 2] - x[:, 2] * y[:, 1], x[:, 2] * y[:, 0] - x[:, 0] * y[:, 2],
-                               x[:, 0] * y[:, 1] - x[:, 1] * y[:, 0]], axis=1)
+                cr = _cross(n[i], n[j])
                 norm = np.linalg.norm(cr, axis=1)
                 ok = norm > 1e-9
                 cr = cr[ok] / norm[ok, None]
@@ -241,18 +246,45 @@ class RelationQuery:
 
     # ------------------------------------------------------------------ Eq. (1) + sdof
     def _dimension(self, normals: np.ndarray, ok_rays: np.ndarray, confined: bool) -> int:
-        """Rank of the allowed set, as the relation graph computes it (see SOLID_MARGIN)."""
+        """Rank of the allowed set, as the relation graph computes it.
+
+        Notes
+        -----
+        With an axis or screwed feature no sample is allowed: the rank of the allowed
+        rays. With half-spaces only, probes decide whether the cone has an interior
+        without the 10,000-sample mask: a pointed cone's extreme rays are cross products
+        of its normals (candidate rays), so the sum of the allowed rays is inside when
+        there is an inside; a wedge (coplanar normals, lineality L) has its edges among
+        ``L x n``; a half-space contains its normal. A probe at least SOLID_MARGIN
+        inside means samples are certainly allowed (rank 3); none strictly inside means
+        no sample can be (rank of the rays); only thin cones in between take the samples.
+        """
         if confined or len(normals) == 0:
             return cl.dimension(ok_rays) if confined else 3
         uniq = _dedupe(normals)
-        centre = uniq.sum(axis=0)
-        probes = ok_rays
-        norm = float(np.linalg.norm(centre))
-        if norm > 1e-9:
-            probes = np.concatenate([(centre / norm)[None, :], ok_rays])
-        if len(probes) and float((probes @ uniq.T).min(axis=1).max()) >= SOLID_MARGIN:
+        probes = [uniq.sum(axis=0)]
+        if len(ok_rays):
+            probes.append(ok_rays.sum(axis=0))
+        if len(uniq) >= 2:
+            cr = _cross(uniq[0], uniq[1:])
+            norms = np.linalg.norm(cr, axis=1)
+            if norms.max() > 1e-9:
+                lin = cr[int(np.argmax(norms))] / norms.max()
+                if float(np.abs(uniq @ lin).max()) < 1e-9:  # coplanar normals: a wedge or a plane
+                    edges = _cross(lin, uniq)
+                    edges = np.concatenate([edges, -edges])
+                    inside = edges[(edges @ uniq.T >= -halfspace_eps(self.tol)).all(axis=1)]
+                    if len(inside):
+                        probes.append(inside.sum(axis=0))
+        P = np.array(probes)
+        norm = np.linalg.norm(P, axis=1)
+        P = P[norm > 1e-9] / norm[norm > 1e-9, None]
+        margin = float((P @ uniq.T).min(axis=1).max()) if len(P) else 0.0
+        if margin >= SOLID_MARGIN:
             return 3
-        smask = halfspaces_mask(self.samples, uniq, self.tol)
+        if margin <= 1e-9:
+            return cl.dimension(ok_rays)
+        smask = halfspaces_mask(self.samples, uniq, self.tol)  # a thin cone: do as the samples do
         if smask.any():
             return cl.dimension(np.concatenate([self.samples[smask][:RANK_SAMPLES], ok_rays]))
         return cl.dimension(ok_rays)
