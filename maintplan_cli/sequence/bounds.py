@@ -67,11 +67,18 @@ def hungarian(a: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return col, u[1:], v[1:]
 
 
-def ap_duals(problem: Problem) -> tuple[float, np.ndarray, np.ndarray, np.ndarray]:
-    """AP bound of the SOP, potentials u, v and reduced costs (forbidden arcs stay ``big``).
+def ap_bound(problem: Problem) -> float:
+    """The AP lower bound alone (scipy's assignment solver, no duals): fast for any size."""
+    from scipy.optimize import linear_sum_assignment
 
-    The closing arc end -> start costs 0 and is the only arc into the start or out of the end.
-    """
+    c = _closed(problem)
+    r, col = linear_sum_assignment(c)
+    value = float(c[r, col].sum())
+    return value if value < problem.big else 0.0
+
+
+def _closed(problem: Problem) -> np.ndarray:
+    """Costs of the assignment relaxation: the end's only successor is the start, at cost 0."""
     c = problem.costs.copy()
     n = problem.n
     big = problem.big
@@ -80,6 +87,16 @@ def ap_duals(problem: Problem) -> tuple[float, np.ndarray, np.ndarray, np.ndarra
     c[n - 1, 0] = 0.0
     if n == 2:
         c[0, 1] = problem.costs[0, 1]
+    return c
+
+
+def ap_duals(problem: Problem) -> tuple[float, np.ndarray, np.ndarray, np.ndarray]:
+    """AP bound of the SOP, potentials u, v and reduced costs (forbidden arcs stay ``big``).
+
+    The closing arc end -> start costs 0 and is the only arc into the start or out of the end.
+    """
+    c = _closed(problem)
+    big = problem.big
     _, u, v = hungarian(c)
     value = float(u.sum() + v.sum())
     red = c - u[:, None] - v[None, :]

@@ -23,6 +23,8 @@ from maintplan_cli.sequence.problem import Problem
 
 MAX_NODES = 63  # masks are int64 bit sets
 DEFAULT_MAX_STATES = 3_000_000  # per layer; about 100 MB for the hash table and the layer
+FRONTIER_MAX = 50_000  # states: above this the reported bound is the root bound (saves time)
+RATE_GUESS = 2e7  # children x nodes per second, before a layer has been timed (2 shared cores)
 
 
 @dataclass
@@ -118,18 +120,28 @@ def solve_sequence_dp(
     gs = np.zeros(1)
     layers: list[tuple[np.ndarray, np.ndarray]] = [(lasts, np.array([-1], dtype=np.int64))]
     expanded = generated = 0
+    rate = RATE_GUESS / n  # each child costs one O(n) bound
     for _t in range(1, n - 1):
-        if time_limit is not None and time.perf_counter() - t0 > time_limit:
-            lb = _frontier_bound(K, c, masks, lasts, gs, bd, inc_cost, root)
-            return Exact(best_path, inc_cost, False, lb, expanded, generated, "time limit")
+        budget = 2**62
+        if time_limit is not None:
+            left = time_limit - (time.perf_counter() - t0)
+            budget = int(max(0.0, left) * rate * 0.6)  # margin: children differ in cost
+            if budget <= 0:
+                lb = _frontier_bound(K, c, masks, lasts, gs, bd, inc_cost, root)
+                return Exact(best_path, inc_cost, False, lb, expanded, generated, "time limit")
         expanded += len(masks)
+        ts = time.perf_counter()
         nm, nl, ng, npar, gen, overflow = K.expand_layer(
-            c, predm, masks, lasts, gs, ub, bd, use_bound, max_states
+            c, predm, masks, lasts, gs, ub, bd, use_bound, max_states, budget
         )
+        took = time.perf_counter() - ts
         generated += int(gen)
+        if gen > 1000 and took > 1e-3:
+            rate = gen / took  # generated children per second, measured on the last layer
         if overflow:
             lb = _frontier_bound(K, c, masks, lasts, gs, bd, inc_cost, root)
-            return Exact(best_path, inc_cost, False, lb, expanded, generated, f"more than {max_states} states")
+            why = "time limit" if overflow == 2 else f"more than {max_states} states in a layer"
+            return Exact(best_path, inc_cost, False, lb, expanded, generated, why)
         masks, lasts, gs = nm, nl, ng
         layers.append((nl, npar))
         if len(masks) == 0:
@@ -162,5 +174,7 @@ def _frontier_bound(K, c, masks, lasts, gs, bd, inc_cost, root) -> float:
     """min over the last complete layer of g + h: every better path passes through one of them."""
     if len(masks) == 0:
         return inc_cost
+    if len(masks) > FRONTIER_MAX:
+        return float(min(inc_cost, root))
     f = K.layer_bound(c, masks, lasts, gs, bd)
     return float(min(inc_cost, max(root, f)))

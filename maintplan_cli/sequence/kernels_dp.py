@@ -70,13 +70,14 @@ def _hash(mask, last, cap):
 
 
 @njit(cache=True)
-def expand_layer(c, predm, masks, lasts, gs, ub, bd, use_bound, max_states):
+def expand_layer(c, predm, masks, lasts, gs, ub, bd, use_bound, max_states, max_generated):
     """Children of one layer: returns ``(masks, lasts, gs, parents, generated, overflow)``.
 
     ``predm[j]`` is the bit set of node j's direct predecessors; ``bd`` the bound data
     ``(cr, u, v, in_order, out_order, rin_order, rout_order)``. Children with
     ``g + bound >= ub`` are dropped (``use_bound`` False drops nothing but the ``ub`` test on
-    ``g`` itself). ``overflow`` is True when more than ``max_states`` children survive.
+    ``g`` itself). ``overflow`` is 1 when more than ``max_states`` children survive, 2 when more
+    than ``max_generated`` are generated (the caller's work budget, from the time left).
     """
     n = c.shape[0]
     end = n - 1
@@ -104,6 +105,8 @@ def expand_layer(c, predm, masks, lasts, gs, ub, bd, use_bound, max_states):
                 continue
             nm = mask | (np.int64(1) << j)
             generated += 1
+            if generated > max_generated:
+                return masks[:0], lasts[:0], gs[:0], lasts[:0], generated, 2
             h = _hash(nm, j, cap)
             while km[h] != -1 and not (km[h] == nm and kl[h] == j):
                 h = (h + 1) & (cap - 1)
@@ -120,7 +123,7 @@ def expand_layer(c, predm, masks, lasts, gs, ub, bd, use_bound, max_states):
             kp[h] = s
             size += 1
             if size > max_states:
-                return masks[:0], lasts[:0], gs[:0], lasts[:0], generated, True
+                return masks[:0], lasts[:0], gs[:0], lasts[:0], generated, 1
             if 2 * size > cap:
                 # grow the table and re-insert
                 ncap = cap * 2
@@ -150,7 +153,7 @@ def expand_layer(c, predm, masks, lasts, gs, ub, bd, use_bound, max_states):
             og[m] = kg[q]
             op[m] = kp[q]
             m += 1
-    return om, ol, og, op, generated, False
+    return om, ol, og, op, generated, 0
 
 
 @njit(cache=True)

@@ -18,6 +18,9 @@ from maintplan_cli.sequence.problem import Problem
 # instances at 1 s: 10-30 did best); back to the best path after RESTART_AFTER * n rejected kicks
 KICK_LEN = 30
 RESTART_AFTER = 10
+SLACK_PPM = 0
+MAXSEG = 3
+POLISH = True
 
 
 @dataclass
@@ -107,7 +110,7 @@ def solve_sequence_ls(
                 break
         seed = int(rng.integers(0, 2**31 - 1))
         ts = time.perf_counter()
-        _, best_cost = K.iterated_local_search(c, cur, best, ptr, idx, chunk, seed, KICK_LEN, RESTART_AFTER * n)
+        _, best_cost = K.iterated_local_search(c, cur, best, ptr, idx, chunk, seed, KICK_LEN, RESTART_AFTER * n, SLACK_PPM * 1e-6, MAXSEG, POLISH)
         best_cost = float(best_cost)
         kicks_done += chunk
         now = time.perf_counter()

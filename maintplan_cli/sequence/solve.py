@@ -23,10 +23,16 @@ SOLVERS = ("auto", "nn", "dijkstra", "astar-nn", "astar-mst", "dp", "ls")
 _ASTAR = {"dijkstra": "zero", "astar-nn": "nn", "astar-mst": "mst"}
 # Below this many primitives the DP alone is instantaneous (2^12 * 12 states at most).
 SMALL = 12
-# Share of the time limit the local search gets before the DP tries to prove its result.
+# Time the local search gets before the DP tries to prove its result: a share of the limit,
+# at most LS_PER_NODE s per node (small instances reach their optimum in a few ms).
 LS_SHARE = 0.15
-# States per layer the DP may keep per second of budget (measured: ~1-3 M states/s on 2 cores).
-DP_STATES_PER_S = 1_000_000
+LS_PER_NODE = 0.004
+# auto runs the DP only up to this many nodes: beyond 40 the bounded DP did not finish within
+# 5 s on any TSPLIB SOP instance here (rbg048a, p43.1, ry48p.1, ESC47, ft53.1), so the time
+# goes to the local search instead.
+DP_MAX_AUTO = 40
+# Share of the time left that the DP may spend trying to prove (the rest goes back to the LS).
+DP_SHARE = 0.5
 
 
 @dataclass
@@ -65,7 +71,7 @@ def solve_sequence(
         the search after a different number of chunks.
     """
     from maintplan_cli.sequence.astar import solve_sequence_astar
-    from maintplan_cli.sequence.dp import DEFAULT_MAX_STATES, root_bound, solve_sequence_dp
+    from maintplan_cli.sequence.dp import DEFAULT_MAX_STATES, solve_sequence_dp
     from maintplan_cli.sequence.local_search import solve_sequence_ls, solve_sequence_nn
 
     if solver not in SOLVERS:
@@ -74,7 +80,7 @@ def solve_sequence(
     t0 = time.perf_counter()
     if solver == "nn":
         path, cost = solve_sequence_nn(problem)
-        return Solution(path, cost, "nn", False, _lb(problem, root_bound))
+        return Solution(path, cost, "nn", False, _lb(problem))
     if solver in _ASTAR:
         kw = {} if max_states is None else {"max_states": max_states}
         r = solve_sequence_astar(problem, heuristic=_ASTAR[solver], **kw)
@@ -88,7 +94,7 @@ def solve_sequence(
         return _from_exact(problem, r, "dp", path)
     if solver == "ls":
         h = solve_sequence_ls(problem, time_limit=time_limit, rng=rng)
-        return Solution(h.path, h.cost, "ls", False, _lb(problem, root_bound), kicks=h.kicks)
+        return Solution(h.path, h.cost, "ls", False, _lb(problem), kicks=h.kicks)
     return _auto(problem, time_limit, rng, max_states, t0)
 
 
@@ -102,14 +108,21 @@ def _auto(problem: Problem, time_limit: float, rng, max_states, t0: float) -> So
         r = solve_sequence_dp(problem, incumbent=path, time_limit=budget)
         if r.optimal:
             return _from_exact(problem, r, "dp", path)
-    h = solve_sequence_ls(problem, time_limit=LS_SHARE * budget, rng=rng, initial=path)
-    best, best_cost, kicks = h.path, h.cost, h.kicks
     lb = None
+    use_dp = problem.n <= min(MAX_NODES, DP_MAX_AUTO)
+    if not use_dp:  # no DP: the AP bound is the bound to report (and to stop at)
+        from maintplan_cli.sequence.bounds import ap_bound
+
+        lb = ap_bound(problem)
+    left = budget - (time.perf_counter() - t0)
+    ls_time = min(LS_SHARE * budget, LS_PER_NODE * problem.n) if use_dp else left
+    h = solve_sequence_ls(problem, time_limit=ls_time, rng=rng, initial=path, target=lb)
+    best, best_cost, kicks = h.path, h.cost, h.kicks
     expanded = generated = 0
-    if problem.n <= MAX_NODES:
+    if use_dp:
         left = budget - (time.perf_counter() - t0)
-        cap = max_states or int(min(DEFAULT_MAX_STATES, max(10_000, DP_STATES_PER_S * left)))
-        r = solve_sequence_dp(problem, incumbent=best, time_limit=0.7 * left, max_states=cap)
+        cap = max_states or DEFAULT_MAX_STATES
+        r = solve_sequence_dp(problem, incumbent=best, time_limit=DP_SHARE * left, max_states=cap)
         expanded, generated = r.expanded, r.generated
         if r.optimal and r.path is not None:
             s = _from_exact(problem, r, "auto", best)
@@ -117,21 +130,22 @@ def _auto(problem: Problem, time_limit: float, rng, max_states, t0: float) -> So
             return s
         lb = r.lower_bound
     left = budget - (time.perf_counter() - t0)
-    if left > 0.01 * time_limit:
+    if left > 0.01 * time_limit and use_dp:
         h = solve_sequence_ls(problem, time_limit=left, rng=rng, initial=best, target=lb)
         best, best_cost, kicks = h.path, h.cost, kicks + h.kicks
     if lb is None:
-        from maintplan_cli.sequence.dp import root_bound
-
-        lb = _lb(problem, root_bound)
+        lb = _lb(problem)
     optimal = lb is not None and best_cost <= lb + 1e-9
     return Solution(best, best_cost, "auto", optimal, lb, expanded, generated, kicks,
                     proved_by="bound" if optimal else None,
                     note="" if optimal else "best order found in the time limit; optimality not proved")
 
 
-def _lb(problem: Problem, root_bound) -> float | None:
-    return float(root_bound(problem)) if problem.n <= 1500 else None
+def _lb(problem: Problem) -> float | None:
+    """The assignment bound (scipy, O(n^3) in C), or None for very large instances."""
+    from maintplan_cli.sequence.bounds import ap_bound
+
+    return ap_bound(problem) if problem.n <= 3000 else None
 
 
 def _from_exact(problem: Problem, r, solver: str, fallback_path) -> Solution:
