@@ -169,7 +169,8 @@ def run_filter(
         np.log(S, out=S)
         S -= l0
         S[np.isnan(S)] = 0.0
-        S[0] += l0
+        if T:
+            S[0] += l0
         for t in range(1, T):  # row by row: ~3x faster than np.cumsum(axis=0) on (1000, 10000)
             np.add(S[t - 1], S[t], out=S[t])
         final = S[-1].copy() if T else l0.copy()
