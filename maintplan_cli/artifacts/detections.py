@@ -134,6 +134,22 @@ def _pose_problem(pose: Any) -> str | None:
     return None
 
 
+def _frame_problem(dets: list, where: str, k: int, t: float) -> None:
+    """Raise the ArtifactError for the first malformed detection of frame ``k``."""
+    for det in dets:
+        if not isinstance(det, dict) or not isinstance(det.get("component"), str):
+            raise ArtifactError(f"{where}: frame {k} (t={t:g} s): each detection needs a component id and p")
+        at = f"{where}: frame {k} (t={t:g} s), component {det['component']}"
+        extra = set(det) - _DET_KEYS
+        if extra:
+            raise ArtifactError(f"{at}: unknown key {sorted(extra)[0]!r} (remove it or check its spelling)")
+        if det.get("pose") is not None:
+            bad = _pose_problem(det["pose"])
+            if bad:
+                raise ArtifactError(f"{at}: {bad}")
+    raise ArtifactError(f"{where}: frame {k} (t={t:g} s): malformed detections")
+
+
 def parse_frames(doc: Any, where: str) -> FrameColumns:
     """Check the raw frames of a detections document and return them as columns.
 
@@ -184,31 +200,30 @@ def parse_frames(doc: Any, where: str) -> FrameColumns:
         if not isinstance(dets, list):
             raise ArtifactError(f"{where}: frame {k} (t={t:g} s): detections must be a list")
         n0 = len(comp)
-        for det in dets:
-            if not isinstance(det, dict) or not isinstance(det.get("component"), str):
-                raise ArtifactError(f"{where}: frame {k} (t={t:g} s): each detection needs a component id and p")
-            if len(det) > 2 and set(det) - _DET_KEYS:
-                bad_key = sorted(set(det) - _DET_KEYS)[0]
-                raise ArtifactError(f"{where}: frame {k} (t={t:g} s), component {det['component']}: unknown key "
-                                    f"{bad_key!r} (remove it or check its spelling)")
-            frame.append(k)
-            comp.append(det["component"])
-            p.append(det.get("p"))
-            pose = det.get("pose")
-            if pose is None:
-                has.append(False)
-                pos.append(_ORIGIN)
-                quat.append(_IDENTITY)
-            else:
-                has.append(True)
-                pp, pq = (pose.get("position", _ORIGIN), pose.get("quaternion", _IDENTITY)) if isinstance(
-                    pose, dict) else (None, None)
-                ok = (isinstance(pp, list) and len(pp) == 3 and isinstance(pq, list) and len(pq) == 4
-                      and len(pose) <= 2 and not set(pose) - _POSE_KEYS)
-                if not ok:
-                    raise ArtifactError(f"{where}: frame {k} (t={t:g} s), component {det['component']}: {_pose_problem(pose)}")
-                pos.append(pose.get("position", _ORIGIN))
-                quat.append(pose.get("quaternion", _IDENTITY))
+        try:  # fast path: comprehensions over well-formed detections
+            if not all(type(d) is dict and d.keys() <= _DET_KEYS for d in dets):
+                raise TypeError
+            names = [d["component"] for d in dets]
+            if not all(type(c) is str for c in names):
+                raise TypeError
+            poses = [d.get("pose") for d in dets]
+            for q in poses:
+                if q is not None and not (type(q) is dict and q.keys() <= _POSE_KEYS):
+                    raise TypeError
+            pp = [_ORIGIN if q is None else q.get("position", _ORIGIN) for q in poses]
+            pq = [_IDENTITY if q is None else q.get("quaternion", _IDENTITY) for q in poses]
+            if not all(type(a) is list and len(a) == 3 for a in pp) or not all(
+                    type(b) is list and len(b) == 4 for b in pq):
+                raise TypeError
+        except (TypeError, KeyError):
+            _frame_problem(dets, where, k, t)
+            raise  # pragma: no cover - _frame_problem always raises
+        comp.extend(names)
+        frame.extend([k] * len(dets))
+        p.extend([d.get("p") for d in dets])
+        has.extend([q is not None for q in poses])
+        pos.extend(pp)
+        quat.extend(pq)
         if len(set(comp[n0:])) != len(comp) - n0:
             seen: set[str] = set()
             for c in comp[n0:]:
