@@ -76,6 +76,7 @@ def integrate_points(grid, points: np.ndarray, sensor_origin, *, max_range: floa
     pts = pts[good]
     if len(pts) == 0:
         return stats
+    grid.make_writable()
     mr = -1.0 if max_range is None or not math.isfinite(max_range) or max_range <= 0 else float(max_range)
     shift, k0 = _frame(grid)
     s = grid.sensor

@@ -161,11 +161,16 @@ class VoxelGrid:
     @classmethod
     def from_artifact(cls, art) -> VoxelGrid:
         """From a ``VoxelMap`` artifact (or its ``data``)."""
-        from maintplan_cli.artifacts.arrays import decode_array
+        from maintplan_cli.mapping.codec import decode_fast
 
         d = getattr(art, "data", art)
-        lo = decode_array(d.log_odds)
-        kn = decode_array(d.known)
+        try:
+            lo = decode_fast(d.log_odds)
+            kn = decode_fast(d.known)
+        except ValueError as exc:
+            raise InputError(f"voxelmap: {exc} (regenerate the map)") from None
+        if lo.dtype != np.float32 or kn.dtype != np.bool_:
+            raise InputError(f"voxelmap: log_odds must be float32 and known bool, got {lo.dtype} and {kn.dtype}")
         if list(lo.shape) != list(d.shape) or list(kn.shape) != list(d.shape):
             raise InputError(f"voxelmap: arrays {list(lo.shape)} do not match shape {d.shape}")
         return cls(np.asarray(d.origin, float), d.resolution, lo, kn, Sensor.from_model(d.sensor))
@@ -180,12 +185,12 @@ class VoxelGrid:
 
     def to_data(self):
         """The ``VoxelMapData`` of this grid (counts filled in)."""
-        from maintplan_cli.artifacts.arrays import encode_array
         from maintplan_cli.artifacts.voxelmap import VoxelMapData
+        from maintplan_cli.mapping.codec import encode_arrays
 
+        lo, kn = encode_arrays(self.log_odds, self.known)
         return VoxelMapData(origin=[float(x) for x in self.origin], resolution=self.resolution,
-                            shape=list(self.shape), sensor=self.sensor.to_model(),
-                            log_odds=encode_array(self.log_odds), known=encode_array(self.known),
+                            shape=list(self.shape), sensor=self.sensor.to_model(), log_odds=lo, known=kn,
                             counts=self.counts())
 
     def to_artifact(self, *, inputs=None, params=None):
@@ -245,13 +250,22 @@ class VoxelGrid:
         occ = int(np.count_nonzero(self.known & (self.log_odds >= self.sensor.occ_log)))
         return {"occupied": occ, "free": n - unk - occ, "unknown": unk}
 
+    def make_writable(self) -> None:
+        """Copy arrays decoded read-only from an artifact before changing them in place."""
+        if not self.log_odds.flags.writeable:
+            self.log_odds = self.log_odds.copy()
+        if not self.known.flags.writeable:
+            self.known = self.known.copy()
+
     def set_occupied(self, mask: np.ndarray) -> None:
         """Mark voxels certainly occupied (CAD): log-odds at the clamp maximum, known."""
+        self.make_writable()
         self.log_odds[mask] = self.sensor.max_log
         self.known[mask] = True
 
     def set_free(self, mask: np.ndarray) -> None:
         """Mark voxels certainly free: log-odds at the clamp minimum, known."""
+        self.make_writable()
         self.log_odds[mask] = self.sensor.min_log
         self.known[mask] = True
 
