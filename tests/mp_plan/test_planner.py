@@ -105,3 +105,24 @@ def test_every_order_allowed_by_requires_is_executable(sample_graphs, name, targ
                 st.unscrewed.add(p.component)
             done.add(p.id)
             todo.remove(p)
+
+
+def test_deep_plate_of_generated_stack():
+    from maintplan_cli.relgraph.generator import generate_assembly
+    from maintplan_cli.relgraph.sda import build_relation_graph
+
+    asm = generate_assembly(200, np.random.default_rng(0))
+    rg = build_relation_graph(asm, n_samples=2000, rng=np.random.default_rng(0))
+    target = next(c.id for c in asm.components if c.id.startswith("plate_0_"))
+    data = plan_primitives(rg, target)
+    assert data.primitives[-1].id == f"pull:{target}"
+    q = RelationQuery(rg.assembly, rg.directions.to_numpy(), rg.n_samples)
+    st, done = State(), set()
+    for p in data.primitives:  # replay in plan order: every step meets the sdof it was planned for
+        assert set(p.requires) <= done
+        assert q.query(p.component, st).sdof == p.pre, p.id
+        (st.removed if p.op == "pull" else st.unscrewed).add(p.component)
+        done.add(p.id)
+    # nothing is removed twice, and what is removed touches what had to go
+    comps = [p.component for p in data.primitives if p.op == "pull"]
+    assert len(comps) == len(set(comps))

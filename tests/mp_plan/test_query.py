@@ -60,3 +60,20 @@ def test_blocker_sets_of_valve(sample_graphs):
     for s in sets:
         assert q.query("valve", State(), extra_removed=tuple(s)).sdof != "fix"
         assert not any(o < s for o in sets)
+
+
+def test_requery_matches_relgraph_on_generated_stack():
+    from maintplan_cli.relgraph.generator import generate_assembly
+    from maintplan_cli.relgraph.sda import build_relation_graph
+
+    asm = generate_assembly(60, np.random.default_rng(2))
+    rg = build_relation_graph(asm, n_samples=3000, rng=np.random.default_rng(0))
+    q = RelationQuery(rg.assembly, rg.directions.to_numpy(), rg.n_samples)
+    index = directions_of(rg)
+    ids = [c.id for c in asm.components]
+    rng = np.random.default_rng(5)
+    for _ in range(6):
+        st = State({i for i in ids if rng.random() < 0.4}, {i for i in ids if i.startswith("screw") and rng.random() < 0.5})
+        ref = analyze_components(rebuilt(rg.assembly, st), index)
+        got = {c: q.query(c, st).sdof for c in ids if c not in st.removed}
+        assert got == {c: ref[c].sdof for c in got}
