@@ -34,9 +34,14 @@ def test_scenario1_is_the_reference_bin(maps, shared_data):
     assert np.array_equal(grid.occupied(), ref)
 
 
+_EDT = {}
+
+
 def _valid(grid, pts):
     """The reference validity rule: inside and edt - 0.5 res > radius."""
-    edt = ndimage.distance_transform_edt(~grid.occupied()) * grid.resolution
+    if id(grid) not in _EDT:
+        _EDT[id(grid)] = ndimage.distance_transform_edt(~grid.occupied()) * grid.resolution
+    edt = _EDT[id(grid)]
     idx = grid.index_of(pts)
     ok = grid.inside(idx)
     out = np.zeros(len(pts), bool)
@@ -93,5 +98,12 @@ def test_scenario2_blocks_the_coarse_lattice_but_not_the_fine(maps):
     # 26-connected, anchored at the start, the workspace corner or the world origin
     for anchor in (start, np.array([-0.6, -0.6, -0.1]), np.zeros(3)):
         assert not _crosses(grid, anchor, 0.16, N26)
-    # the finest ASD step (0.02) passes through the tunnels
-    assert _crosses(grid, start, 0.02, N6)
+    # a lattice of the finest ASD step (0.02) from the start passes through a tunnel:
+    # 4 steps in y, 4 down in z, 45 along x through the slab, back up and over
+    moves = [(0, 1, 0)] * 4 + [(0, 0, -1)] * 4 + [(1, 0, 0)] * 45 + [(0, 0, 1)] * 4 + [(0, -1, 0)] * 4
+    nodes = start + np.cumsum([(0, 0, 0)] + moves, axis=0) * 0.02
+    assert np.allclose(nodes[-1], scene.queries[0].goal)
+    t = np.linspace(0, 1, 9)
+    path = (nodes[:-1, None, :] + t[None, :, None] * np.diff(nodes, axis=0)[:, None, :]).reshape(-1, 3)
+    assert _valid(grid, path).all()
+    assert _crosses(grid, start, 0.08, N6)  # depth 1 of the division already fits
