@@ -126,3 +126,16 @@ def test_deep_plate_of_generated_stack():
     # nothing is removed twice, and what is removed touches what had to go
     comps = [p.component for p in data.primitives if p.op == "pull"]
     assert len(comps) == len(set(comps))
+
+
+def test_agpp_direction_centre_or_axis():
+    model = {"components": [{"id": "base", "type": "base"}, {"id": "corner"}],
+             "connections": [{"a": "corner", "b": "base", "features": [
+                 {"ssr": "congruent", "fg": "plane", "origin": [0, 0, 0], "axis": [0, 0, 1]},
+                 {"ssr": "congruent", "fg": "plane", "origin": [0, 0, 0], "axis": [1, 0, 0]}]}]}
+    rg = relgraph_of(model)
+    d = plan_primitives(rg, "corner").primitives[0].pose.direction
+    assert d == pytest.approx([2 ** -0.5, 0, 2 ** -0.5])  # the wedge's bisector
+    kb = kb_with(lambda k: k["motion"].update(prefer_axis_aligned=True))
+    d = plan_primitives(rg, "corner", kb).primitives[0].pose.direction
+    assert d in ([1.0, 0.0, 0.0], [0.0, 0.0, 1.0])
