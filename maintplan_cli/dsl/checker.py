@@ -19,6 +19,7 @@ from pathlib import Path
 from maintplan_cli.dsl import ast
 from maintplan_cli.dsl.context import KIND_OF, Context, describe_load_error, load_reference
 from maintplan_cli.dsl.parse import MAX_ERRORS, Issue, parse_program
+from maintplan_cli.dsl.report import render_issues  # noqa: F401 - re-exported: part of the checker's API
 from maintplan_cli.dsl.units import DIMENSION_OF, Units
 from maintplan_cli.errors import MaintplanError
 
@@ -336,22 +337,3 @@ def check_file(path: str | Path, *, load_files: bool = True) -> CheckResult:
         col = exc.start - (raw.rfind(b"\n", 0, exc.start) + 1) + 1
         return CheckResult(None, [Issue(line, col, f"not UTF-8 text (byte {exc.start}); is this a program file?")])
     return check_program(text, base_dir=p.resolve().parent, load_files=load_files)
-
-
-def render_issues(issues: list[Issue], text: str, source: str) -> str:
-    """``file:line:col: error: message``, the source line and a caret under the place."""
-    lines = text.splitlines()
-    out = []
-    for i in issues:
-        out.append(f"{source}:{i.line}:{i.col}: error: {i.message}")
-        if 1 <= i.line <= len(lines):
-            src = lines[i.line - 1]
-            if len(src) > 200:  # keep garbage lines readable: a window around the column
-                lo = max(0, i.col - 80)
-                src, col = src[lo:lo + 160], i.col - lo
-            else:
-                col = i.col
-            pad = "".join(c if c == "\t" else " " for c in src[: col - 1])
-            out.append(f"    {src}")
-            out.append(f"    {pad}{'^' * max(1, min(i.length, len(src) - col + 1))}")
-    return "\n".join(out)

@@ -118,9 +118,11 @@ def compile_command(sequence: Path, out: Path, *, paths: Path | None = None, mps
                            "\n(the compiled program does not check: its inputs disagree; re-run the upstream stages)")
     forbid = [Path(p) for p in (sequence, mpset, beliefs, paths, scene) if p is not None]
     atomic_write_text(out, text, forbid=forbid)
-    return {"program": str(out), "statements": count_statements(result.program), "guarded": bool(
-        result.program.body and type(result.program.body[0]).__name__ == "Guard"), "paths": paths is not None,
-        "seed": seed}
+    from maintplan_cli.dsl.ast import Guard
+
+    guarded = bool(result.program.body) and isinstance(result.program.body[0], Guard)
+    return {"program": str(out), "statements": count_statements(result.program), "guarded": guarded,
+            "paths": paths is not None, "seed": seed}
 
 
 def count_statements(program) -> int:
