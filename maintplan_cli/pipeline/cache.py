@@ -49,6 +49,30 @@ class Hasher:
         return self.file(path)
 
 
+_FINGERPRINT: list[str] = []
+
+
+def code_fingerprint() -> str:
+    """maintplan's version plus a digest of its source files' names, sizes and mtimes.
+
+    An edited or upgraded stage reruns even when the version string is unchanged (as in a
+    development checkout). Only ``stat`` calls: about a millisecond for the package.
+    """
+    if not _FINGERPRINT:
+        from maintplan_cli import __version__
+
+        root = str(Path(__file__).resolve().parents[1])
+        h = hashlib.sha256(__version__.encode())
+        for folder, dirs, files in os.walk(root):
+            dirs[:] = sorted(d for d in dirs if d != "__pycache__")
+            for name in sorted(files):
+                if name.endswith((".py", ".yaml", ".json", ".g4")):
+                    st = os.stat(os.path.join(folder, name))
+                    h.update(f"{folder[len(root):]}/{name}:{st.st_size}:{st.st_mtime_ns}\n".encode())
+        _FINGERPRINT.append(f"{__version__}+{h.hexdigest()[:16]}")
+    return _FINGERPRINT[0]
+
+
 def stage_key(argv: list[str], inputs: dict[str, str], version: str) -> str:
     """The identity of one stage invocation: its command line, input hashes and maintplan version."""
     doc = {"argv": argv, "inputs": dict(sorted(inputs.items())), "version": version}

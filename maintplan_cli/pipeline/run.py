@@ -20,9 +20,8 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
-from maintplan_cli import __version__
 from maintplan_cli.errors import InputError
-from maintplan_cli.pipeline.cache import Hasher, Manifest, relative_argv, stage_key
+from maintplan_cli.pipeline.cache import Hasher, Manifest, code_fingerprint, relative_argv, stage_key
 from maintplan_cli.pipeline.config import prepare
 from maintplan_cli.pipeline.stages import CHAIN, STAGE_BY_NAME, RunContext, command_params, option_argv
 
@@ -174,7 +173,8 @@ def run_pipeline(
         argv = stage_argv(ctx, name, app)
         _check_upstream(ctx, name)
         out = ctx.out(name)
-        key = stage_key(relative_argv(argv, ctx.outdir), _input_hashes(argv, outputs | {str(out)}, hasher), __version__)
+        key = stage_key(relative_argv(argv, ctx.outdir), _input_hashes(argv, outputs | {str(out)}, hasher),
+                        code_fingerprint())
         if not force and manifest.is_current(name, key, out, hasher):
             entry = manifest.stages[name]
             res = StageResult(name, "cached", out.name, counts=entry.get("summary", {}))
@@ -227,12 +227,8 @@ def _report(ctx, manifest, hasher, summary, force, on_start, on_done) -> None:
     cfg = ctx.data.report
     if not (cfg.html or cfg.glb):
         return
-    src = Path(__file__).resolve().parent
     inputs = {s.output: hasher.path(ctx.out(s.name)) for s in CHAIN if ctx.out(s.name).exists()}
-    for mod in ("report.py", "report_figures.py", "glb.py"):
-        if (src / mod).exists():
-            inputs["code:" + mod] = hasher.path(src / mod)
-    key = stage_key(["report", str(cfg.html), str(cfg.glb)], inputs, __version__)
+    key = stage_key(["report", str(cfg.html), str(cfg.glb)], inputs, code_fingerprint())
     out = ctx.outdir / (REPORT_OUTPUTS[0] if cfg.html else REPORT_OUTPUTS[1])
     if not force and manifest.is_current("report", key, out, hasher):
         res = StageResult("report", "cached", out.name, counts=manifest.stages["report"].get("summary", {}))
