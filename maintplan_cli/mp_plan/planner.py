@@ -106,7 +106,50 @@ class Planner:
         br = self._free(self.target, Branch(State()), (), 0)
         if br is None:
             raise NoSolution(self.reasons.get(self.target) or f"{self.target} cannot be freed")
-        return br.steps
+        if any(st.members for st in br.steps):
+            return br.steps
+        return self._prune(br.steps)
+
+    # ------------------------------------------------------------------ irredundancy
+    def _replay(self, steps: list[Step], drop: set[str]) -> list[Step] | None:
+        """The plan without ``drop``'s primitives, each applied as soon as its rule fires
+        (in plan order among those ready); None when some primitive never becomes possible.
+        Removal only frees, so the greedy order loses nothing."""
+        st = State()
+        todo = [s for s in steps if s.component not in drop]
+        out: list[Step] = []
+        while todo:
+            for i, s in enumerate(todo):
+                ans = self.q.query(s.component, st)
+                t = self.kb.transition(self.q.comps[s.component], ans.sdof)
+                if t is None or t.op != s.op or t.effect != s.effect:
+                    continue
+                new = Step(s.op, s.component, s.tool, ans.sdof, "free", s.effect, s.thread, ans,
+                           frozenset(st.removed), frozenset(st.unscrewed))
+                if s.effect == "remove":
+                    st.removed.add(s.component)
+                else:
+                    st.unscrewed.add(s.component)
+                    new.post = self.q.query(s.component, st).sdof
+                out.append(new)
+                del todo[i]
+                break
+            else:
+                return None
+        return out
+
+    def _prune(self, steps: list[Step]) -> list[Step]:
+        """Drop every removed part the target does not need (latest first), so that no
+        component that does not block C_da, directly or through others, is touched."""
+        drop: set[str] = set()
+        best = steps
+        order = list(dict.fromkeys(s.component for s in reversed(steps) if s.component != self.target))
+        for c in order:
+            trial = self._replay(steps, drop | {c})
+            if trial is not None:
+                drop.add(c)
+                best = trial
+        return best
 
     # ------------------------------------------------------------------ helpers
     def _anchor(self, cid: str) -> bool:
