@@ -2,12 +2,12 @@
 
 ``visible`` is MP_vis and ``accessible`` MP_acc (subset of MP_vis), both judged at the
 disassembly state in which each primitive runs: the components removed by the
-primitives it requires (plus the extra ``precedences``) are taken away first. A
-primitive outside them is listed in ``excluded`` with the reason and the components
-that hide or block it. ``precedences`` are the extra ``before -> after`` orderings
-that free such primitives (``sequence`` must respect them together with each
-primitive's ``requires``); an exclusion they resolve has ``resolved: true`` and its
-primitive is in ``visible``/``accessible``.
+primitives it requires (plus the extra ``precedences``) are taken away first.
+``excluded`` lists the primitives that stay outside (the plan cannot free them), each
+with the reason and the components that hide or block it. ``precedences`` are the
+extra ``before -> after`` orderings that free the others (``sequence`` must respect
+them together with each primitive's ``requires``); what they freed is explained in
+``freed`` (``resolved: true``), and those primitives are in ``visible``/``accessible``.
 """
 
 from __future__ import annotations
@@ -63,7 +63,10 @@ class BeliefsData(Strict):
     components: list[ComponentBelief]
     visible: list[str]
     accessible: list[str]
-    excluded: list[Exclusion] = Field(default_factory=list)
+    excluded: list[Exclusion] = Field(default_factory=list, description="primitives the plan cannot free as it stands")
+    freed: list[Exclusion] = Field(
+        default_factory=list, description="hidden or blocked at first, freed by the extra precedences (resolved)"
+    )
     precedences: list[Precedence] = Field(default_factory=list, description="extra precedences for sequence")
     times: list[float] = Field(default_factory=list, description="time stamp of every frame, s")
     unknown_components: dict[str, int] = Field(

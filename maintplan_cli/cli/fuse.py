@@ -142,6 +142,6 @@ def register(app: typer.Typer) -> None:
                 "output": display(output), "frames": len(d.times), "components": counts,
                 "primitives": len(mp.data.primitives), "visible": d.visible, "accessible": d.accessible,
                 "precedences": [[p.before, p.after] for p in d.precedences],
-                "excluded": [e.primitive for e in d.excluded if not e.resolved],
+                "excluded": [e.primitive for e in d.excluded], "freed": [e.primitive for e in d.freed],
                 "unknown_detections": sum(d.unknown_components.values()),
             }, output)

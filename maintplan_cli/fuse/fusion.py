@@ -233,7 +233,8 @@ def fuse_beliefs(
     )
     data = BeliefsData(
         components=beliefs, visible=verdict.visible, accessible=verdict.accessible, excluded=verdict.excluded,
+        freed=verdict.freed,
         precedences=[Precedence(before=b, after=a, reason=r) for b, a, r in verdict.precedences],
         times=frames.times.tolist(), unknown_components=frames.unknown, primitive_poses=primitive_poses, checks=checks,
     )
-    return FuseResult(data, warnings, [e for e in verdict.excluded if not e.resolved])
+    return FuseResult(data, warnings, list(verdict.excluded))

@@ -26,6 +26,7 @@ class Verdict:
     visible: list[str] = field(default_factory=list)
     accessible: list[str] = field(default_factory=list)
     excluded: list[Exclusion] = field(default_factory=list)
+    freed: list[Exclusion] = field(default_factory=list)
     precedences: list[tuple[str, str, str]] = field(default_factory=list)
 
 
@@ -175,11 +176,11 @@ def judge_all(mpset, plan: PlanStates, *, states, final, table, meshes, kb, reac
                     out.precedences.append((b, a, r))
                 added.setdefault(pid, []).append(exc)
         out.accessible.append(pid)
-    for pid in plan.order:  # resolved exclusions are reported too, after the unresolved ones
-        out.excluded.extend(added.get(pid, []))
+    for pid in plan.order:  # exclusions the extra precedences resolved
+        out.freed.extend(added.get(pid, []))
     order = {pid: k for k, pid in enumerate(plan.order)}
     out.visible.sort(key=order.get)
     out.accessible.sort(key=order.get)
-    out.excluded.sort(key=lambda e: (e.resolved, order.get(e.primitive, 0)))
+    out.excluded.sort(key=lambda e: order.get(e.primitive, 0))
     out.precedences = sorted(set(out.precedences), key=lambda e: (order.get(e[1], 0), order.get(e[0], 0)))
     return out

@@ -40,7 +40,8 @@ def test_occlusion_by_a_removable_component_becomes_an_extra_precedence():
     assert res.unresolved == []
     assert [(p.before, p.after) for p in res.data.precedences] == [("pull:cover", "pull:block")]
     assert set(res.data.visible) == {"pull:block", "pull:cover"}
-    (exc,) = res.data.excluded
+    assert res.data.excluded == []
+    (exc,) = res.data.freed
     assert exc.resolved and exc.reason == "occluded" and exc.blockers == ["cover"]
 
 
@@ -50,7 +51,7 @@ def test_component_visible_at_its_disassembly_state():
     mp = S.mpset(S.prim("cover", approach=(0, 0, 0.09)), S.prim("block", requires=["pull:cover"]))
     res = run(mp, meshes, S.TOP)
     assert res.data.visible == ["pull:cover", "pull:block"] and res.data.precedences == []
-    assert res.data.excluded == []
+    assert res.data.excluded == [] and res.data.freed == []
 
 
 def test_colliding_tool_leaves_mp_acc_but_stays_in_mp_vis():
@@ -72,6 +73,7 @@ def test_tool_collision_resolved_by_removing_the_overhang_first():
     assert res.unresolved == []
     assert res.data.accessible == ["pull:block", "pull:bar"]
     assert [(p.before, p.after) for p in res.data.precedences] == [("pull:bar", "pull:block")]
+    assert res.data.excluded == [] and [e.reason for e in res.data.freed] == ["tool_collision"]
 
 
 def test_not_accepted_component_is_excluded_and_rejected_one_hides_nothing():
