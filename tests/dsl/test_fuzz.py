@@ -108,3 +108,30 @@ def test_a_megabyte_of_garbage_is_rejected(tmp_path):
     assert r.exit_code == 1
     located = [ln for ln in r.stderr.splitlines() if LOCATED.match(ln)]
     assert 1 <= len(located) <= MAX_ERRORS
+
+
+SEPARATORS = st.sampled_from([" ", "  ", "\n", "\t", "\r\n", " \n\n "])
+
+
+@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(seps=st.lists(SEPARATORS, min_size=1, max_size=50), comments=st.booleans(), data=st.randoms())
+def test_changed_whitespace_and_comments_still_check(job, seps, comments, data):
+    from maintplan_cli.dsl.parse import make_lexer, parse_program
+
+    folder, text = job
+    src, toks = make_lexer(text), []
+    while (t := src.nextToken()).type != -1:
+        if t.channel == 0:
+            toks.append(t.text)
+    out = []
+    for k, tok in enumerate(toks):
+        sep = seps[k % len(seps)]
+        if comments and data.random() < 0.05:
+            sep = data.choice([" /* note */ ", " // note\n", "\n// note\n"])
+        out.append(tok + sep)
+    mutant = "".join(out)
+    r = check_program(mutant, base_dir=folder)
+    assert r.ok, render_issues(r.issues, mutant, "m.mpl")
+    if not comments:  # same tree: the canonical text is the original's without its comments
+        bare = parse_program("".join(t + " " for t in toks)).program
+        assert format_program(r.program) == format_program(bare)
