@@ -42,6 +42,11 @@ from maintplan_cli.relgraph.surface import (
     snap_direction,
 )
 
+#: default sample spacing = median part size / this: 0.8 mm on 40 mm plates, 0.5 mm
+#: on an M16 nut (its 2 mm thread pitch still gets samples on both flanks).
+SPACING_DIVISOR = 50.0
+#: curved faces (holes, pins, threads) are sampled this much finer than flat ones.
+FINE_RATIO = 3.0
 #: opposed normals: faces in contact point at each other within 30 deg.
 OPPOSED_COS = math.cos(math.radians(30.0))
 #: normals of one planar contact group agree within 3 deg.
@@ -108,7 +113,12 @@ def _touching(A: PartSurface, B: PartSurface, gap: float) -> np.ndarray:
     if len(cand) == 0:
         return cand
     reach = 2.0 * max(A.spacing, B.spacing) + gap
-    dist, j = B.tree.query(A.points[cand], k=3, distance_upper_bound=reach)
+    # search in (position, normal) space with A's normal flipped, so that B's samples
+    # facing A come first even next to a densely sampled wall that does not face it
+    lam = B.normal_weight
+    q = np.concatenate([A.points[cand], -A.normals[cand] * lam], axis=1)
+    bound = math.hypot(reach, lam * 2.0 * math.sin(math.radians(15.0)))
+    dist, j = B.tree6.query(q, k=3, distance_upper_bound=bound)
     keep = np.zeros(len(cand), dtype=bool)
     for col in range(j.shape[1]):
         jj = j[:, col]
@@ -122,7 +132,7 @@ def _touching(A: PartSurface, B: PartSurface, gap: float) -> np.ndarray:
         normal_part = np.einsum("ij,ij->i", diff, nb)
         tangential = np.linalg.norm(diff - normal_part[:, None] * nb, axis=1)
         # the tangent plane of B's sample stands for B's surface only near that sample
-        near = tangential <= 1.5 * max(A.spacing, B.spacing)
+        near = tangential <= 1.5 * np.maximum(A.local[cand], B.local[jv])
         keep |= valid & opposed & near & (np.abs(normal_part) <= gap)
     return cand[keep]
 
@@ -130,12 +140,12 @@ def _touching(A: PartSurface, B: PartSurface, gap: float) -> np.ndarray:
 def _locally_curved(A: PartSurface, idx: np.ndarray) -> np.ndarray:
     """(len(idx),) bool: samples whose neighbours on the same smooth surface turn.
 
-    A sample is on a curved surface when a neighbour within 3 spacings has a normal
+    A sample is on a curved surface when a neighbour within 3 (coarse) spacings has a normal
     between 3 and 40 deg off its own (a cylinder of radius r turns 3 s / r rad over
     that distance); neighbours across a sharp edge (> 40 deg) do not count, so a flat
     face stays flat right up to its edges.
     """
-    k = min(12, len(A.points))
+    k = min(6, len(A.points))
     dist, j = A.tree.query(A.points[idx], k=k, distance_upper_bound=3.0 * A.spacing)
     valid = np.isfinite(dist)
     jj = np.where(valid, j, 0)
@@ -171,17 +181,35 @@ def _greedy_bins(normals: np.ndarray, cos_t: float) -> np.ndarray:
 
 
 def _patches(points: np.ndarray, radius: float) -> np.ndarray:
-    """Connected components of the radius graph of ``points``."""
+    """Labels of spatially connected groups: points in the same or touching cubic cells
+    of edge ``radius`` belong together (a voxel-grid radius graph, O(n))."""
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import connected_components
-    from scipy.spatial import cKDTree
 
-    pairs = cKDTree(points).query_pairs(radius, output_type="ndarray")
-    n = len(points)
-    g = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n)) if len(pairs) else None
-    if g is None:
-        return np.arange(n)
-    return connected_components(g, directed=False)[1]
+    cells = np.floor((points - points.min(axis=0)) / radius).astype(np.int64)
+    uniq, inv = np.unique(cells, axis=0, return_inverse=True)
+    inv = inv.reshape(-1)
+    span = uniq.max(axis=0) + 3
+    code = ((uniq[:, 0] + 1) * span[1] + (uniq[:, 1] + 1)) * span[2] + (uniq[:, 2] + 1)
+    order = np.argsort(code)
+    sorted_code = code[order]
+    rows, cols = [], []
+    for dx in (-1, 0, 1):
+        for dy in (-1, 0, 1):
+            for dz in (-1, 0, 1):
+                if (dx, dy, dz) <= (0, 0, 0):
+                    continue  # each neighbouring pair once
+                other = ((uniq[:, 0] + 1 + dx) * span[1] + (uniq[:, 1] + 1 + dy)) * span[2] + (uniq[:, 2] + 1 + dz)
+                pos = np.searchsorted(sorted_code, other)
+                pos = np.minimum(pos, len(sorted_code) - 1)
+                hit = sorted_code[pos] == other
+                rows.append(np.flatnonzero(hit))
+                cols.append(order[pos[hit]])
+    r = np.concatenate(rows)
+    c = np.concatenate(cols)
+    n = len(uniq)
+    g = coo_matrix((np.ones(len(r)), (r, c)), shape=(n, n))
+    return connected_components(g, directed=False)[1][inv]
 
 
 def _r(v) -> list[float]:
@@ -195,20 +223,26 @@ def pair_features(A: PartSurface, B: PartSurface, tol: Tolerances = DEFAULT) -> 
     feats: list[dict] = []
     if len(idx) == 0:
         return feats
-    min_n = max(3, int(math.ceil(tol.contact_area / A.area_per_sample)))
+    def enough(sel: np.ndarray) -> bool:
+        return len(sel) >= 3 and float(A.area[sel].sum()) >= tol.contact_area
+
+    def face_like(sel: np.ndarray) -> bool:
+        return _width(A.points[sel], A.normals[sel]) >= EDGE_WIDTH * float(np.median(A.local[sel]))
+
     bent = _locally_curved(A, idx)
     flat, curved = idx[~bent], idx[bent]
     labels = _greedy_bins(A.normals[flat], PLANE_COS)
     clusters = [flat[labels == k] for k in range(labels.max() + 1 if len(flat) else 0)]
-    small = [c for c in clusters if len(c) < min_n or _width(A.points[c], A.normals[c]) < EDGE_WIDTH * A.spacing]
-    clusters = [c for c in clusters if len(c) >= min_n and _width(A.points[c], A.normals[c]) >= EDGE_WIDTH * A.spacing]
+    good = [enough(c) and face_like(c) for c in clusters]
+    small = [c for c, g in zip(clusters, good) if not g]
+    clusters = [c for c, g in zip(clusters, good) if g]
     # Faceted surfaces of revolution (a thread cut into flat triangles) look like many
     # small planes around an axis: offer the small ones to the axis fit as well.
     biggest = max((len(c) for c in clusters), default=0)
     facet_like = [k for k, c in enumerate(clusters) if len(clusters) >= FACETED_MIN and len(c) < 0.25 * biggest]
     pool = np.concatenate([curved, *small, *[clusters[k] for k in facet_like]]).astype(np.int64)
     consumed: set[int] = set()
-    if len(pool) >= min_n:
+    if enough(pool):
         owner = np.full(len(A.points), -1, dtype=np.int64)
         for c in small:
             owner[c] = -2  # flat but tiny or a mere edge band: never a contact on its own
@@ -217,7 +251,7 @@ def pair_features(A: PartSurface, B: PartSurface, tol: Tolerances = DEFAULT) -> 
         comp = _patches(A.points[pool], 3.0 * A.spacing)
         for k in np.unique(comp):
             sel = pool[comp == k]
-            if len(sel) < min_n:
+            if not enough(sel):
                 continue
             got = _axis_feature(A, sel, tol)
             if got is not None:
@@ -225,13 +259,13 @@ def pair_features(A: PartSurface, B: PartSurface, tol: Tolerances = DEFAULT) -> 
                 consumed |= {int(o) for o in np.unique(owner[sel]) if o >= 0}
                 continue
             rest = sel[owner[sel] == -1]
-            if len(rest) >= min_n:
-                feats += _point_features(A, rest, min_n)
+            if enough(rest):
+                feats += _point_features(A, rest, tol)
     for k, sel in enumerate(clusters):
         if k in consumed:
             continue
         n = snap_direction(A.normals[sel].mean(axis=0))
-        area = len(sel) * A.area_per_sample
+        area = float(A.area[sel].sum())
         o = A.points[sel].mean(axis=0)
         feats.append({"ssr": "congruent", "fg": "plane", "origin": _r(o), "axis": _r(-n), "extent": math.sqrt(area)})
     return feats
@@ -244,7 +278,7 @@ def _axis_feature(A: PartSurface, sel: np.ndarray, tol: Tolerances) -> dict | No
     if fit is None:
         return None
     fit_tol = max(0.05 * fit.radius, 5 * tol.radial_clearance)
-    if fit.residual > fit_tol or fit.max_gap >= WRAP_GAP or fit.radius < 2.0 * A.spacing:
+    if fit.residual > fit_tol or fit.max_gap >= WRAP_GAP or fit.radius < 2.0 * float(np.median(A.local[sel])):
         return None  # no axis, not wrapped round it, or a fillet too small to hold anything
     if np.percentile(np.abs(fit.axial), 90) <= RADIAL_SIN:
         fit = refine_cylinder(pts, nrm, fit)
@@ -263,14 +297,14 @@ def _axis_feature(A: PartSurface, sel: np.ndarray, tol: Tolerances) -> dict | No
     return {"ssr": "concentric", "fg": "circle", "axis": _r(-s * axis), "blind": True, **base}
 
 
-def _point_features(A: PartSurface, sel: np.ndarray, min_n: int) -> list[dict]:
+def _point_features(A: PartSurface, sel: np.ndarray, tol: Tolerances) -> list[dict]:
     """Fallback for curved patches without an axis: a congruent point per normal bin."""
     pts, nrm = A.points[sel], A.normals[sel]
     out = []
     labels = _greedy_bins(nrm, BIN_COS)
     for k in range(labels.max() + 1):
         m = labels == k
-        if m.sum() < min_n:
+        if m.sum() < 3 or float(A.area[sel][m].sum()) < tol.contact_area:
             continue
         n = snap_direction(nrm[m].mean(axis=0))
         out.append({"ssr": "congruent", "fg": "point", "origin": _r(pts[m].mean(axis=0)), "axis": _r(-n)})
@@ -384,7 +418,7 @@ def extract_assembly(
     meshes : id -> trimesh.Trimesh, m, assembly frame
     unit_to_m : recorded in the model (the meshes are already scaled)
     mesh_paths : id -> path written as the component's ``mesh`` (relative to the model)
-    spacing : sample spacing, m (default: 1/80 of the median part size, 0.25-2 mm)
+    spacing : sample spacing, m (default: 1/``SPACING_DIVISOR`` of the median part size, 0.25-2 mm)
     rng : generator of the surface samples (default seeded 0: the result is repeatable)
     """
     rng = rng if rng is not None else np.random.default_rng(0)
@@ -392,13 +426,14 @@ def extract_assembly(
     bounds = np.array([np.asarray(meshes[i].bounds, dtype=float) for i in ids]).reshape(-1, 2, 3)
     if spacing is None:
         size = float(np.median(np.max(bounds[:, 1] - bounds[:, 0], axis=1))) if len(ids) else 0.01
-        spacing = min(2e-3, max(2.5e-4, size / 80.0))
+        spacing = min(2e-3, max(2.5e-4, size / SPACING_DIVISOR))
+    fine = max(2e-4, spacing / FINE_RATIO)
     gap = tol.radial_clearance + 2 * tol.distance
     pairs = broad_phase(bounds, gap)
     surf = {}
     used = sorted({i for p in pairs for i in p})
     for i in used:
-        surf[ids[i]] = sample_part(meshes[ids[i]], spacing, rng)
+        surf[ids[i]] = sample_part(meshes[ids[i]], spacing, rng, fine=fine)
     vol = {i: float(np.prod(np.maximum(bounds[k, 1] - bounds[k, 0], 1e-12))) for k, i in enumerate(ids)}
     components = [{"id": i, "type": part_type(i)} for i in ids]
     for c in components:

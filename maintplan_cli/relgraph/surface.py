@@ -1,6 +1,7 @@
 """Surface samples of a part mesh and the fits used to read contacts off them.
 
-* :func:`sample_part` -- area-weighted surface samples with their face normals.
+* :func:`sample_part` -- area-weighted surface samples with their face normals, denser
+  on curved faces (holes, pins, threads) than on flat ones.
 * :func:`fit_rotation_axis` -- the axis of a surface of revolution from points and
   normals: every normal line of such a surface meets the axis, which is linear in the
   axis' Plücker coordinates (a, c x a) (Pottmann & Wallner, line geometry); the
@@ -16,6 +17,11 @@ import numpy as np
 
 #: at most this many samples per part (memory/time bound; spacing grows beyond it).
 MAX_SAMPLES = 20_000
+#: adjacent faces meeting at an angle between these (rad) lie on one smooth curved
+#: surface (a 12-gon cylinder has 30 deg between facets, a hexagon 60 deg): such
+#: faces are sampled at the fine spacing, where a hole or a thread needs it.
+CURVED_MIN = math.radians(0.5)
+CURVED_MAX = math.radians(40.0)
 
 
 @dataclass
@@ -25,47 +31,97 @@ class PartSurface:
     Attributes
     ----------
     points, normals : (k, 3) float, samples and their outward unit face normals
-    area_per_sample : m^2 represented by one sample
-    spacing : mean distance between neighbouring samples, m
+    area : (k,) float, m^2 represented by each sample
+    local : (k,) float, sample spacing around each sample, m (fine on curved faces)
+    spacing : the coarsest spacing, m (search radii)
     bounds : (2, 3) float, axis-aligned bounding box
     """
 
     points: np.ndarray
     normals: np.ndarray
-    area_per_sample: float
+    area: np.ndarray
+    local: np.ndarray
     spacing: float
     bounds: np.ndarray
     _tree: object = None
+    _tree6: object = None
 
     @property
     def tree(self):
+        """KD-tree of the sample positions."""
         if self._tree is None:
             from scipy.spatial import cKDTree
 
             self._tree = cKDTree(self.points)
         return self._tree
 
+    @property
+    def normal_weight(self) -> float:
+        """Length (m) that one unit of normal difference weighs in :attr:`tree6`."""
+        return 4.0 * self.spacing
 
-def sample_part(mesh, spacing: float, rng: np.random.Generator) -> PartSurface:
-    """Area-weighted random surface samples at about ``spacing`` (m) apart."""
-    areas = np.asarray(mesh.area_faces, dtype=np.float64)
-    total = float(areas.sum())
-    count = int(min(MAX_SAMPLES, max(64, math.ceil(total / spacing**2))))
-    spacing = math.sqrt(total / count) if total > 0 else spacing
+    @property
+    def tree6(self):
+        """KD-tree of (position, normal x ``normal_weight``): neighbours that also face alike."""
+        if self._tree6 is None:
+            from scipy.spatial import cKDTree
+
+            self._tree6 = cKDTree(np.concatenate([self.points, self.normals * self.normal_weight], axis=1))
+        return self._tree6
+
+
+def curved_faces(mesh) -> np.ndarray:
+    """(f,) bool: faces meeting a neighbour at a small, non-zero angle (smooth curved surface)."""
+    curved = np.zeros(len(mesh.faces), dtype=bool)
+    adj = mesh.face_adjacency
+    if len(adj) == 0:
+        return curved
+    ang = mesh.face_adjacency_angles
+    sel = (ang > CURVED_MIN) & (ang < CURVED_MAX)
+    curved[adj[sel, 0]] = True
+    curved[adj[sel, 1]] = True
+    return curved
+
+
+def _sample_faces(mesh, faces: np.ndarray, count: int, rng: np.random.Generator):
+    areas = np.asarray(mesh.area_faces, dtype=np.float64)[faces]
     cdf = np.cumsum(areas)
-    face = np.searchsorted(cdf, rng.uniform(0.0, total, size=count), side="right")
-    face = np.clip(face, 0, len(areas) - 1)
+    pick = np.searchsorted(cdf, rng.uniform(0.0, cdf[-1], size=count), side="right")
+    face = faces[np.clip(pick, 0, len(faces) - 1)]
     u, v = rng.uniform(size=(2, count))
     flip = u + v > 1.0
     u[flip], v[flip] = 1.0 - u[flip], 1.0 - v[flip]
     tri = np.asarray(mesh.triangles)[face]
     pts = tri[:, 0] + u[:, None] * (tri[:, 1] - tri[:, 0]) + v[:, None] * (tri[:, 2] - tri[:, 0])
-    normals = np.asarray(mesh.face_normals)[face]
+    return pts, np.asarray(mesh.face_normals)[face]
+
+
+def sample_part(mesh, spacing: float, rng: np.random.Generator, fine: float | None = None) -> PartSurface:
+    """Area-weighted random surface samples: ``spacing`` (m) apart on flat faces and
+    ``fine`` apart on curved ones (default: the same)."""
+    fine = spacing if fine is None else min(fine, spacing)
+    areas = np.asarray(mesh.area_faces, dtype=np.float64)
+    curved = curved_faces(mesh) if fine < spacing else np.zeros(len(areas), dtype=bool)
+    groups = [(np.flatnonzero(~curved), spacing), (np.flatnonzero(curved), fine)]
+    groups = [(f, h) for f, h in groups if len(f) and areas[f].sum() > 0]
+    want = [areas[f].sum() / h**2 for f, h in groups]
+    scale = max(1.0, sum(want) / MAX_SAMPLES)  # beyond the cap every spacing grows alike
+    pts, nrm, area, local = [], [], [], []
+    for (f, _h), w in zip(groups, want):
+        count = int(max(16, math.ceil(w / scale)))
+        p, n = _sample_faces(mesh, f, count, rng)
+        a = areas[f].sum() / count
+        pts.append(p)
+        nrm.append(n)
+        area.append(np.full(count, a))
+        local.append(np.full(count, math.sqrt(a)))
+    local_all = np.concatenate(local)
     return PartSurface(
-        points=pts,
-        normals=normals,
-        area_per_sample=total / count,
-        spacing=spacing,
+        points=np.concatenate(pts),
+        normals=np.concatenate(nrm),
+        area=np.concatenate(area),
+        local=local_all,
+        spacing=float(local_all.max()),
         bounds=np.asarray(mesh.bounds, dtype=np.float64),
     )
 
@@ -173,7 +229,13 @@ def refine_cylinder(points: np.ndarray, normals: np.ndarray, fit: AxisFit) -> Ax
                    axial=normals @ a, max_gap=fit.max_gap)
 
 
-def snap_direction(e: np.ndarray, angle: float = 1e-4) -> np.ndarray:
+#: directions within this angle (rad, 0.11 deg) of a coordinate axis or plane are put
+#: on it: mesh normals carry float noise and axis fits on faceted, chamfered bores
+#: ~1e-3 rad of scatter, while parts designed tilted are tilted by whole degrees.
+SNAP_ANGLE = 2e-3
+
+
+def snap_direction(e: np.ndarray, angle: float = SNAP_ANGLE) -> np.ndarray:
     """``e`` (unit) snapped onto a coordinate axis or plane when within ``angle`` rad of it.
 
     Mesh normals carry float noise of ~1e-6; snapping makes exactly axis-aligned (or
