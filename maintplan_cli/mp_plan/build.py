@@ -46,7 +46,8 @@ def _pose(step: Step, q: RelationQuery, geom: Geometry, kb: KnowledgeBase) -> tu
         axis = ans.rotation_axis if ans.rotation_axis is not None else np.array([0.0, 0.0, 1.0])
         axis = np.asarray(axis, dtype=float)
         engaged = [f.extent for s in q.sides[step.component] for f in s.features if f.ssr == "screwed" and f.extent]
-        length = float(max(engaged)) if engaged else float(np.abs(geom.hi[step.component] - geom.lo[step.component]) @ np.abs(axis)) / 2
+        lo, hi = geom.box(step.component)
+        length = float(max(engaged)) if engaged else float(np.abs(hi - lo) @ np.abs(axis)) / 2
         th = kb.thread(step.thread)
         pitch = th.pitch if th is not None else motion.default_pitch
         pose = SymbolicPose(approach=_vec(approach), direction=_vec(axis), distance=length,
@@ -125,6 +126,7 @@ def plan_primitives(
     meshes: dict | None = None,
     reassemble: bool = False,
     tol: Tolerances = DEFAULT,
+    directions: np.ndarray | None = None,
 ) -> MPSetData:
     """The set {MP} that frees ``target`` (Eq. 2-5), concrete and with precedences.
 
@@ -135,6 +137,7 @@ def plan_primitives(
     kb : knowledge base (default: the packaged one)
     meshes : id -> trimesh in the assembly frame, m, for the fcl sweep (optional)
     reassemble : return the reverse plan (put the new part back) instead
+    directions : ``relgraph.directions`` already decoded (saves decoding it per call)
 
     Raises
     ------
@@ -142,7 +145,8 @@ def plan_primitives(
     NoSolution : nothing can free the target (the message says what blocks it)
     """
     kb = kb or load_kb()
-    q = RelationQuery(relgraph.assembly, relgraph.directions.to_numpy(), relgraph.n_samples, tol)
+    dirs = relgraph.directions.to_numpy() if directions is None else directions
+    q = RelationQuery(relgraph.assembly, dirs, relgraph.n_samples, tol)
     planner = Planner(q, kb, target)
     steps = planner.plan()
     geom = Geometry(q, meshes, default_size=kb.data.motion.default_size, shrink=kb.data.motion.fcl_shrink)

@@ -23,6 +23,8 @@ from maintplan_cli.mp_plan.query import RelationQuery
 
 #: alternatives tried after the preferred direction when the fcl sweep collides
 MAX_CANDIDATES = 24
+#: (8, 3) which corner of a box takes the upper bound on each axis
+_CORNER_BITS = np.array([[(i >> 2) & 1, (i >> 1) & 1, i & 1] for i in range(8)], dtype=bool)
 
 
 class Geometry:
@@ -41,15 +43,22 @@ class Geometry:
         self.q = query
         self.meshes = meshes or {}
         self.shrink = shrink
-        self.lo: dict[str, np.ndarray] = {}
-        self.hi: dict[str, np.ndarray] = {}
-        for cid in query.comps:
+        self.default_size = default_size
+        self._boxes: dict[str, tuple[np.ndarray, np.ndarray]] = {}
+        self._fcl: dict = {}
+        self._corner_cache: dict[str, np.ndarray] = {}
+
+    def box(self, cid: str) -> tuple[np.ndarray, np.ndarray]:
+        """(lo, hi) bounding box of a component, m: its mesh's, else its features' (lazy)."""
+        got = self._boxes.get(cid)
+        if got is None:
             if cid in self.meshes:
                 b = np.asarray(self.meshes[cid].bounds, dtype=float)
-                self.lo[cid], self.hi[cid] = b[0], b[1]
+                got = (b[0], b[1])
             else:
-                self.lo[cid], self.hi[cid] = self._feature_box(cid, default_size)
-        self._fcl: dict = {}
+                got = self._feature_box(cid, self.default_size)
+            self._boxes[cid] = got
+        return got
 
     def _feature_box(self, cid: str, size: float) -> tuple[np.ndarray, np.ndarray]:
         pts = []
@@ -75,11 +84,16 @@ class Geometry:
         return c - half, c + half
 
     def center(self, cid: str) -> np.ndarray:
-        return (self.lo[cid] + self.hi[cid]) / 2
+        lo, hi = self.box(cid)
+        return (lo + hi) / 2
 
     def _corners(self, cid: str) -> np.ndarray:
-        lo, hi = self.lo[cid], self.hi[cid]
-        return np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
+        got = self._corner_cache.get(cid)
+        if got is None:
+            lo, hi = self.box(cid)
+            got = np.where(_CORNER_BITS, hi, lo)
+            self._corner_cache[cid] = got
+        return got
 
     def clearance(self, cids: list[str], d: np.ndarray, others: list[str]) -> float:
         """Travel along unit ``d`` until the boxes of ``cids`` pass every box of ``others``, m."""
@@ -119,7 +133,7 @@ class Geometry:
         if not others:
             return True
         length = self.clearance(cids, d, others) + 1e-3
-        ext = min(float(np.min(self.hi[c] - self.lo[c])) for c in cids)
+        ext = min(float(np.min(self.box(c)[1] - self.box(c)[0])) for c in cids)
         n = int(min(400, max(8, math.ceil(length / max(ext / 4, 1e-4)))))
         manager = fcl.DynamicAABBTreeCollisionManager()
         objs = [fcl.CollisionObject(self._object(o, False), fcl.Transform()) for o in others]

@@ -49,7 +49,7 @@ RANK_SAMPLES = 512
 SOLID_MARGIN = float(np.sin(0.1))
 
 
-@dataclass
+@dataclass(slots=True)
 class Side:
     """One connection seen from one of its components."""
 
@@ -139,9 +139,10 @@ class RelationQuery:
         self.comps: dict[str, Component] = {c.id: c for c in assembly.components}
         self.sides: dict[str, list[Side]] = {c.id: [] for c in assembly.components}
         for ci, con in enumerate(assembly.connections):
-            scr = any(f.ssr == "screwed" for f in con.features)
-            self.sides[con.a].append(Side(con.b, ci, list(con.features), 1.0, scr))
-            self.sides[con.b].append(Side(con.a, ci, list(con.features), -1.0, scr))
+            feats = con.features
+            scr = any(f.ssr == "screwed" for f in feats)
+            self.sides[con.a].append(Side(con.b, ci, feats, 1.0, scr))
+            self.sides[con.b].append(Side(con.a, ci, feats, -1.0, scr))
         self.neighbours = {cid: sorted({s.partner for s in ss}) for cid, ss in self.sides.items()}
         self._rays: dict[str, np.ndarray] = {}
         self._geom: dict[tuple[str, int, bool], SideGeom] = {}

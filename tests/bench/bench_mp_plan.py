@@ -6,7 +6,8 @@ Run alone: ``python -m tests.bench.run mp_plan``. Medians over several runs; the
 is shared, so wall-clock and process (CPU) time are both printed, with min and max.
 "processing" is the paper's t_pro: the processor (rules 4-5, transitions, re-queries)
 from a fresh query object; "with poses" adds the concrete poses, precedences and
-efforts of ``plan_primitives`` (no meshes: the fcl sweep is left out).
+efforts of ``plan_primitives`` (no meshes: the fcl sweep is left out; the stored
+direction set is decoded once, as the command does).
 """
 
 from __future__ import annotations
@@ -54,7 +55,8 @@ def bench_samples(runs: int) -> dict:
 
         processor()
         pro = _median(processor, runs)
-        full = _median(lambda rg=rg, target=target: plan_primitives(rg, target, kb), max(3, runs // 4))
+        full = _median(lambda rg=rg, target=target, dirs=dirs: plan_primitives(rg, target, kb, directions=dirs),
+                       max(3, runs // 4))
         out[name] = {"components": n, "primitives": len(processor()),
                      "processing_ms_per_component": pro["wall_median_s"] * 1e3 / n,
                      "processing_cpu_ms_per_component": pro["cpu_median_s"] * 1e3 / n,
@@ -79,7 +81,7 @@ def bench_deep(runs: int, n_components: int = 1000) -> dict:
     bottom = [c.id for c in asm.components if c.id.startswith("plate_0_")]
     sizes = {t: len(Planner(RelationQuery(rg.assembly, dirs, rg.n_samples), kb, t).plan()) for t in bottom[:6]}
     target = max(sorted(sizes), key=lambda t: sizes[t])
-    full = _median(lambda: plan_primitives(rg, target, kb), runs)
+    full = _median(lambda: plan_primitives(rg, target, kb, directions=dirs), runs)
     q = RelationQuery(rg.assembly, dirs, rg.n_samples)
     Planner(q, kb, target).plan()
     return {"components": len(asm.components), "connections": len(asm.connections), "target": target,
