@@ -79,6 +79,9 @@ def register(app: typer.Typer) -> None:
             out = output
             rng = np.random.default_rng(seed)
             params = {"solver": solver, "time_limit": time_limit, "seed": seed}
+            from maintplan_cli.sequence.solve import warm_up
+
+            load_s = warm_up()  # machine code loaded before the clock starts
             t0 = time.perf_counter()
             if tsplib is not None:
                 if beliefs or costs or start or kb:
@@ -110,7 +113,7 @@ def register(app: typer.Typer) -> None:
                 params.update({"speed": speed, "start": xyz, "start_tool": start_tool})
                 inputs = refs(out, mpset, beliefs, costs, kb, roles=["mpset", "beliefs", "costs", "kb"])
             elapsed = time.perf_counter() - t0
-            art = Sequence(data=data, inputs=inputs, params=params, timing={"solve_s": round(elapsed, 4)})
+            art = Sequence(data=data, inputs=inputs, params=params, timing={"solve_s": round(elapsed, 4), "kernels_load_s": round(load_s, 4)})
             write_artifact(out, art, fmt=fmt)
             state = "optimal" if data.optimal else f"not proved (lower bound {data.lower_bound})"
             info(f"[green]sequence[/] {len(data.order)} steps, cost {data.cost:g} ({data.solver}, {state}, "

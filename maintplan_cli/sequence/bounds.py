@@ -14,6 +14,7 @@ additive bounding). At the root it is the AP bound, usually far above a sum of c
 from __future__ import annotations
 
 import numpy as np
+from scipy.optimize import linear_sum_assignment  # at import time: its first import takes ~0.5 s
 
 from maintplan_cli.sequence.problem import Problem
 
@@ -69,8 +70,6 @@ def hungarian(a: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 
 def ap_bound(problem: Problem) -> float:
     """The AP lower bound alone (scipy's assignment solver, no duals): fast for any size."""
-    from scipy.optimize import linear_sum_assignment
-
     c = _closed(problem)
     r, col = linear_sum_assignment(c)
     value = float(c[r, col].sum())

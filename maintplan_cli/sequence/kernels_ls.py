@@ -376,7 +376,7 @@ def iterated_local_search(c, cur, best, ptr, idx, kicks, seed, kick_len, restart
         if polish and tc < best_cost - EPS and maxseg < n:
             descent(c, trial, tpos, ptr, idx, sptr, sidx, mark, buf, stack, queued, _push_all(trial, stack, queued), n)
             tc = path_cost(c, trial)
-        if tc <= cur_cost + EPS + slack * best_cost:
+        if (slack >= 0 and tc <= cur_cost + EPS + slack * best_cost) or (slack < 0 and tc <= best_cost * (1 - slack) + EPS):
             if tc < cur_cost - EPS:
                 stall = 0
             cur[:] = trial

@@ -18,9 +18,13 @@ from maintplan_cli.sequence.problem import Problem
 # instances at 1 s: 10-30 did best); back to the best path after RESTART_AFTER * n rejected kicks
 KICK_LEN = 30
 RESTART_AFTER = 10
-SLACK_PPM = 0
-MAXSEG = 3
-POLISH = True
+# acceptance: a kicked path may be up to SLACK_PPM * 1e-6 * best worse than the current one (a
+# slow random walk over near-optimal paths; 0.5 % beat pure descent by far on TSPLIB at 1 s)
+SLACK_PPM = 5000
+# after a kick the shorter segment of a 3-exchange has at most MAXSEG nodes (8: Or-opt plus)
+MAXSEG = 8
+# polish every new best with the unrestricted neighbourhood (measured: not worth its time)
+POLISH = False
 
 
 @dataclass
@@ -96,7 +100,7 @@ def solve_sequence_ls(
     cur = np.array(initial, dtype=np.int64)
     best = cur.copy()
     best_cost = float(K.path_cost(c, best))
-    if n <= 3:
+    if n <= 3 or (time_limit <= 0 and max_kicks is None):
         return Heuristic(best, best_cost)
     kicks_done = 0
     chunk = 8

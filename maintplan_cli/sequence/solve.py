@@ -17,6 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from maintplan_cli.errors import UsageError
+from maintplan_cli.sequence.bounds import ap_bound
 from maintplan_cli.sequence.problem import Problem
 
 SOLVERS = ("auto", "nn", "dijkstra", "astar-nn", "astar-mst", "dp", "ls")
@@ -111,8 +112,6 @@ def _auto(problem: Problem, time_limit: float, rng, max_states, t0: float) -> So
     lb = None
     use_dp = problem.n <= min(MAX_NODES, DP_MAX_AUTO)
     if not use_dp:  # no DP: the AP bound is the bound to report (and to stop at)
-        from maintplan_cli.sequence.bounds import ap_bound
-
         lb = ap_bound(problem)
     left = budget - (time.perf_counter() - t0)
     ls_time = min(LS_SHARE * budget, LS_PER_NODE * problem.n) if use_dp else left
@@ -143,8 +142,6 @@ def _auto(problem: Problem, time_limit: float, rng, max_states, t0: float) -> So
 
 def _lb(problem: Problem) -> float | None:
     """The assignment bound (scipy, O(n^3) in C), or None for very large instances."""
-    from maintplan_cli.sequence.bounds import ap_bound
-
     return ap_bound(problem) if problem.n <= 3000 else None
 
 
@@ -165,3 +162,26 @@ def _fallback(problem: Problem, solver: str, reason: str, expanded: int, generat
     path, cost = solve_sequence_nn(problem)
     return Solution(path, cost, solver, False, None, expanded, generated,
                     note=f"{solver} stopped ({reason}); nearest-neighbour order returned")
+
+
+def warm_up() -> float:
+    """Load (or, on a fresh checkout, compile) every numba kernel; returns the seconds it took.
+
+    Called before a timed solve so that ``time_limit`` measures the search, not the one-off
+    loading of machine code (about 1 s, 30-60 s when compiling from scratch).
+    """
+    from maintplan_cli.sequence.astar import solve_sequence_astar
+    from maintplan_cli.sequence.dp import solve_sequence_dp
+    from maintplan_cli.sequence.local_search import solve_sequence_ls, solve_sequence_nn
+    from maintplan_cli.sequence.problem import open_path_problem
+
+    t = time.perf_counter()
+    rng = np.random.default_rng(0)
+    p = open_path_problem(rng.uniform(1, 2, (6, 6)), np.zeros((6, 6), bool), [str(k) for k in range(6)])
+    path, _ = solve_sequence_nn(p)
+    solve_sequence_ls(p, time_limit=0.01, max_kicks=2, initial=path)
+    solve_sequence_dp(p, incumbent=path, time_limit=1.0, max_states=10)  # overflows: loads layer_bound too
+    solve_sequence_dp(p, incumbent=path)
+    for h in ("zero", "nn", "mst"):
+        solve_sequence_astar(p, heuristic=h)
+    return time.perf_counter() - t

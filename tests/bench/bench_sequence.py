@@ -162,8 +162,8 @@ def bench_anytime(seeds: int, peers: bool) -> dict:
                "time_max_s": float(max(r[1] for r in runs)), "proved": sum(r[0].optimal for r in runs),
                "feasible": True}
         cols = []
-        for key, fn in (("ortools", lambda: _peer_ortools(name, 1.0)), ("elkai", lambda: _peer_elkai(name))):
-            res = fn() if peers else None
+        for key, fn, arg in (("ortools", _peer_ortools, (name, 1.0)), ("elkai", _peer_elkai, (name,))):
+            res = fn(*arg) if peers else None
             row[key] = res
             if res is None:
                 cols.append("n/a")
@@ -240,17 +240,10 @@ def bench_fig6(instances: int, sizes: list[int]) -> dict:
 
 
 def _warm_up() -> None:
-    """Load (or compile, on a fresh checkout) every kernel before anything is timed."""
-    from maintplan_cli.sequence.order import order_tsplib
+    """Load (or compile, on a fresh checkout) every kernel and scipy before anything is timed."""
+    from maintplan_cli.sequence.solve import warm_up
 
-    from maintplan_cli.sequence.astar import solve_sequence_astar
-    from maintplan_cli.sequence.problem import open_path_problem
-
-    for name in ("ESC07", "br17.10"):
-        order_tsplib(_file(name), time_limit=0.2)
-    p = open_path_problem(np.ones((5, 5)), np.zeros((5, 5), bool), list("abcde"))
-    for h in ("zero", "nn", "mst"):
-        solve_sequence_astar(p, heuristic=h)
+    print(f"kernels loaded in {warm_up():.2f} s (not part of any timing below)")
 
 
 def run(quick: bool = False) -> dict:
