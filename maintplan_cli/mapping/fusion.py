@@ -44,12 +44,19 @@ def _frame(grid) -> tuple[np.ndarray, np.ndarray]:
     return grid.origin.copy(), np.zeros(3, dtype=np.int64)
 
 
-def _scratch(grid) -> np.ndarray:
+def _scratch(grid) -> tuple[np.ndarray, np.ndarray]:
+    """Per-grid scratch: the mark array (zero between scans) and the touched-voxel list.
+
+    The list holds at most one entry per voxel per scan, so it has the grid's size;
+    ``np.empty`` only reserves it, and only the part a scan fills becomes resident memory.
+    """
     m = getattr(grid, "_mark", None)
     if m is None or m.shape != grid.shape:
         m = np.zeros(grid.shape, dtype=np.uint8)
         grid._mark = m
-    return m
+        n = int(np.prod(grid.shape))
+        grid._touched = np.empty(n, dtype=np.int32 if n < 2**31 else np.int64)
+    return m, grid._touched
 
 
 def integrate_points(grid, points: np.ndarray, sensor_origin, *, max_range: float | None = None) -> ScanStats:
@@ -80,8 +87,9 @@ def integrate_points(grid, points: np.ndarray, sensor_origin, *, max_range: floa
     mr = -1.0 if max_range is None or not math.isfinite(max_range) or max_range <= 0 else float(max_range)
     shift, k0 = _frame(grid)
     s = grid.sensor
+    mark, touched = _scratch(grid)
     n_occ, n_free = integrate_scan(
-        grid.log_odds, grid.known, _scratch(grid), np.ascontiguousarray(pts - shift, dtype=np.float32),
+        grid.log_odds, grid.known, mark, touched, np.ascontiguousarray(pts - shift, dtype=np.float32),
         (o - shift).astype(np.float32), 1.0 / grid.resolution, grid.resolution, k0, mr,
         s.hit_log, s.miss_log, s.min_log, s.max_log)
     stats.occupied_updates, stats.free_updates = int(n_occ), int(n_free)

@@ -14,7 +14,7 @@ _BIG = 1.7976931348623157e308  # std::numeric_limits<double>::max(), OctoMap's "
 
 
 @njit(cache=True, nogil=True)
-def integrate_scan(log_odds, known, mark, points, sensor, inv_res, res, k0, max_range,
+def integrate_scan(log_odds, known, mark, touched, points, sensor, inv_res, res, k0, max_range,
                    hit, miss, lo_clamp, hi_clamp):  # pragma: no cover - compiled
     """Fuse one scan; every voxel is updated at most once (occupied wins over free).
 
@@ -23,6 +23,9 @@ def integrate_scan(log_odds, known, mark, points, sensor, inv_res, res, k0, max_
     log_odds : (nx, ny, nz) float32, updated in place
     known : (nx, ny, nz) bool, set where updated
     mark : (nx, ny, nz) uint8, all zero on entry and on exit (scratch)
+    touched : (nx * ny * nz,) int32 or int64, scratch for the flat indices of updated voxels
+        (each voxel enters at most once per scan, so the grid size always suffices; its
+        pages are only touched as far as it is filled)
     points : (n, 3) float32, finite end points in the ray frame (world, or world - origin)
     sensor : (3,) float32, ray origin in the same frame
     inv_res, res : float64, 1 / voxel edge and voxel edge, m
@@ -42,8 +45,6 @@ def integrate_scan(log_odds, known, mark, points, sensor, inv_res, res, k0, max_
     the marks. Voxels outside the grid are traversed but not stored.
     """
     nx, ny, nz = log_odds.shape
-    cap = 1024
-    touched = np.empty(cap, np.int64)
     nt = 0
     sx = np.float32(sensor[0])
     sy = np.float32(sensor[1])
@@ -69,11 +70,6 @@ def integrate_scan(log_odds, known, mark, points, sensor, inv_res, res, k0, max_
             k = np.int64(np.floor(inv_res * np.float64(points[p, 2]))) - k0[2]
             if 0 <= i < nx and 0 <= j < ny and 0 <= k < nz and mark[i, j, k] == 0:
                 mark[i, j, k] = 2
-                if nt == cap:
-                    cap *= 2
-                    grown = np.empty(cap, np.int64)
-                    grown[:nt] = touched[:nt]
-                    touched = grown
                 touched[nt] = (i * ny + j) * nz + k
                 nt += 1
         else:
@@ -142,11 +138,6 @@ def integrate_scan(log_odds, known, mark, points, sensor, inv_res, res, k0, max_
         while True:
             if 0 <= i < nx and 0 <= j < ny and 0 <= k < nz and mark[i, j, k] == 0:
                 mark[i, j, k] = 1
-                if nt == cap:
-                    cap *= 2
-                    grown = np.empty(cap, np.int64)
-                    grown[:nt] = touched[:nt]
-                    touched = grown
                 touched[nt] = (i * ny + j) * nz + k
                 nt += 1
             if t0 < t1:
