@@ -15,8 +15,9 @@ from pathlib import Path
 from typing import Any, Literal
 
 import numpy as np
-from pydantic import Field
+from pydantic import Field, model_validator
 
+from maintplan_cli.artifacts.arrays import EncodedArray
 from maintplan_cli.artifacts.envelope import Envelope, Strict
 from maintplan_cli.errors import ArtifactError
 from maintplan_cli.geometry.poses import Pose
@@ -38,6 +39,25 @@ class Frame(Strict):
     )
 
 
+class DetectionTable(Strict):
+    """The frames as columns, for long logs (read far faster than one mapping per detection).
+
+    Same meaning as ``frames``: detection k belongs to frame ``frame[k]`` (non-decreasing),
+    is of component ``components[component[k]]`` with probability ``p[k]`` and, unless
+    its row is NaN, pose ``pose[k] = [x, y, z, qx, qy, qz, qw]``.
+    """
+
+    components: list[str] = Field(description="component ids the ``component`` column indexes")
+    t: EncodedArray = Field(description="(T,) float64 time stamps, s, increasing")
+    frame: EncodedArray = Field(description="(K,) int32 frame index of each detection, non-decreasing")
+    component: EncodedArray = Field(description="(K,) int32 index into components")
+    p: EncodedArray = Field(description="(K,) float64 P(C_i | z_t) in (0, 1)")
+    pose: EncodedArray | None = Field(default=None, description="(K, 7) float64 position + quaternion; NaN rows: none")
+    visible: list[list[str] | None] | None = Field(
+        default=None, description="per frame the components in view (None entries or None: all)"
+    )
+
+
 class DetectionsData(Strict):
     camera: Pose | None = Field(default=None, description="camera pose in the assembly frame (looks along its +z)")
     fov_deg: float | None = Field(
@@ -49,7 +69,14 @@ class DetectionsData(Strict):
     )
     priors: dict[str, float] = Field(default_factory=dict, description="bel(C_i^-) per component (default 0.5)")
     p_trust: dict[str, float] = Field(default_factory=dict, description="per-component P_trust")
-    frames: list[Frame]
+    frames: list[Frame] = Field(default_factory=list, description="one entry per camera frame (or use table)")
+    table: DetectionTable | None = Field(default=None, description="the frames as columns instead (frames empty)")
+
+    @model_validator(mode="after")
+    def _one_form(self) -> DetectionsData:
+        if self.table is not None and self.frames:
+            raise ValueError("give the frames either as frames or as table, not both")
+        return self
 
 
 class Detections(Envelope[DetectionsData]):
@@ -79,6 +106,10 @@ class FrameColumns:
     @classmethod
     def from_data(cls, data: DetectionsData) -> FrameColumns:
         """Columns of already validated detections (library callers)."""
+        if data.table is not None:
+            from maintplan_cli.artifacts.detection_table import table_columns
+
+            return table_columns(data.table, "detections")
         frame, comp, p, has, pos, quat = [], [], [], [], [], []
         for k, fr in enumerate(data.frames):
             for d in fr.detections:
@@ -295,6 +326,13 @@ def read_detections(path: str | Path, fmt: str | None = None) -> Detections:
     from maintplan_cli.artifacts.io import validate_document
 
     doc, where = _load(path, fmt)
+    data = doc.get("data") if isinstance(doc, dict) else None
+    if isinstance(data, dict) and data.get("table") is not None:
+        from maintplan_cli.artifacts.detection_table import table_columns
+
+        det = validate_document(doc, Detections, where)
+        table_columns(det.data.table, where)
+        return det
     parse_frames(doc, where)
     return validate_document(doc, Detections, where)
 
@@ -305,6 +343,12 @@ def read_detection_columns(path: str | Path, fmt: str | None = None) -> tuple[De
     from maintplan_cli.artifacts.io import validate_document
 
     doc, where = _load(path, fmt)
+    data = doc.get("data") if isinstance(doc, dict) else None
+    if isinstance(data, dict) and data.get("table") is not None:
+        from maintplan_cli.artifacts.detection_table import table_columns
+
+        det = validate_document(doc, Detections, where)
+        return det, table_columns(det.data.table, where)
     cols = parse_frames(doc, where)
     head = dict(doc)
     head["data"] = {**doc["data"], "frames": []}

@@ -40,6 +40,7 @@ def register(app: typer.Typer) -> None:
         pose_noise: Annotated[float, typer.Option("--pose-noise", help="Position noise (standard deviation), m.")] = 1e-3,
         angle_noise_deg: Annotated[float, typer.Option("--angle-noise-deg", help="Rotation noise (standard deviation), degrees.")] = 0.5,
         absent: Annotated[Optional[str], typer.Option("--absent", help="Comma-separated components that are not really there.")] = None,
+        table: Annotated[bool, typer.Option("--table", help="Write the frames as columns (data.table): compact, fast to read.")] = False,
         displace: Annotated[Optional[list[str]], typer.Option("--displace", help="COMP:dx,dy,dz - component really sits shifted by this, m (repeatable).")] = None,
         seed: SeedOpt = 0,
         fmt: FormatOpt = None,
@@ -115,11 +116,15 @@ def register(app: typer.Typer) -> None:
             )
             rng = np.random.default_rng(seed)
             data, seen = simulate_detections(geo.meshes, ids, cam, rng, opts, geo.cad_poses, occluders)
+            if table:
+                from maintplan_cli.artifacts.detection_table import make_table
+
+                data = data.model_copy(update={"frames": [], "table": make_table(data.frames)})
             params = {
                 "seed": seed, "frames": frames, "dt": dt, "fov_deg": fov_deg, "eye": eye, "look_at": look_at,
                 "camera": camera, "p_hit": p_hit, "p_jitter": p_jitter, "miss_rate": miss_rate, "fp_rate": fp_rate,
                 "p_miss": p_miss, "pose_noise": pose_noise, "angle_noise_deg": angle_noise_deg, "absent": gone,
-                "displace": list(displace or []),
+                "displace": list(displace or []), "table": table,
             }
             art = Detections(data=data, inputs=refs(output, model_path, scene, roles=["assembly", "scene"]),
                              params=params)

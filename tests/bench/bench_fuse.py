@@ -79,29 +79,42 @@ def make_case(folder: Path, n: int = 100, frames: int = 1_000, seed: int = 0) ->
         fr.append({"t": round(0.05 * t, 6), "detections": dets})
     det = folder / "det.json"
     c = 0.225
+    camera = {"position": [c, c, 1.0], "quaternion": [1.0, 0.0, 0.0, 0.0]}
     det.write_text(json.dumps({"kind": "maintplan.detections", "schema_version": 1,
-                               "data": {"camera": {"position": [c, c, 1.0], "quaternion": [1.0, 0.0, 0.0, 0.0]},
-                                        "frames": fr}}))
+                               "data": {"camera": camera, "frames": fr}}))
+    from maintplan_cli.artifacts.detection_table import make_table
+
+    table = make_table(fr).model_dump(mode="json")
+    (folder / "det_table.json").write_text(json.dumps({"kind": "maintplan.detections", "schema_version": 1,
+                                                       "data": {"camera": camera, "table": table}}))
     return asm, mp, det
 
 
 def bench_cli(runs: int = 3, frames: int = 1_000) -> dict:
+    out = {}
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
         asm, mp, det = make_case(folder, frames=frames)
-        exe = [sys.executable, "-m", "maintplan_cli", "fuse", str(mp), str(det), "--assembly", str(asm), "-q"]
-        subprocess.run([*exe, "-o", str(folder / "warm.json")], check=True)  # numba cache, .pyc
-        k = iter(range(runs))
+        for form, path in (("rows", det), ("table", folder / "det_table.json")):
+            exe = [sys.executable, "-m", "maintplan_cli", "fuse", str(mp), str(path), "--assembly", str(asm), "-q"]
+            subprocess.run([*exe, "-o", str(folder / "warm.json")], check=True)  # .pyc, page cache
+            k = iter(range(runs))
+            cpu = []
 
-        def once():
-            subprocess.run([*exe, "-o", str(folder / f"b{next(k)}.json")], check=True)
+            def once(exe=exe, k=k, cpu=cpu, form=form):
+                import resource
 
-        med, lo, hi = _median(once, runs)
-        size = (folder / "b0.json").stat().st_size
-        timing = json.loads((folder / "b0.json").read_text())["timing"]
-        det_mb = det.stat().st_size / 1e6
-    return {"median_s": med, "min_s": lo, "max_s": hi, "det_mb": det_mb,
-            "out_mb": size / 1e6, "in_process": timing}
+                before = resource.getrusage(resource.RUSAGE_CHILDREN)
+                subprocess.run([*exe, "-o", str(folder / f"{form}{next(k)}.json")], check=True)
+                after = resource.getrusage(resource.RUSAGE_CHILDREN)
+                cpu.append(after.ru_utime + after.ru_stime - before.ru_utime - before.ru_stime)
+
+            med, lo, hi = _median(once, runs)
+            timing = json.loads((folder / f"{form}0.json").read_text())["timing"]
+            out[form] = {"median_s": med, "min_s": lo, "max_s": hi, "cpu_median_s": float(np.median(cpu)),
+                         "det_mb": path.stat().st_size / 1e6,
+                         "out_mb": (folder / f"{form}0.json").stat().st_size / 1e6, "in_process": timing}
+    return out
 
 
 def run(quick: bool = False) -> dict:
@@ -112,10 +125,13 @@ def run(quick: bool = False) -> dict:
     print(f"  target <= {FILTER_TARGET_MS:.0f} ms (default filter): "
           f"{'met' if filt['clamped (default)']['median_ms'] <= FILTER_TARGET_MS else 'NOT met'}")
     cli = bench_cli(runs=2 if quick else 3, frames=200 if quick else 1_000)
-    print(f"maintplan fuse, 100 components x {'200' if quick else '1,000'} frames, end to end: median {cli['median_s']:.2f} s "
-          f"(min {cli['min_s']:.2f}, max {cli['max_s']:.2f}); output {cli['out_mb']:.1f} MB; "
-          f"in-process read {cli['in_process'].get('read_s', 0):.2f} s, fuse {cli['in_process'].get('fuse_s', 0):.2f} s")
-    print(f"  target <= {CLI_TARGET_S:.0f} s: {'met' if cli['median_s'] <= CLI_TARGET_S else 'NOT met'}")
+    n = "200" if quick else "1,000"
+    print(f"maintplan fuse, 100 components x {n} frames, end to end (subprocess):")
+    for form, r in cli.items():
+        print(f"  {form:<6} detections {r['det_mb']:.1f} MB: wall median {r['median_s']:.2f} s (min {r['min_s']:.2f}, "
+              f"max {r['max_s']:.2f}), CPU {r['cpu_median_s']:.2f} s; in-process read {r['in_process'].get('read_s', 0):.2f} s, "
+              f"fuse {r['in_process'].get('fuse_s', 0):.2f} s; output {r['out_mb']:.1f} MB")
+        print(f"         target <= {CLI_TARGET_S:.0f} s: {'met' if r['median_s'] <= CLI_TARGET_S else 'NOT met'} (wall)")
     return {"filter": filt, "cli": cli}
 
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import math
 
+import numpy as np
 import pytest
 from typer.testing import CliRunner
 
@@ -206,3 +207,29 @@ def test_camera_hidden_primitives_exit_3_naming_the_blocker(tmp_path, mp):
     r, out = fuse(tmp_path, mp, det)
     assert r.exit_code == 3 and not out.exists()
     assert "twist:screw_1: occluded by base" in r.output and "not removed by the plan: base" in r.output
+
+
+def test_table_form_gives_the_same_beliefs_and_names_frame_and_component(tmp_path, mp):
+    from maintplan_cli.artifacts.arrays import encode_array
+    from maintplan_cli.artifacts.detection_table import make_table
+
+    rows = simulate(tmp_path)
+    tab = simulate(tmp_path, "det_t.json", "--table")
+    assert tab.stat().st_size < rows.stat().st_size
+    _, a = fuse(tmp_path, mp, rows, "a.json")
+    r, b = fuse(tmp_path, mp, tab, "b.json")
+    assert r.exit_code == 0, r.output
+    assert json.loads(a.read_text())["data"] == json.loads(b.read_text())["data"]
+    doc = json.loads(tab.read_text())
+    frames = json.loads(rows.read_text())["data"]["frames"]
+    frames[2]["detections"][1]["p"] = 1.5
+    doc["data"]["table"] = make_table(frames).model_dump(mode="json")
+    bad = tmp_path / "bad_t.json"
+    bad.write_text(json.dumps(doc))
+    r, out = fuse(tmp_path, mp, bad, "c.json")
+    comp = frames[2]["detections"][1]["component"]
+    assert r.exit_code == 1 and f"frame 2 (t=0.2 s), component {comp}: p = 1.5 is outside (0, 1)" in r.output
+    doc["data"]["table"]["t"] = encode_array(np.array([0.0, 0.2, 0.1] + [0.3] * 17)).model_dump()
+    bad.write_text(json.dumps(doc))
+    r, _ = fuse(tmp_path, mp, bad, "c.json")
+    assert r.exit_code == 1 and "frame 2 (t=0.1 s) comes after t=0.2 s" in r.output
