@@ -315,7 +315,8 @@ class Planner:
     def _explain(self, x: str, state: State, refused, failed_on: list[str]) -> str:
         ans = self.q.query(x, state)
         parts = [f"{p} ({self.q.blocked_directions(x, p, state)})" for p in ans.active]
-        text = f"{x} is {ans.sdof}: " + (" and ".join(parts) if parts else "nothing holds it") + " leave no direction"
+        state = "fixed" if ans.sdof == "fix" else ans.sdof
+        text = f"{x} is {state}: " + (" and ".join(parts) if parts else "nothing holds it") + " leave no direction"
         if failed_on:
             y = failed_on[0]
             why = self.reasons.get(y, "")

@@ -121,7 +121,7 @@ def test_no_solution_exit_3(tmp_path):
     assert runner.invoke(app, ["relgraph", str(asm), "-o", str(rg), "-n", "500", "-q"]).exit_code == 0
     res = runner.invoke(app, ["mp-plan", str(rg), "--target", "part", "-o", str(tmp_path / "mp.json")])
     line = one_line_error(res, 3)
-    assert "part is fix" in line and "lid" in line
+    assert "part is fixed" in line and "lid" in line
     assert not (tmp_path / "mp.json").exists()
 
 

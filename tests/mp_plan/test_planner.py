@@ -48,13 +48,13 @@ def test_no_solution_explains():
     with pytest.raises(NoSolution) as exc:
         plan_primitives(relgraph_of(POCKET), "part")
     msg = str(exc.value)
-    assert "part is fix" in msg and "lid (congruent, blocks +z)" in msg and "anchor" in msg
+    assert "part is fixed" in msg and "lid (congruent, blocks +z)" in msg and "anchor" in msg
     assert "\n" not in msg
 
 
 def test_valve_fixed_when_screw_is_anchored(sample_graphs):
     kb = kb_with(lambda d: d["anchors"].update(ids=["screw_2"]))
-    with pytest.raises(NoSolution, match=r"valve is fix: .*screw_2 \(concentric, only along ±z; congruent"):
+    with pytest.raises(NoSolution, match=r"valve is fixed: .*screw_2 \(concentric, only along ±z; congruent"):
         plan_primitives(sample_graphs["valve"], "valve", kb)
 
 
