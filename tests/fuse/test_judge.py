@@ -90,3 +90,28 @@ def test_not_accepted_component_is_excluded_and_rejected_one_hides_nothing():
     assert res.data.visible == ["pull:block"]  # the cover is not there, so it hides nothing
     (exc,) = res.unresolved
     assert exc.primitive == "pull:cover" and exc.reason == "not_accepted"
+
+
+def test_plan_states_disassembly_reassembly_and_cycles():
+    from maintplan_cli.fuse.states import PlanStates
+
+    twist = S.prim("screw", op="twist", tool="sd", pre="rot")
+    pull_s = S.prim("screw", requires=["twist:screw"])
+    pull_b = S.prim("block", requires=["pull:screw"])
+    plan = PlanStates(S.mpset(twist, pull_s, pull_b))
+    comps = {"base", "block", "screw"}
+    assert plan.moved_before("pull:block") == {"screw"}
+    assert plan.present("pull:block", comps, set()) == {"base"}
+    assert plan.present("pull:screw", comps, {"base"}) == {"block"}  # absent components are gone too
+    assert plan.fix_for("pull:screw", "block") is None  # block leaves only after the screw: a cycle
+    assert plan.fix_for("pull:block", "base") is None  # nothing removes the base
+    # reassembly: put the block first, then the screw; a part placed later is not there yet
+    put_b = {**S.prim("block"), "id": "put:block", "op": "put", "pre": "free", "post": "agpp"}
+    put_s = {**S.prim("screw"), "id": "put:screw", "op": "put", "pre": "free", "post": "fits",
+             "requires": ["put:block"]}
+    mp = S.mpset(put_b, put_s).model_copy(update={"mode": "reassemble"})
+    plan = PlanStates(mp)
+    assert plan.present("put:block", comps, set()) == {"base"}
+    assert plan.present("put:screw", comps, set()) == {"base", "block"}
+    assert plan.fix_for("put:block", "screw") == ("put:block", "put:screw")
+    assert plan.fix_for("put:screw", "block") is None
