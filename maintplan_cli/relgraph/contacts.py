@@ -145,13 +145,20 @@ def _locally_curved(A: PartSurface, idx: np.ndarray) -> np.ndarray:
     that distance); neighbours across a sharp edge (> 40 deg) do not count, so a flat
     face stays flat right up to its edges.
     """
-    k = min(6, len(A.points))
-    dist, j = A.tree.query(A.points[idx], k=k, distance_upper_bound=3.0 * A.spacing)
+    out = np.zeros(len(idx), dtype=bool)
+    # a sample whose face meets no neighbour at a small angle lies on a flat face
+    ask = np.flatnonzero(A.on_curved[idx])
+    if len(ask) == 0:
+        return out
+    sub = idx[ask]
+    k = min(8, len(A.points))
+    dist, j = A.tree.query(A.points[sub], k=k, distance_upper_bound=3.0 * A.spacing)
     valid = np.isfinite(dist)
     jj = np.where(valid, j, 0)
-    cos = np.einsum("ij,ikj->ik", A.normals[idx], A.normals[jj])
+    cos = np.einsum("ij,ikj->ik", A.normals[sub], A.normals[jj])
     turn = valid & (cos < LOCAL_FLAT_COS) & (cos > SMOOTH_COS)
-    return turn.any(axis=1)
+    out[ask] = turn.any(axis=1)
+    return out
 
 
 def _width(points: np.ndarray, normals: np.ndarray) -> float:

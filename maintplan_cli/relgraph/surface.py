@@ -33,6 +33,7 @@ class PartSurface:
     points, normals : (k, 3) float, samples and their outward unit face normals
     area : (k,) float, m^2 represented by each sample
     local : (k,) float, sample spacing around each sample, m (fine on curved faces)
+    on_curved : (k,) bool, the sample's face meets a neighbour at a small angle
     spacing : the coarsest spacing, m (search radii)
     bounds : (2, 3) float, axis-aligned bounding box
     """
@@ -41,6 +42,7 @@ class PartSurface:
     normals: np.ndarray
     area: np.ndarray
     local: np.ndarray
+    on_curved: np.ndarray
     spacing: float
     bounds: np.ndarray
     _tree: object = None
@@ -101,13 +103,13 @@ def sample_part(mesh, spacing: float, rng: np.random.Generator, fine: float | No
     ``fine`` apart on curved ones (default: the same)."""
     fine = spacing if fine is None else min(fine, spacing)
     areas = np.asarray(mesh.area_faces, dtype=np.float64)
-    curved = curved_faces(mesh) if fine < spacing else np.zeros(len(areas), dtype=bool)
-    groups = [(np.flatnonzero(~curved), spacing), (np.flatnonzero(curved), fine)]
-    groups = [(f, h) for f, h in groups if len(f) and areas[f].sum() > 0]
-    want = [areas[f].sum() / h**2 for f, h in groups]
+    curved = curved_faces(mesh)
+    groups = [(np.flatnonzero(~curved), spacing, False), (np.flatnonzero(curved), fine, True)]
+    groups = [(f, h, c) for f, h, c in groups if len(f) and areas[f].sum() > 0]
+    want = [areas[f].sum() / h**2 for f, h, _ in groups]
     scale = max(1.0, sum(want) / MAX_SAMPLES)  # beyond the cap every spacing grows alike
-    pts, nrm, area, local = [], [], [], []
-    for (f, _h), w in zip(groups, want):
+    pts, nrm, area, local, flag = [], [], [], [], []
+    for (f, _h, c), w in zip(groups, want):
         count = int(max(16, math.ceil(w / scale)))
         p, n = _sample_faces(mesh, f, count, rng)
         a = areas[f].sum() / count
@@ -115,12 +117,14 @@ def sample_part(mesh, spacing: float, rng: np.random.Generator, fine: float | No
         nrm.append(n)
         area.append(np.full(count, a))
         local.append(np.full(count, math.sqrt(a)))
+        flag.append(np.full(count, c))
     local_all = np.concatenate(local)
     return PartSurface(
         points=np.concatenate(pts),
         normals=np.concatenate(nrm),
         area=np.concatenate(area),
         local=local_all,
+        on_curved=np.concatenate(flag),
         spacing=float(local_all.max()),
         bounds=np.asarray(mesh.bounds, dtype=np.float64),
     )

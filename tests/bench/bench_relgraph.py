@@ -23,12 +23,23 @@ MESH_TARGET_S = 10.0
 SAMPLES = Path(__file__).resolve().parents[2] / "sample_assemblies"
 
 
+CPU: list[float] = []  # CPU seconds of the last _timed call (median), beside its wall time
+
+
 def _timed(fn, runs: int) -> tuple[float, float, float, object]:
-    ts, out = [], None
+    """Median, min, max wall seconds of ``fn`` over ``runs``; its median CPU time goes to CPU.
+
+    The machine is shared with other jobs: the CPU time (``time.process_time``) shows
+    what the code costs when the wall clock includes waiting for a core.
+    """
+    ts, cs, out = [], [], None
     for _ in range(runs):
+        c = time.process_time()
         t = time.perf_counter()
         out = fn()
         ts.append(time.perf_counter() - t)
+        cs.append(time.process_time() - c)
+    CPU[:] = [float(np.median(cs))]
     return float(np.median(ts)), float(np.min(ts)), float(np.max(ts)), out
 
 
@@ -43,7 +54,8 @@ def bench_samples(runs: int) -> dict:
         med, lo, hi, _ = _timed(lambda asm=asm: build_relation_graph(asm, n_samples=10_000, rng=np.random.default_rng(0)), runs)
         n = len(asm.components)
         rows[name] = {"components": n, "connections": len(asm.connections), "total_ms": med * 1e3,
-                      "per_component_ms": med * 1e3 / n, "min_ms": lo * 1e3 / n, "max_ms": hi * 1e3 / n}
+                      "per_component_ms": med * 1e3 / n, "min_ms": lo * 1e3 / n, "max_ms": hi * 1e3 / n,
+                      "cpu_per_component_ms": CPU[0] * 1e3 / n}
     return rows
 
 
@@ -57,7 +69,7 @@ def bench_stacks(sizes: tuple[int, ...], runs: int) -> dict:
         r = runs if n <= 1000 else 1
         med, lo, hi, _ = _timed(lambda asm=asm: build_relation_graph(asm, n_samples=10_000, rng=np.random.default_rng(0)), r)
         rows[n] = {"components": n, "connections": len(asm.connections), "total_s": med, "min_s": lo, "max_s": hi,
-                   "per_component_ms": med * 1e3 / n}
+                   "per_component_ms": med * 1e3 / n, "cpu_s": CPU[0]}
     return rows
 
 
@@ -70,27 +82,29 @@ def bench_mesh_extraction(n_parts: int, runs: int) -> dict:
     med, lo, hi, derived = _timed(lambda: extract_assembly(meshes), runs)
     same = {frozenset((c.a, c.b)) for c in derived.connections} == {frozenset((c.a, c.b)) for c in model.connections}
     return {"parts": n_parts, "faces": faces, "connections_found": len(derived.connections),
-            "connections_model": len(model.connections), "same_pairs": same, "total_s": med, "min_s": lo, "max_s": hi}
+            "connections_model": len(model.connections), "same_pairs": same, "total_s": med, "min_s": lo, "max_s": hi,
+            "cpu_s": CPU[0]}
 
 
 def run(quick: bool = False) -> dict:
     runs = 3 if quick else 7
     samples = bench_samples(runs)
-    print(f"{'sample':<14}{'|C|':>5}{'|SDoF|':>8}{'ms/comp':>10}{'min':>8}{'max':>8}   (target <= "
+    print(f"{'sample':<14}{'|C|':>5}{'|SDoF|':>8}{'ms/comp':>10}{'min':>8}{'max':>8}{'cpu':>8}   (target <= "
           f"{PER_COMPONENT_TARGET_MS} ms; paper 58 ms)")
     for name, r in samples.items():
         print(f"{name:<14}{r['components']:>5}{r['connections']:>8}{r['per_component_ms']:>10.3f}"
-              f"{r['min_ms']:>8.3f}{r['max_ms']:>8.3f}")
+              f"{r['min_ms']:>8.3f}{r['max_ms']:>8.3f}{r['cpu_per_component_ms']:>8.3f}")
     stacks = bench_stacks((100, 1000) if quick else (100, 1000, 10_000), 3 if quick else 5)
-    print(f"\n{'stack |C|':<12}{'|SDoF|':>8}{'total s':>10}{'min':>8}{'max':>8}{'ms/comp':>10}")
+    print(f"\n{'stack |C|':<12}{'|SDoF|':>8}{'total s':>10}{'min':>8}{'max':>8}{'ms/comp':>10}{'cpu s':>8}")
     for n, r in stacks.items():
         print(f"{n:<12}{r['connections']:>8}{r['total_s']:>10.3f}{r['min_s']:>8.3f}{r['max_s']:>8.3f}"
-              f"{r['per_component_ms']:>10.3f}")
+              f"{r['per_component_ms']:>10.3f}{r['cpu_s']:>8.3f}")
     big = stacks[1000]
-    print(f"1,000 components / {big['connections']} connections: {big['total_s']:.2f} s (target <= {STACK_TARGET_S} s)")
+    print(f"1,000 components / {big['connections']} connections: {big['total_s']:.2f} s wall, {big['cpu_s']:.2f} s CPU "
+          f"(target <= {STACK_TARGET_S} s)")
     mesh = bench_mesh_extraction(50, 1 if quick else 3)
-    print(f"\ncontact extraction, {mesh['parts']}-part stack ({mesh['faces']} faces): {mesh['total_s']:.2f} s "
-          f"(min {mesh['min_s']:.2f}, max {mesh['max_s']:.2f}; target <= {MESH_TARGET_S} s); "
+    print(f"\ncontact extraction, {mesh['parts']}-part stack ({mesh['faces']} faces): {mesh['total_s']:.2f} s wall, "
+          f"{mesh['cpu_s']:.2f} s CPU (min {mesh['min_s']:.2f}, max {mesh['max_s']:.2f}; target <= {MESH_TARGET_S} s); "
           f"{mesh['connections_found']} connections found, model has {mesh['connections_model']}, "
           f"same pairs: {mesh['same_pairs']}")
     worst = max(r["per_component_ms"] for r in samples.values())
