@@ -130,3 +130,12 @@ def test_bad_format(tmp_path, fmt):
     _, rg = relgraph(tmp_path, "block")
     res = runner.invoke(app, ["mp-plan", str(rg), "--target", "block", "--format", fmt])
     assert res.exit_code == 2
+
+
+def test_no_fcl_uses_bounds(tmp_path):
+    _, rg = relgraph(tmp_path, "valve")
+    out = tmp_path / "mp.json"
+    res = runner.invoke(app, ["mp-plan", str(rg), "--target", "valve", "--no-fcl", "-o", str(out), "-q"])
+    assert res.exit_code == 0, res.output
+    checks = {p["check"] for p in json.loads(out.read_text())["data"]["primitives"]}
+    assert checks == {"bounds", "axis"}
