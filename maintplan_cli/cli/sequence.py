@@ -46,7 +46,8 @@ def register(app: typer.Typer) -> None:
         mpset: Annotated[Optional[Path], typer.Argument(help="MP set (maintplan.mpset).", show_default=False)] = None,
         beliefs: Annotated[Optional[Path], typer.Option("--beliefs", help="Belief table: exclusions and extra precedences.")] = None,
         costs: Annotated[Optional[Path], typer.Option("--costs", help="Path-cost matrix from pathplan (maintplan.costmatrix).")] = None,
-        start: Annotated[Optional[str], typer.Option("--start", help="Robot start position x,y,z (m, the primitives' frame).")] = None,
+        start: Annotated[Optional[str], typer.Option("--start", help="Robot start TCP position x,y,z (m, world frame; default: the scene's home).")] = None,
+        scene: Annotated[Optional[Path], typer.Option("--scene", help="Scene: the assembly's placement in the world and the robot's home.")] = None,
         kb: Annotated[Optional[Path], typer.Option("--kb", help="Knowledge base with a tool_change table (default: the MP set's table).")] = None,
         tsplib: Annotated[Optional[Path], typer.Option("--tsplib", help="Solve a TSPLIB .sop or .atsp file instead.")] = None,
         solver: Annotated[str, typer.Option("--solver", help=SOLVER_HELP)] = "auto",
@@ -84,8 +85,8 @@ def register(app: typer.Typer) -> None:
             load_s = warm_up()  # machine code loaded before the clock starts
             t0 = time.perf_counter()
             if tsplib is not None:
-                if beliefs or costs or start or kb:
-                    raise UsageError("--beliefs/--costs/--start/--kb apply to an MP set, not to --tsplib")
+                if beliefs or costs or start or kb or scene:
+                    raise UsageError("--beliefs/--costs/--start/--kb/--scene apply to an MP set, not to --tsplib")
                 from maintplan_cli.sequence.order import order_tsplib
 
                 data = order_tsplib(tsplib, solver=solver, time_limit=time_limit, rng=rng)
@@ -97,6 +98,14 @@ def register(app: typer.Typer) -> None:
                 from maintplan_cli.sequence.order import order_primitives
 
                 xyz = _parse_start(start)
+                placement = None
+                if scene is not None:
+                    from maintplan_cli.artifacts.scene import Scene
+
+                    sc = read_artifact(scene, Scene).data
+                    placement = sc.assembly.pose if sc.assembly is not None else None
+                    if xyz is None and sc.home is not None and len(sc.home) == 3:
+                        xyz = [float(v) for v in sc.home]
                 mp = read_artifact(mpset, MPSet)
                 bel = read_artifact(beliefs, Beliefs) if beliefs else None
                 cm = read_artifact(costs, CostMatrix) if costs else None
@@ -107,11 +116,12 @@ def register(app: typer.Typer) -> None:
                     knowledge = load_kb(kb)
                 data = order_primitives(
                     mp.data, beliefs=bel.data if bel else None, costmatrix=cm.data if cm else None, start=xyz,
-                    speed=speed, kb=knowledge, start_tool=start_tool, solver=solver, time_limit=time_limit,
+                    speed=speed, kb=knowledge, start_tool=start_tool, placement=placement, solver=solver,
+                    time_limit=time_limit,
                     rng=rng, where=display(mpset), costs_where=display(costs) if costs else "costs",
                 )
                 params.update({"speed": speed, "start": xyz, "start_tool": start_tool})
-                inputs = refs(out, mpset, beliefs, costs, kb, roles=["mpset", "beliefs", "costs", "kb"])
+                inputs = refs(out, mpset, beliefs, costs, kb, scene, roles=["mpset", "beliefs", "costs", "kb", "scene"])
             elapsed = time.perf_counter() - t0
             art = Sequence(data=data, inputs=inputs, params=params, timing={"solve_s": round(elapsed, 4), "kernels_load_s": round(load_s, 4)})
             write_artifact(out, art, fmt=fmt)

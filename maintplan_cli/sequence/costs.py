@@ -58,6 +58,7 @@ def build_cost_model(
     speed: float = DEFAULT_SPEED,
     kb=None,
     start_tool: str | None = None,
+    placement=None,
     where: str = "mpset",
     costs_where: str = "costs",
 ) -> tuple[CostModel, np.ndarray]:
@@ -72,7 +73,10 @@ def build_cost_model(
     costmatrix : CostMatrixData, optional
         Travel times (unit ``s``) or lengths (unit ``m``, divided by ``speed``).
     start : [x, y, z], optional
-        Robot start position, m, in the primitives' frame; None = no travel to the first.
+        Robot start TCP position, m, world frame; None = no travel to the first primitive.
+    placement : Pose, optional
+        The assembly's pose in the world (the scene's); the primitives' poses are mapped
+        through ``geometry.poses.to_world`` (None: the assembly frame is the world frame).
     speed : float
         m/s for the distance estimate.
     kb : KnowledgeBase, optional
@@ -123,8 +127,11 @@ def build_cost_model(
     if costmatrix is not None:
         travel = _from_costmatrix(costmatrix, ids, speed, costs_where)
     else:
-        leave = np.array([start if start is not None else [np.nan] * 3] + [p.pose.target for p in prims], float)
-        arrive = np.array([[np.nan] * 3] + [p.pose.approach for p in prims], float)
+        from maintplan_cli.geometry.poses import to_world
+
+        world = [(to_world(placement, p.pose.target)[0], to_world(placement, p.pose.approach)[0]) for p in prims]
+        leave = np.array([start if start is not None else [np.nan] * 3] + [w[0] for w in world], float)
+        arrive = np.array([[np.nan] * 3] + [w[1] for w in world], float)
         d = np.linalg.norm(leave[:, None, :] - arrive[None, :, :], axis=2) / speed
         travel = np.where(np.isnan(d), 0.0, d)
     tools = [start_tool] + [p.tool for p in prims]

@@ -32,6 +32,7 @@ def order_primitives(
     speed: float = DEFAULT_SPEED,
     kb=None,
     start_tool: str | None = None,
+    placement=None,
     solver: str = "auto",
     time_limit: float = 10.0,
     rng: np.random.Generator | None = None,
@@ -45,7 +46,8 @@ def order_primitives(
     without a path, ``InputError`` for precedence cycles, unknown ids and missing tool times.
     """
     model, before = build_cost_model(mpset, beliefs=beliefs, costmatrix=costmatrix, start=start, speed=speed,
-                                     kb=kb, start_tool=start_tool, where=where, costs_where=costs_where)
+                                     kb=kb, start_tool=start_tool, placement=placement, where=where,
+                                     costs_where=costs_where)
     m = len(model.ids) - 1
     if m == 0:
         return SequenceData(order=[], cost=0.0, steps=[], solver=solver, optimal=True, lower_bound=0.0,

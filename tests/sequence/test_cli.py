@@ -84,3 +84,19 @@ def test_cycle_exit_1_and_infeasible_exit_3(tmp_path):
                                         "costs": [[0, None, 1.0], [None, 0, 2.0], [None, None, 0]]}))
     r = runner.invoke(app, ["sequence", str(f), "--costs", str(cm), "-o", str(tmp_path / "o.json")])
     assert r.exit_code == 3 and "no solution" in r.output
+
+
+def test_scene_placement_and_home(tmp_path):
+    from maintplan_cli.artifacts.scene import Scene
+
+    sc = tmp_path / "scene.json"
+    write_artifact(sc, Scene(data={"workspace": {"min": [-1, -1, 0], "max": [2, 1, 1]}, "resolution": 0.05,
+                                   "home": [1.1, 0.0, 0.0],
+                                   "assembly": {"model": "m", "pose": {"position": [1.0, 0.0, 0.0]}}}))
+    out = tmp_path / "seq.json"
+    r = runner.invoke(app, ["sequence", str(_mpset(tmp_path)), "--scene", str(sc), "--speed", "0.5", "-o", str(out), "-q"])
+    assert r.exit_code == 0, r.output
+    d = json.loads(out.read_text())["data"]
+    assert d["start"] == [1.1, 0.0, 0.0]
+    # home sits exactly on screw_1's approach (0.1, 0, 0) once the assembly is placed at x = 1
+    assert d["order"][0] == "twist:screw_1" and d["steps"][0]["travel"] == 0.0
