@@ -139,3 +139,25 @@ def test_agpp_direction_centre_or_axis():
     kb = kb_with(lambda k: k["motion"].update(prefer_axis_aligned=True))
     d = plan_primitives(rg, "corner", kb).primitives[0].pose.direction
     assert d in ([1.0, 0.0, 0.0], [0.0, 0.0, 1.0])
+
+
+def test_fcl_takes_the_other_way_when_the_first_collides(sample_graphs):
+    import trimesh
+
+    from maintplan_cli.relgraph.io import component_meshes
+    from tests.conftest import SAMPLES
+
+    rg = sample_graphs["block"]
+    meshes = component_meshes(rg.assembly, SAMPLES / "block")
+    first = plan_primitives(rg, "block", meshes=meshes).primitives[0]
+    assert first.check == "fcl" and abs(first.pose.direction[0]) == pytest.approx(1.0)
+    # a part the relational model does not know sits in that way out: the absolute space is smaller
+    lo, hi = meshes["block"].bounds
+    side = 1.0 if first.pose.direction[0] > 0 else -1.0
+    wall = trimesh.creation.box(extents=[0.01, 0.2, 0.2])
+    wall.apply_translation([side * (max(abs(lo[0]), abs(hi[0])) + 0.1), 0, 0.02])
+    model = rg.model_copy(update={"assembly": rg.assembly.model_copy(update={
+        "components": [*rg.assembly.components, rg.assembly.components[1].model_copy(update={"id": "wall", "mesh": None})]
+    })})
+    again = plan_primitives(model, "block", meshes={**meshes, "wall": wall}).primitives[0]
+    assert again.check == "fcl" and again.pose.direction[0] == pytest.approx(-side)
