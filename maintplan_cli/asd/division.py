@@ -61,6 +61,8 @@ def divide_octree(
     rho_limit: float,
     max_depth: int = DEFAULT_MAX_DEPTH,
     unknown: str = "occupied",
+    _grid=None,
+    _pyramid=None,
 ) -> ASDResult:
     """Adaptive space division of a voxel map (Algorithm 2).
 
@@ -80,6 +82,8 @@ def divide_octree(
         Deepest level of the tree (the paper uses 3).
     unknown : str
         Only recorded in the result: how unknown voxels were counted.
+    _grid : VoxelGrid, optional (internal)
+        With ``occupied=None``: count this grid's occupancy on the fly (:func:`divide_grid`).
 
     Returns
     -------
@@ -87,13 +91,16 @@ def divide_octree(
         Leaves (arrays), rho_global (Eq. 11) and the stepsize lookup ``step_at``.
     """
     check_params(s_max, rho_limit, max_depth)
-    occ = np.asarray(occupied)
-    if occ.ndim != 3 or min(occ.shape) <= 0:
-        raise InputError(f"voxel map: shape {list(occ.shape)} is empty (every axis needs >= 1 voxel)")
+    shape = tuple(np.shape(occupied)) if occupied is not None else _grid.shape
+    if len(shape) != 3 or min(shape) <= 0:
+        raise InputError(f"voxel map: shape {list(shape)} is empty (every axis needs >= 1 voxel)")
     if resolution <= 0:
         raise InputError(f"voxel map: resolution {resolution} must be > 0")
-    top = reachable_depth(occ.shape, max_depth)
-    pyr = build_pyramid(occ, top)
+    size = int(np.prod(shape))
+    top = reachable_depth(shape, max_depth)
+    pyr = _pyramid if _pyramid is not None else build_pyramid(occupied, top, grid=_grid, unknown=unknown)
+    if pyr.depth != top:
+        raise AssertionError("pyramid depth does not match the reachable depth")
 
     rows = []  # per depth: (i, j, k) cell indices of the leaves
     active = np.ones((1, 1, 1), dtype=bool)
@@ -136,7 +143,7 @@ def divide_octree(
     fine_lo, fine_hi = fine_lo[order], fine_hi[order]
     total = np.prod(imax - imin, axis=1)
     rho_leaf = occ_count / total
-    rho_global = float(pyr.occupied[0][0, 0, 0]) / float(occ.size)
+    rho_global = float(pyr.occupied[0][0, 0, 0]) / float(size)
     # lookup cells = the non-empty fine intervals; full fine index -> compressed index
     bounds, lo, hi = [], np.empty_like(fine_lo), np.empty_like(fine_hi)
     for a in range(3):
@@ -147,7 +154,7 @@ def divide_octree(
         lo[:, a] = compressed[fine_lo[:, a]]
         hi[:, a] = compressed[fine_hi[:, a]]
     return ASDResult.from_leaves(
-        origin=origin, resolution=resolution, shape=occ.shape, index_min=imin, index_max=imax, depth=depth,
+        origin=origin, resolution=resolution, shape=shape, index_min=imin, index_max=imax, depth=depth,
         occupancy=rho_leaf, s_max=s_max, rho_limit=rho_limit, max_depth=max_depth, unknown=unknown,
         rho_global=rho_global, _cells=(bounds, lo, hi),
     )
@@ -172,11 +179,20 @@ def _morton(cells: np.ndarray) -> np.ndarray:
 
 def divide_grid(grid, *, s_max: float | None = None, rho_limit: float | None = None,
                 max_depth: int = DEFAULT_MAX_DEPTH, unknown: str = "occupied") -> ASDResult:
-    """Algorithm 2 on a :class:`~maintplan_cli.mapping.grid.VoxelGrid`, with the map-suited defaults."""
-    occ = grid.occupied(unknown)
+    """Algorithm 2 on a :class:`~maintplan_cli.mapping.grid.VoxelGrid`, with the map-suited defaults.
+
+    Counts occupancy straight from the grid's log-odds and known flags in one pass (no
+    boolean map is built).
+    """
+    if unknown not in ("occupied", "free"):
+        raise InputError(f"--unknown: {unknown!r} is not one of occupied, free")
     if s_max is None:
         s_max = default_s_max(grid.shape, grid.resolution, max_depth)
+    check_params(s_max, 0.0 if rho_limit is None else rho_limit, max_depth)
+    # one pass over the map: the pyramid's depth depends on the shape and max_depth only,
+    # and its root holds the global occupancy the default rho_limit needs
+    pyr = build_pyramid(None, reachable_depth(grid.shape, max_depth), grid=grid, unknown=unknown)
     if rho_limit is None:
-        rho_limit = default_rho_limit(float(np.count_nonzero(occ)) / occ.size)
-    return divide_octree(occ, grid.origin, grid.resolution, s_max=s_max, rho_limit=rho_limit,
-                         max_depth=max_depth, unknown=unknown)
+        rho_limit = default_rho_limit(int(pyr.occupied[0][0, 0, 0]) / float(np.prod(grid.shape)))
+    return divide_octree(None, grid.origin, grid.resolution, s_max=s_max, rho_limit=rho_limit,
+                         max_depth=max_depth, unknown=unknown, _grid=grid, _pyramid=pyr)

@@ -62,3 +62,45 @@ def paint_boxes(lut: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> int:  # prag
                         overlaps += 1
                     lut[i, j, k] = n
     return overlaps
+
+
+@njit(cache=True, nogil=True)
+def block_counts_logodds(log_odds: np.ndarray, known: np.ndarray, threshold: np.float32, unknown_occupied: bool,
+                         bx: np.ndarray, by: np.ndarray, bz: np.ndarray, out: np.ndarray) -> None:  # pragma: no cover
+    """:func:`block_counts` straight from a voxel map: a voxel counts when known and
+    ``log_odds >= threshold``, or when unknown and ``unknown_occupied`` (one pass, no bool map)."""
+    mx = bx.shape[0] - 1
+    my = by.shape[0] - 1
+    mz = bz.shape[0] - 1
+    u = 1 if unknown_occupied else 0
+    for ci in range(mx):
+        for i in range(bx[ci], bx[ci + 1]):
+            for cj in range(my):
+                for j in range(by[cj], by[cj + 1]):
+                    lrow = log_odds[i, j]
+                    krow = known[i, j]
+                    for ck in range(mz):
+                        s = 0
+                        for k in range(bz[ck], bz[ck + 1]):
+                            if krow[k]:
+                                s += 1 if lrow[k] >= threshold else 0
+                            else:
+                                s += u
+                        out[ci, cj, ck] += s
+
+
+@njit(cache=True, nogil=True)
+def lookup_leaves(points: np.ndarray, origin: np.ndarray, inv_res: float, cx: np.ndarray, cy: np.ndarray,
+                  cz: np.ndarray, lut: np.ndarray, out: np.ndarray) -> None:  # pragma: no cover - compiled
+    """Leaf id of every point (-1 outside the map): voxel index, per-axis cell, lookup grid."""
+    nx = cx.shape[0]
+    ny = cy.shape[0]
+    nz = cz.shape[0]
+    for p in range(points.shape[0]):
+        fx = np.floor((points[p, 0] - origin[0]) * inv_res)
+        fy = np.floor((points[p, 1] - origin[1]) * inv_res)
+        fz = np.floor((points[p, 2] - origin[2]) * inv_res)
+        if 0 <= fx < nx and 0 <= fy < ny and 0 <= fz < nz:
+            out[p] = lut[cx[int(fx)], cy[int(fy)], cz[int(fz)]]
+        else:
+            out[p] = -1

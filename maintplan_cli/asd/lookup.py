@@ -159,14 +159,11 @@ class ASDResult:
 
     def leaf_at(self, points: np.ndarray) -> np.ndarray:
         """(n,) int64 leaf id of each of the (n, 3) points (m); -1 outside the map."""
-        p = np.asarray(points, dtype=np.float64).reshape(-1, 3)
-        idx = np.floor((p - self.origin) * (1.0 / self.resolution))
-        shape = np.asarray(self.shape)
-        ok = np.all((idx >= 0) & (idx < shape), axis=1)
-        ii = np.where(ok[:, None], idx, 0).astype(np.intp)
-        cx, cy, cz = (self.axis_cell[a][ii[:, a]] for a in range(3))
-        leaf = self.lut[cx, cy, cz].astype(np.int64)
-        leaf[~ok] = -1
+        from maintplan_cli.asd.kernels import lookup_leaves
+
+        p = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 3)
+        leaf = np.empty(len(p), dtype=np.int64)
+        lookup_leaves(p, self.origin, 1.0 / self.resolution, *self.axis_cell, self.lut, leaf)
         return leaf
 
     def step_at(self, points: np.ndarray, outside: float = np.nan) -> np.ndarray:
@@ -175,7 +172,7 @@ class ASDResult:
         O(1) per point (lookup grid), vectorised: call it with many points at once.
         """
         leaf = self.leaf_at(points)
-        s = self.step[np.maximum(leaf, 0)]
+        s = self.step.take(leaf, mode="clip")
         s[leaf < 0] = outside
         return s
 

@@ -88,25 +88,34 @@ class Pyramid:
         return np.where(tot > 0, r, 0.0)
 
 
-def build_pyramid(occupied: np.ndarray, depth: int) -> Pyramid:
+def build_pyramid(occupied: np.ndarray | None, depth: int, *, grid=None, unknown: str = "occupied") -> Pyramid:
     """Count occupied voxels of the cells of depth ``0..depth`` in one pass over the map.
 
     Parameters
     ----------
-    occupied : (nx, ny, nz) bool
+    occupied : (nx, ny, nz) bool, or None to count straight from ``grid``
     depth : int
         Deepest level to count (use :func:`reachable_depth`).
+    grid : VoxelGrid, optional
+        Count ``grid.occupied(unknown)`` without building it (one pass over log-odds and known).
     """
-    from maintplan_cli.asd.kernels import block_counts
+    from maintplan_cli.asd.kernels import block_counts, block_counts_logodds
 
-    occ = np.ascontiguousarray(occupied, dtype=bool)
-    shape = tuple(int(s) for s in occ.shape)
+    if occupied is not None:
+        occ = np.ascontiguousarray(occupied, dtype=bool)
+        shape = tuple(int(s) for s in occ.shape)
+    else:
+        shape = grid.shape
     bounds = [axis_boundaries(n, depth) for n in shape]
     fine = [b[depth] for b in bounds]
     # the kernel takes strictly increasing boundaries: drop empty intervals, then scatter back
     uniq = [np.unique(f) for f in fine]
     dense = np.zeros(tuple(u.size - 1 for u in uniq), dtype=np.int64)
-    block_counts(occ.view(np.uint8), uniq[0], uniq[1], uniq[2], dense)
+    if occupied is not None:
+        block_counts(occ.view(np.uint8), uniq[0], uniq[1], uniq[2], dense)
+    else:
+        block_counts_logodds(grid.log_odds, grid.known, grid.sensor.occ_log, unknown == "occupied",
+                             uniq[0], uniq[1], uniq[2], dense)
     full = np.zeros((1 << depth,) * 3, dtype=np.int64)
     nonempty = [np.flatnonzero(np.diff(f) > 0) for f in fine]
     full[np.ix_(*nonempty)] = dense

@@ -152,3 +152,15 @@ def test_bad_parameters(kw, msg):
 def test_empty_map_is_an_input_error():
     with pytest.raises(InputError, match="empty"):
         divide_octree(np.zeros((0, 4, 4), bool), [0, 0, 0], 0.01, s_max=0.1, rho_limit=0.1)
+
+
+@pytest.mark.parametrize("unknown", ["occupied", "free"])
+def test_divide_grid_counts_log_odds_like_the_boolean_map(unknown):
+    rng = np.random.default_rng(11)
+    g = VoxelGrid.empty([0, 0, 0], [0.37, 0.21, 0.3], 0.01)
+    g.log_odds[:] = rng.normal(-0.5, 1.0, g.shape).astype(np.float32)
+    g.known[:] = rng.random(g.shape) < 0.8
+    g.log_odds[~g.known] = 0
+    a = divide_grid(g, s_max=0.16, rho_limit=0.3, max_depth=4, unknown=unknown)
+    b = divide_octree(g.occupied(unknown), g.origin, g.resolution, s_max=0.16, rho_limit=0.3, max_depth=4)
+    assert leaves_of(a) == leaves_of(b) and a.rho_global == b.rho_global
