@@ -69,9 +69,14 @@ def load_model(
         return load_mesh_folder(p, unit=unit, warn=warn, tol=tol)
     art = read_artifact(p, Assembly)
     files = [p]
-    for c in art.data.components:
-        if c.mesh is not None and (p.parent / c.mesh).is_file():
-            files.append(p.parent / c.mesh)
+    for i, c in enumerate(art.data.components):
+        if c.mesh is None:
+            continue
+        if not (p.parent / c.mesh).is_file():
+            raise InputError(
+                f"{p}: components[{i}].mesh: {c.mesh} not found next to the model (fix the path or remove mesh:)"
+            )
+        files.append(p.parent / c.mesh)
     return LoadedModel(assembly=art.data, base_dir=p.parent, input_files=files)
 
 

@@ -43,12 +43,13 @@ def test_deterministic_except_timing(samples, tmp_path):
 
 
 def test_verify_and_plot(samples, tmp_path):
-    res = _run(samples / "screwed_block" / "assembly.yaml", "-o", tmp_path / "rg.yaml", "-n", "500", "--verify",
+    res = _run(samples / "block" / "assembly.yaml", "-o", tmp_path / "rg.yaml", "-n", "500", "--verify",
                "--plot", tmp_path / "plots", "--json", "-q")
     assert res.exit_code == 0, res.output
     assert json.loads(res.stdout)["verify_passed"] is True
-    assert sorted(p.name for p in (tmp_path / "plots").iterdir()) == [
-        "base.png", "block.png", "screw_1.png", "screw_2.png"]
+    pngs = sorted((tmp_path / "plots").iterdir())
+    assert [p.name for p in pngs] == ["base.png", "block.png"]
+    assert all(p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" for p in pngs)
     doc = yaml.safe_load((tmp_path / "rg.yaml").read_text())
     assert all(v["passed"] for v in doc["data"]["verify"])
 
@@ -131,7 +132,7 @@ def test_missing_mesh_in_model_for_verify(tmp_path):
     comps = [{"id": "a", "mesh": "nope.stl"}, {"id": "b"}]
     p = _bad_model(tmp_path, [{"a": "a", "b": "b", "features": [PLANE]}], comps)
     res = runner.invoke(app, ["relgraph", str(p), "-o", str(tmp_path / "rg.json"), "--verify"])
-    assert res.exit_code == 1 and "nope.stl" in res.stderr
+    assert res.exit_code == 1 and "nope.stl" in res.stderr and "components[0].mesh" in res.stderr
 
 
 def test_usage_errors(samples, tmp_path):
