@@ -21,7 +21,8 @@ and fuse can work from the mpset alone.
 
 Modules
 -------
-kb (rules 4-5, tables, loop check), query (the re-query of the relation analysis),
+kb (rules 4-5, tables, loop check), query (the re-query of the relation analysis), blockers
+(minimal blocker sets, sub-assembly spaces, explanations),
 rewrite (effects of pull/twist on the model), planner (search, sub-assemblies,
 explanations), poses (directions, distances, fcl sweep), build (precedences,
 reassembly, the MPSetData).

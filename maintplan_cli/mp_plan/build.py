@@ -21,10 +21,11 @@ import numpy as np
 from maintplan_cli.artifacts.mpset import MPSetData, Primitive, SymbolicPose
 from maintplan_cli.artifacts.relgraph import RelGraphData
 from maintplan_cli.geometry.tol import DEFAULT, Tolerances
+from maintplan_cli.mp_plan.blockers import side_allows
 from maintplan_cli.mp_plan.kb import KnowledgeBase, load_kb
 from maintplan_cli.mp_plan.planner import Planner, Step
 from maintplan_cli.mp_plan.poses import Geometry, choose_motion
-from maintplan_cli.mp_plan.query import RelationQuery, State, side_allows
+from maintplan_cli.mp_plan.query import RelationQuery, State
 
 
 def notation(post: str, op: str, tool: str, pre: str, component: str) -> str:

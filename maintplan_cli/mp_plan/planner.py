@@ -26,6 +26,7 @@ from dataclasses import dataclass, field
 
 from maintplan_cli.artifacts.assembly import Component
 from maintplan_cli.errors import InputError, NoSolution
+from maintplan_cli.mp_plan.blockers import blocked_directions, blocker_sets, group_query
 from maintplan_cli.mp_plan.kb import KnowledgeBase
 from maintplan_cli.mp_plan.query import Answer, RelationQuery, State
 
@@ -227,7 +228,7 @@ class Planner:
 
     def _clear_blockers(self, x: str, br: Branch, stack: tuple[str, ...], depth: int) -> Branch | None:
         """Remove one minimal set of neighbours that frees a direction of x (best of a few)."""
-        sets = self.q.blocker_sets(x, br.state)
+        sets = blocker_sets(self.q, x, br.state)
         usable, refused = [], []
         for s in sets:
             bad = sorted(y for y in s if self._anchor(y) or y in stack)
@@ -287,7 +288,7 @@ class Planner:
             if self.target in g and x != self.target:
                 continue
             members = sorted(g)
-            ans = self.q.group_query(members, br.state)
+            ans = group_query(self.q, members, br.state)
             name = "+".join(members)
             pseudo = Component(id=name, type="subassembly")
             if not ans.active:  # nothing outside holds it: taking it out changes nothing
@@ -314,7 +315,7 @@ class Planner:
     # ------------------------------------------------------------------ explanations
     def _explain(self, x: str, state: State, refused, failed_on: list[str]) -> str:
         ans = self.q.query(x, state)
-        parts = [f"{p} ({self.q.blocked_directions(x, p, state)})" for p in ans.active]
+        parts = [f"{p} ({blocked_directions(self.q, x, p, state)})" for p in ans.active]
         state = "fixed" if ans.sdof == "fix" else ans.sdof
         text = f"{x} is {state}: " + (" and ".join(parts) if parts else "nothing holds it") + " leave no direction"
         if failed_on:

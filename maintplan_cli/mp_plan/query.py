@@ -4,9 +4,9 @@ After every primitive the relational model changes: a ``pull`` removes the compo
 and with it its connections; a ``twist`` that unscrews a part rewrites its ``screwed``
 features as ``concentric`` ones on the same axis. :class:`RelationQuery` answers, for
 a component in such a modified model, Eq. (1) and the sdof rule of the relation graph
-stage, built from that stage's public cells (``relgraph.subspace.get_sub_space``, the
-half-space and axis masks, ``relgraph.classify.dimension``/``classify``) over the
-relation graph's stored direction set.
+stage: the cells of ``relgraph.subspace.get_sub_space`` (vectorised over a component's
+features, with that module's tolerance tests), ``relgraph.classify.dimension`` and
+``classify``, over the relation graph's stored direction set.
 
 It caches, per component side (one connection seen from one end), the boolean masks
 over the direction set, so a re-query is an AND of a few masks: O(n) per side, not a
@@ -28,11 +28,7 @@ from maintplan_cli.geometry.tol import DEFAULT, Tolerances
 from maintplan_cli.mp_plan.rewrite import rewrite_unscrewed, unscrew_features  # noqa: F401 - re-exported
 from maintplan_cli.relgraph import classify as cl
 from maintplan_cli.relgraph.subspace import (
-    AXIS,
-    HALFSPACE,
     axis_cos,
-    axis_mask,
-    get_sub_space,
     halfspace_eps,
     halfspaces_mask,
 )
@@ -96,7 +92,7 @@ class Answer:
     active: list[str]  # present neighbours
 
 
-def _unit(v) -> np.ndarray:
+def unit(v) -> np.ndarray:
     e = np.asarray(v, dtype=np.float64)
     return e / np.linalg.norm(e)
 
@@ -108,7 +104,7 @@ def _cross(x: np.ndarray, y: np.ndarray) -> np.ndarray:
                      x[:, 0] * y[:, 1] - x[:, 1] * y[:, 0]], axis=1)
 
 
-def _dedupe(rays: np.ndarray) -> np.ndarray:
+def dedupe_rays(rays: np.ndarray) -> np.ndarray:
     """Distinct rays, first occurrences in order (a set of rounded keys: np.unique with
     axis=0 costs ~100 us on a few dozen rays)."""
     seen, keep = set(), []
@@ -170,7 +166,7 @@ class RelationQuery:
                 ok = norm > 1e-9
                 cr = cr[ok] / norm[ok, None]
                 parts += [cr, -cr]
-        rays = _dedupe(np.concatenate(parts))
+        rays = dedupe_rays(np.concatenate(parts))
         self._rays[cid] = rays
         return rays
 
@@ -237,7 +233,7 @@ class RelationQuery:
                 g.samples = halfspaces_mask(self.samples, g.normals, self.tol)
         return g.samples
 
-    def _active(self, cid: str, state: State) -> list[tuple[int, bool]]:
+    def active_sides(self, cid: str, state: State) -> list[tuple[int, bool]]:
         out = []
         for k, s in enumerate(self.sides[cid]):
             if s.partner in state.removed:
@@ -246,7 +242,7 @@ class RelationQuery:
         return out
 
     # ------------------------------------------------------------------ Eq. (1) + sdof
-    def _dimension(self, normals: np.ndarray, ok_rays: np.ndarray, confined: bool) -> int:
+    def dimension(self, normals: np.ndarray, ok_rays: np.ndarray, confined: bool) -> int:
         """Rank of the allowed set, as the relation graph computes it.
 
         Notes
@@ -262,7 +258,7 @@ class RelationQuery:
         """
         if confined or len(normals) == 0:
             return cl.dimension(ok_rays) if confined else 3
-        uniq = _dedupe(normals)
+        uniq = dedupe_rays(normals)
         probes = [uniq.sum(axis=0)]
         if len(ok_rays):
             probes.append(ok_rays.sum(axis=0))
@@ -292,7 +288,7 @@ class RelationQuery:
 
     def query(self, cid: str, state: State, *, extra_removed: tuple[str, ...] = ()) -> Answer:
         """sdof and allowed directions of ``cid`` in ``state`` (minus ``extra_removed``)."""
-        act = self._active(cid, state)
+        act = self.active_sides(cid, state)
         if extra_removed:
             act = [(k, u) for k, u in act if self.sides[cid][k].partner not in extra_removed]
         key = (cid, tuple(act))
@@ -316,7 +312,7 @@ class RelationQuery:
         n = np.concatenate(normals)
         ok_rays = rays[rmask]
         confined = bool(conc or scr)
-        dim = self._dimension(n, ok_rays, confined)
+        dim = self.dimension(n, ok_rays, confined)
         sdof, rax, rorg = cl.classify(dim, ok_rays, conc, scr, True, self.tol)
         partners = [self.sides[cid][k].partner for k, _ in act]
         ans = Answer(sdof, ok_rays, n, confined, rax, rorg, partners)
@@ -330,116 +326,3 @@ class RelationQuery:
         if len(ans.normals) == 0:
             return self.samples
         return self.samples[halfspaces_mask(self.samples, ans.normals, self.tol)]
-
-    def group_query(self, members: list[str], state: State) -> Answer:
-        """Joint disassembly space of a connected group: its relations to the rest only."""
-        inside = set(members)
-        rays = _dedupe(np.concatenate([self.candidate_rays(m) for m in sorted(inside)]))
-        rmask = np.ones(len(rays), dtype=bool)
-        partners, conc, scr, normals = set(), [], [], []
-        for m in sorted(inside):
-            for k, u in self._active(m, state):
-                s = self.sides[m][k]
-                if s.partner in inside:
-                    continue
-                partners.add(s.partner)
-                g = self.side_geom(m, k, u)
-                normals.append(g.normals)
-                for (e, o), both in zip(g.axes, g.axis_both):
-                    conc.append((e, o))
-                    rmask &= axis_mask(rays, e, both, self.tol)
-                if g.screwed:
-                    scr += g.screwed
-                    rmask[:] = False
-        n = np.concatenate(normals) if normals else np.zeros((0, 3))
-        if not partners:
-            return Answer("free", rays, n, False, None, None, [])
-        if len(n):
-            rmask &= halfspaces_mask(rays, n, self.tol)
-        ok_rays = rays[rmask]
-        confined = bool(conc or scr)
-        dim = self._dimension(n, ok_rays, confined)
-        # a group has no single rotation axis to keep: screwed relations fix it
-        sdof, rax, rorg = cl.classify(dim, ok_rays, conc if dim == 1 else [], scr, True, self.tol)
-        if scr and dim == 0:
-            sdof = "fix"
-        return Answer(sdof, ok_rays, n, confined, rax, rorg, sorted(partners))
-
-    # ------------------------------------------------------------------ who blocks what
-    def blocker_sets(self, cid: str, state: State) -> list[frozenset[str]]:
-        """Minimal sets of present neighbours whose removal leaves ``cid`` a direction.
-
-        Notes
-        -----
-        For a direction d, the neighbours whose side of the connection excludes d are
-        B(d); removing B(d) frees d. The minimal sets among all B(d) are the ways to free
-        the component (a set cover read off the per-side masks, one bit per neighbour).
-        The component's candidate rays suffice: the half-spaces are closed, so every
-        direction on the boundary of an open cell of their arrangement is excluded by
-        at most the neighbours that exclude the cell, and the cell's boundary holds a
-        candidate ray (a cross product of two of its normals, or the normal itself when
-        only one plane bounds it); axis constraints are candidate rays themselves.
-        """
-        act = self._active(cid, state)
-        if not act:
-            return [frozenset()]
-        partners = [self.sides[cid][k].partner for k, _ in act]
-        if len(act) > 62:  # codes are int64 bit sets
-            return [frozenset(partners)]
-        code = np.zeros(len(self.candidate_rays(cid)), dtype=np.int64)
-        for bit, (k, u) in enumerate(act):
-            code |= (~self.side_geom(cid, k, u).rays).astype(np.int64) << bit
-        sets = [frozenset(p for b, p in enumerate(partners) if (int(c) >> b) & 1) for c in set(code.tolist())]
-        sets.sort(key=lambda s: (len(s), sorted(s)))
-        minimal: list[frozenset[str]] = []
-        for s in sets:
-            if not any(m <= s for m in minimal):
-                minimal.append(s)
-        return minimal
-
-    def blocked_directions(self, cid: str, partner: str, state: State) -> str:
-        """Words for what ``partner``'s relation leaves ``cid`` (for explanations)."""
-        words = []
-        for k, u in self._active(cid, state):
-            s = self.sides[cid][k]
-            if s.partner != partner:
-                continue
-            for ff in self.side_features(cid, k, u):
-                e = _unit(ff.axis) * s.sign
-                if ff.ssr == "congruent":
-                    words.append(f"congruent, blocks {axis_name(-e)}")
-                elif ff.ssr == "concentric":
-                    words.append(f"concentric, only along {axis_name(e, both=not ff.blind)}")
-                else:
-                    words.append("screwed, no translation")
-        uniq = list(dict.fromkeys(words))
-        more = f"; +{len(uniq) - 3} more" if len(uniq) > 3 else ""
-        return "; ".join(uniq[:3]) + more
-
-
-def axis_name(e: np.ndarray, both: bool = False) -> str:
-    """``+z`` for a principal axis, else the rounded vector; ``±`` when both ways."""
-    e = np.asarray(e, dtype=float)
-    for name, ax in zip(("+x", "-x", "+y", "-y", "+z", "-z"), AXIS_RAYS):
-        if float(e @ ax) > 1 - 1e-6:
-            return ("±" + name[1]) if both else name
-    v = "[" + ", ".join(f"{x:.2f}" for x in e) + "]"
-    return ("±" + v) if both else v
-
-
-def side_allows(query: RelationQuery, cid: str, partner: str, unscrewed: set[str], d: np.ndarray) -> bool:
-    """Does ``partner``'s relation to ``cid`` allow the direction ``d`` (unit)?"""
-    ok = True
-    for s in query.sides[cid]:
-        if s.partner != partner:
-            continue
-        u = s.screwed and (cid in unscrewed or partner in unscrewed)
-        for ff in unscrew_features(s.features) if u else s.features:
-            sub = get_sub_space(ff.ssr, ff.fg, ff.origin, _unit(ff.axis), blind=ff.blind, sign=s.sign)
-            if sub.kind == HALFSPACE:
-                ok &= bool(halfspaces_mask(d[None, :], sub.e[None, :], query.tol)[0])
-            elif sub.kind == AXIS:
-                ok &= bool(axis_mask(d[None, :], sub.e, sub.both_ways, query.tol)[0])
-            else:
-                ok = False
-    return ok

@@ -8,9 +8,10 @@ import yaml
 
 from maintplan_cli.artifacts.kb import KBData
 from maintplan_cli.errors import InputError, NoSolution
+from maintplan_cli.mp_plan.blockers import side_allows
 from maintplan_cli.mp_plan.build import plan_primitives
 from maintplan_cli.mp_plan.kb import DEFAULT_KB_PATH, KnowledgeBase
-from maintplan_cli.mp_plan.query import RelationQuery, State, side_allows
+from maintplan_cli.mp_plan.query import RelationQuery, State
 from tests.mp_plan.data import INTERLOCK, POCKET, SANDWICH, relgraph_of
 
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from maintplan_cli.mp_plan.blockers import blocker_sets
 from maintplan_cli.mp_plan.query import RelationQuery, State, unscrew_features
 from maintplan_cli.relgraph.sda import analyze_components, directions_of
 
@@ -53,7 +54,7 @@ def test_initial_state_is_the_relation_graph(sample_graphs):
 def test_blocker_sets_of_valve(sample_graphs):
     rg = sample_graphs["valve"]
     q = RelationQuery(rg.assembly, rg.directions.to_numpy(), rg.n_samples)
-    sets = q.blocker_sets("valve", State())
+    sets = blocker_sets(q, "valve", State())
     assert frozenset({"airhose_1", "airhose_3", "connector", "screw_1", "screw_2", "screw_3"}) in sets
     assert all("airhose_2" not in s for s in sets)
     # every set frees the valve, and none contains another
