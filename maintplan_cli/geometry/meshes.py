@@ -19,6 +19,14 @@ CYLINDER_SECTIONS = 48
 UNITS = {"mm": 1e-3, "cm": 1e-2, "m": 1.0}
 
 MESH_SUFFIXES = (".stl", ".obj", ".glb", ".gltf", ".ply", ".off")
+STEP_SUFFIXES = (".step", ".stp")
+
+
+def step_supported() -> bool:
+    """STEP files load through trimesh when the optional ``cascadio`` (``maintplan[step]``) is installed."""
+    import importlib.util
+
+    return importlib.util.find_spec("cascadio") is not None
 
 
 def box(lo, hi):

@@ -81,10 +81,11 @@ def load_model(
 
 
 def mesh_files(folder: Path) -> list[Path]:
-    """The folder's top-level part meshes, sorted by name (STEP is not read)."""
-    from maintplan_cli.geometry.meshes import MESH_SUFFIXES
+    """The folder's top-level part meshes, sorted by name (STEP too when cascadio is installed)."""
+    from maintplan_cli.geometry.meshes import MESH_SUFFIXES, STEP_SUFFIXES, step_supported
 
-    return sorted(f for f in folder.iterdir() if f.is_file() and f.suffix.lower() in MESH_SUFFIXES)
+    ok = MESH_SUFFIXES + (STEP_SUFFIXES if step_supported() else ())
+    return sorted(f for f in folder.iterdir() if f.is_file() and f.suffix.lower() in ok)
 
 
 def load_mesh_folder(
@@ -99,7 +100,7 @@ def load_mesh_folder(
     files = mesh_files(folder)
     steps = [f for f in folder.iterdir() if f.suffix.lower() in (".step", ".stp")]
     if not files:
-        hint = " (STEP files need converting to STL/OBJ/GLB first)" if steps else ""
+        hint = " (STEP files need `pip install maintplan[step]`, or convert them to STL/OBJ/GLB)" if steps else ""
         raise InputError(f"{folder}: no STL/OBJ/GLB/PLY part meshes at the top level{hint}")
     stems = [f.stem for f in files]
     dup = sorted({s for s in stems if stems.count(s) > 1})
