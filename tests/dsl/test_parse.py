@@ -88,3 +88,13 @@ def test_keyword_component_names_are_quoted():
     text = format_program(r.program)
     assert 'pull "target" with g' in text and 'program "to";' in text
     assert format_program(parse_program(text).program) == text
+
+
+def test_valve_sample_program_is_canonical_and_consistent(samples):
+    from maintplan_cli.dsl.checker import check_program
+
+    path = samples / "valve" / "program.mpl"
+    text = path.read_text()
+    r = parse_program(text)
+    assert r.issues == [] and format_program(r.program) == text
+    assert check_program(text, base_dir=path.parent, load_files=False).ok
