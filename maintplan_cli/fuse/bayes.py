@@ -140,6 +140,7 @@ def run_filter(
     clamp: tuple[float, float] | None = FilterOptions.clamp,
     history_dtype=np.float64,
     kernel: Literal["auto", "numba", "numpy"] = "auto",
+    out: np.ndarray | None = None,
 ) -> FilterResult:
     """Run one binary Bayes filter per component over all frames, Eq. (6)-(7).
 
@@ -152,6 +153,8 @@ def run_filter(
     clamp : (min, max) probabilities or None for the unbounded filter.
     history_dtype : dtype of the stored history (float32 halves its memory).
     kernel : clamped filter only: the compiled kernel, the numpy loop, or by size.
+    out : clamped filter only: a (T, N) float64/float32 buffer for the history (reused
+        across calls it saves allocating and first touching T*N values).
 
     Returns
     -------
@@ -177,7 +180,10 @@ def run_filter(
         return FilterResult(S.astype(history_dtype, copy=False), "log_odds", l0, final)
     lo, hi = clamp
     odds_prior = prior / (1.0 - prior)
-    out = np.empty((T, N), dtype=history_dtype)
+    if out is None:
+        out = np.empty((T, N), dtype=history_dtype)
+    elif out.shape != (T, N) or not out.flags.c_contiguous:
+        raise ValueError(f"out must be a C-contiguous ({T}, {N}) array")
     args = (P, 1.0 / odds_prior, odds_prior, lo / (1.0 - lo), hi / (1.0 - hi), out)
     if kernel == "numba" or (kernel == "auto" and T * N >= NUMBA_MIN_CELLS):
         from maintplan_cli.fuse._kernels import clamped_odds_filter

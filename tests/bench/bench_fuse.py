@@ -20,12 +20,16 @@ FILTER_TARGET_MS = 50.0
 CLI_TARGET_S = 2.0
 
 
-def _median(fn, runs: int) -> tuple[float, float, float]:
+def _median(fn, runs: int, cpu: list | None = None) -> tuple[float, float, float]:
+    """Median, min, max wall time; with ``cpu`` also appends this process's CPU time per run."""
     ts = []
     for _ in range(runs):
+        c = time.process_time()
         t = time.perf_counter()
         fn()
         ts.append(time.perf_counter() - t)
+        if cpu is not None:
+            cpu.append(time.process_time() - c)
     return float(np.median(ts)), float(np.min(ts)), float(np.max(ts))
 
 
@@ -39,13 +43,17 @@ def bench_filter(n: int = 10_000, frames: int = 1_000, runs: int = 7) -> dict:
     P[rng.random((frames, n)) < 0.1] = np.nan  # 10 % not visible: no update
     prior = np.full(n, 0.5)
     out = {}
+    buf = np.empty((frames, n))
     for name, kw in (
         ("clamped (default)", {}),
+        ("clamped, history into a reused buffer", {"out": buf}),
         ("clamped, float32 history", {"history_dtype": np.float32}),
         ("unclamped (log-odds cumsum)", {"clamp": None}),
     ):
-        med, lo, hi = _median(lambda kw=kw: run_filter(P, prior, **kw), runs)
-        out[name] = {"median_ms": med * 1e3, "min_ms": lo * 1e3, "max_ms": hi * 1e3}
+        cpu: list = []
+        med, lo, hi = _median(lambda kw=kw: run_filter(P, prior, **kw), runs, cpu)
+        out[name] = {"median_ms": med * 1e3, "min_ms": lo * 1e3, "max_ms": hi * 1e3,
+                     "cpu_median_ms": float(np.median(cpu)) * 1e3}
     return out
 
 
@@ -119,11 +127,13 @@ def bench_cli(runs: int = 3, frames: int = 1_000) -> dict:
 
 def run(quick: bool = False) -> dict:
     filt = bench_filter(frames=200 if quick else 1_000, runs=3 if quick else 7)
-    print(f"{'filter, 10,000 components x ' + ('200' if quick else '1,000') + ' frames':<52}{'median ms':>10}{'min':>8}{'max':>8}")
+    print(f"{'filter, 10,000 components x ' + ('200' if quick else '1,000') + ' frames':<52}{'median ms':>10}{'min':>8}"
+          f"{'max':>8}{'CPU ms':>9}")
     for name, r in filt.items():
-        print(f"  {name:<50}{r['median_ms']:>10.1f}{r['min_ms']:>8.1f}{r['max_ms']:>8.1f}")
+        print(f"  {name:<50}{r['median_ms']:>10.1f}{r['min_ms']:>8.1f}{r['max_ms']:>8.1f}{r['cpu_median_ms']:>9.1f}")
     print(f"  target <= {FILTER_TARGET_MS:.0f} ms (default filter): "
-          f"{'met' if filt['clamped (default)']['median_ms'] <= FILTER_TARGET_MS else 'NOT met'}")
+          f"{'met' if filt['clamped (default)']['median_ms'] <= FILTER_TARGET_MS else 'NOT met'} (wall; the machine "
+          f"is shared: CPU time shows the work when other jobs hold the cores)")
     cli = bench_cli(runs=2 if quick else 3, frames=200 if quick else 1_000)
     n = "200" if quick else "1,000"
     print(f"maintplan fuse, 100 components x {n} frames, end to end (subprocess):")

@@ -152,3 +152,13 @@ def test_latched_states_keep_the_last_threshold_reached():
     # reached trust then dropped: still accepted; never reached: uncertain; trust then reject: rejected
     assert states == ["accepted", "uncertain", "rejected", "rejected"]
     assert latched_states(np.empty((0, 2)), np.array([0.95, 0.5]), 0.9, 0.15) == ["accepted", "uncertain"]
+
+
+def test_history_into_a_given_buffer():
+    P = np.random.default_rng(9).uniform(0.1, 0.9, size=(20, 5))
+    buf = np.empty((20, 5))
+    res = run_filter(P, 0.5, out=buf)
+    assert res.history is buf
+    np.testing.assert_allclose(buf, run_filter(P, 0.5).history)
+    with pytest.raises(ValueError):
+        run_filter(P, 0.5, out=np.empty((5, 20)))
