@@ -27,12 +27,12 @@ Pipeline (:func:`extract_assembly`):
 from __future__ import annotations
 
 import math
-import re
 
 import numpy as np
 
 from maintplan_cli.artifacts.assembly import AssemblyData
 from maintplan_cli.geometry.tol import DEFAULT, Tolerances
+from maintplan_cli.relgraph.screws import mark_screwed, merge_axes, part_type
 from maintplan_cli.relgraph.surface import (
     PartSurface,
     canonical_axis,
@@ -69,19 +69,6 @@ EDGE_WIDTH = 3.0
 FACETED_MIN = 6
 #: normal bins of the fallback point contacts.
 BIN_COS = math.cos(math.radians(25.0))
-
-SCREW_WORDS = re.compile(r"(screw|bolt)", re.IGNORECASE)
-NUT_WORDS = re.compile(r"nut", re.IGNORECASE)
-
-
-def part_type(cid: str) -> str:
-    """``screw`` / ``nut`` / ``part`` from a file stem."""
-    if SCREW_WORDS.search(cid):
-        return "screw"
-    if NUT_WORDS.search(cid):
-        return "nut"
-    return "part"
-
 
 def broad_phase(bounds: np.ndarray, margin: float) -> list[tuple[int, int]]:
     """Pairs of boxes overlapping after inflation by ``margin`` (sort-and-sweep on x).
@@ -318,96 +305,6 @@ def _point_features(A: PartSurface, sel: np.ndarray, tol: Tolerances) -> list[di
     return out
 
 
-def merge_axes(connections: list[dict], angle: float = math.radians(1.0), dist: float = 5e-4) -> None:
-    """Make nearly coaxial axis features exactly coaxial (in place).
-
-    Two fits of one screw (in the part's hole and in the base's thread) differ by the
-    sampling noise; the sdof rules compare axes with the strict angular tolerance, so
-    axes within ``angle`` and ``dist`` of each other are replaced by their mean line.
-    """
-    refs = [
-        (ci, fi)
-        for ci, con in enumerate(connections)
-        for fi, f in enumerate(con["features"])
-        if f["ssr"] in ("concentric", "screwed")
-    ]
-    if len(refs) < 2:
-        return
-    axes = np.array([connections[ci]["features"][fi]["axis"] for ci, fi in refs], dtype=float)
-    pts = np.array([connections[ci]["features"][fi]["origin"] for ci, fi in refs], dtype=float)
-    group = list(range(len(refs)))
-
-    def root(i):
-        while group[i] != i:
-            group[i] = group[group[i]]
-            i = group[i]
-        return i
-
-    cos_t = math.cos(angle)
-    for i in range(len(refs)):
-        for j in range(i + 1, len(refs)):
-            if abs(float(axes[i] @ axes[j])) < cos_t:
-                continue
-            off = pts[j] - pts[i]
-            if np.linalg.norm(np.cross(off, axes[i])) <= dist:
-                group[root(j)] = root(i)
-    for g in {root(i) for i in range(len(refs))}:
-        members = [i for i in range(len(refs)) if root(i) == g]
-        if len(members) < 2:
-            continue
-        ref = axes[members[0]]
-        signs = np.sign(axes[members] @ ref)
-        mean = canonical_axis((axes[members] * signs[:, None]).mean(axis=0))
-        centre = pts[members].mean(axis=0)
-        for i in members:
-            ci, fi = refs[i]
-            f = connections[ci]["features"][fi]
-            s = 1.0 if float(np.asarray(f["axis"]) @ mean) >= 0 else -1.0
-            o = centre + mean * float((pts[i] - centre) @ mean)
-            f["axis"] = _r(s * mean)
-            f["origin"] = _r(o)
-
-
-def _tip_point(mesh, axis: np.ndarray) -> np.ndarray:
-    """The end of a screw-like part with the smaller radius (the tip), on its axis."""
-    v = np.asarray(mesh.vertices)
-    c = v.mean(axis=0)
-    s = (v - c) @ axis
-    r = np.linalg.norm((v - c) - np.outer(s, axis), axis=1)
-    lo, hi = s.min(), s.max()
-    span = max(hi - lo, 1e-12)
-    r_lo = r[s <= lo + 0.2 * span].max()
-    r_hi = r[s >= hi - 0.2 * span].max()
-    return c + axis * (lo if r_lo <= r_hi else hi)
-
-
-def _mark_screwed(components: list[dict], connections: list[dict], meshes: dict) -> None:
-    """Step 5 of the module notes (in place)."""
-    types = {c["id"]: c["type"] for c in components}
-    for cid, typ in types.items():
-        if typ not in ("screw", "nut"):
-            continue
-        conc = [
-            (ci, fi)
-            for ci, con in enumerate(connections)
-            if cid in (con["a"], con["b"])
-            for fi, f in enumerate(con["features"])
-            if f["ssr"] == "concentric" and not f.get("blind")
-        ]
-        if not conc:
-            continue
-        if typ == "nut":
-            chosen = conc
-        else:
-            axis = np.array(connections[conc[0][0]]["features"][conc[0][1]]["axis"])
-            tip = _tip_point(meshes[cid], axis)
-            dist = [float(np.linalg.norm(np.array(connections[ci]["features"][fi]["origin"]) - tip)) for ci, fi in conc]
-            chosen = [conc[int(np.argmin(dist))]]
-        for ci, fi in chosen:
-            connections[ci]["features"][fi]["ssr"] = "screwed"
-            connections[ci]["features"][fi]["fg"] = "line"
-
-
 def extract_assembly(
     meshes: dict,
     *,
@@ -455,7 +352,7 @@ def extract_assembly(
         if feats:
             connections.append({"a": a, "b": b, "features": feats})
     merge_axes(connections)
-    _mark_screwed(components, connections, meshes)
+    mark_screwed(components, connections, meshes)
     return AssemblyData.model_validate(
         {"name": name, "unit_to_m": unit_to_m, "components": components, "connections": connections}
     )
