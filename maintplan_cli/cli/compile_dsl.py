@@ -87,5 +87,5 @@ def _dispatch(service, sequence, output, paths, mpset, beliefs, scene, robot, gu
             summary.update(service.run_command(program, trace_out=trace or output, map_path=dry_run,
                                                robot=robot, skills=skills, fmt=fmt, quiet=quiet))
         else:
-            info(f"[green]ok[/] {program} ({summary['statements']} statements)")
+            info(f"[green]ok[/] {summary['file']} ({summary['statements']} statements)")
     return summary

@@ -14,12 +14,12 @@ def render_issues(issues: list[Issue], text: str, source: str) -> str:
     line so that the caret stays under the place in a terminal. Lines longer than 200
     characters (garbage) are shown as a window around the column.
     """
-    lines = text.splitlines()
+    lines = text.split("\n")  # as ANTLR counts lines: only "\n" ends one
     out = []
     for i in issues:
         out.append(f"{source}:{i.line}:{i.col}: error: {i.message}")
         if 1 <= i.line <= len(lines):
-            src = lines[i.line - 1]
+            src = lines[i.line - 1].replace("\r", " ")
             if len(src) > 200:  # keep garbage lines readable: a window around the column
                 lo = max(0, i.col - 80)
                 src, col = src[lo:lo + 160], i.col - lo

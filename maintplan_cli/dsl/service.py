@@ -221,7 +221,7 @@ def run_command(path: Path, *, trace_out: Path | None = None, map_path: Path | N
         from maintplan_cli.dsl.parse import Issue
 
         line = run["failed_line"] or 1
-        lines = text.splitlines()
+        lines = text.split("\n")
         col = (len(lines[line - 1]) - len(lines[line - 1].lstrip()) + 1) if line <= len(lines) else 1
         msg = run["message"].split(": ", 1)[1] if ": " in run["message"] else run["message"]
         raise ProgramError(render_issues([Issue(line, col, f"dry run: {msg}", 1)], text, _shown(path)))
