@@ -24,22 +24,27 @@ def block_counts(occ: np.ndarray, bx: np.ndarray, by: np.ndarray, bz: np.ndarray
 
     Notes
     -----
-    One pass over the map; the innermost loop sums a contiguous run of z voxels, which
-    the compiler vectorises, so the cost is that of reading the map once.
+    One pass over the map: the z rows of a (cell x, cell y) block are added into one
+    int32 row (vectorised), which is then cut into the z cells once per block.
     """
     mx = bx.shape[0] - 1
     my = by.shape[0] - 1
     mz = bz.shape[0] - 1
+    nz = occ.shape[2]
+    row = np.zeros(nz, np.int32)
     for ci in range(mx):
         for i in range(bx[ci], bx[ci + 1]):
             for cj in range(my):
                 for j in range(by[cj], by[cj + 1]):
-                    row = occ[i, j]
-                    for ck in range(mz):
-                        s = 0
-                        for k in range(bz[ck], bz[ck + 1]):
-                            s += row[k]
-                        out[ci, cj, ck] += s
+                    r = occ[i, j]
+                    for k in range(nz):
+                        row[k] += r[k]
+                for ck in range(mz):
+                    s = 0
+                    for k in range(bz[ck], bz[ck + 1]):
+                        s += row[k]
+                    out[ci, cj, ck] += s
+                row[:] = 0
 
 
 @njit(cache=True, nogil=True)
@@ -68,25 +73,36 @@ def paint_boxes(lut: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> int:  # prag
 def block_counts_logodds(log_odds: np.ndarray, known: np.ndarray, threshold: np.float32, unknown_occupied: bool,
                          bx: np.ndarray, by: np.ndarray, bz: np.ndarray, out: np.ndarray) -> None:  # pragma: no cover
     """:func:`block_counts` straight from a voxel map: a voxel counts when known and
-    ``log_odds >= threshold``, or when unknown and ``unknown_occupied`` (one pass, no bool map)."""
+    ``log_odds >= threshold``, or when unknown and ``unknown_occupied`` (one pass, no bool map).
+
+    Notes
+    -----
+    The z rows of a (cell x, cell y) block are first added voxel by voxel into one int32
+    row (a branch-free, vectorised loop), then the row is cut into the z cells: the
+    cut costs once per block instead of once per row, which matters at depth 6 where z
+    cells are only a few voxels long.
+    """
     mx = bx.shape[0] - 1
     my = by.shape[0] - 1
     mz = bz.shape[0] - 1
-    u = 1 if unknown_occupied else 0
+    nz = log_odds.shape[2]
+    u = np.int32(1 if unknown_occupied else 0)
+    row = np.zeros(nz, np.int32)
     for ci in range(mx):
         for i in range(bx[ci], bx[ci + 1]):
             for cj in range(my):
                 for j in range(by[cj], by[cj + 1]):
                     lrow = log_odds[i, j]
                     krow = known[i, j]
-                    for ck in range(mz):
-                        s = 0
-                        for k in range(bz[ck], bz[ck + 1]):
-                            if krow[k]:
-                                s += 1 if lrow[k] >= threshold else 0
-                            else:
-                                s += u
-                        out[ci, cj, ck] += s
+                    for k in range(nz):
+                        kn = np.int32(krow[k])
+                        row[k] += kn * np.int32(lrow[k] >= threshold) + (1 - kn) * u
+                for ck in range(mz):
+                    s = 0
+                    for k in range(bz[ck], bz[ck + 1]):
+                        s += row[k]
+                    out[ci, cj, ck] += s
+                row[:] = 0
 
 
 @njit(cache=True, nogil=True)
