@@ -19,12 +19,14 @@ from maintplan_cli.sequence.problem import Problem
 KICK_LEN = 30
 RESTART_AFTER = 10
 # acceptance: a kicked path may be up to SLACK_PPM * 1e-6 * best worse than the current one (a
-# slow random walk over near-optimal paths; 0.5 % beat pure descent by far on TSPLIB at 1 s)
-SLACK_PPM = 5000
+# slow random walk over near-optimal paths; 1 % beat 0 and 0.5 % by far on TSPLIB at 1 s)
+SLACK_PPM = 10000
 # after a kick the shorter segment of a 3-exchange has at most MAXSEG nodes (8: Or-opt plus)
 MAXSEG = 8
 # polish every new best with the unrestricted neighbourhood (measured: not worth its time)
 POLISH = False
+# a trajectory restarts from a randomised NN after this many kicks without a new best of its own
+RESTART_KICKS = 8  # x n
 
 
 @dataclass
@@ -83,10 +85,13 @@ def solve_sequence_ls(
 
     Notes
     -----
-    A kick replaces a random window of 3-10 consecutive nodes by a random
-    precedence-feasible order of them; a 3-exchange search around the window (and every
-    16 kicks over the whole path) then repairs it; the new path is kept when it is not
-    worse. After ``40 n`` kicks without improvement the search restarts from the best.
+    A kick is a random double bridge inside a window of at most ``KICK_LEN + 2`` positions
+    (or, when precedences forbid every tried bridge, a random feasible reordering of a short
+    window); the dirty-node 3-exchange descent repairs it and the result is accepted when it
+    is at most ``SLACK_PPM`` ppm of the best worse than the current path (a slow random walk).
+    A trajectory whose best has not improved for ``RESTART_KICKS`` kicks (it sits in a poor
+    basin: on ESC47 each seed settles within 0.25 s) restarts from a randomised nearest
+    neighbour; the best path over all trajectories is returned.
     """
     from maintplan_cli.sequence import kernels_ls as K
 
@@ -98,10 +103,14 @@ def solve_sequence_ls(
     if initial is None:
         initial, _ = solve_sequence_nn(problem)
     cur = np.array(initial, dtype=np.int64)
+    tbest = cur.copy()  # the trajectory's best
     best = cur.copy()
     best_cost = float(K.path_cost(c, best))
     if n <= 3 or (time_limit <= 0 and max_kicks is None):
         return Heuristic(best, best_cost)
+    t_cost = best_cost
+    last_gain = 0
+    restarts = 0
     kicks_done = 0
     chunk = 8
     deadline = t0 + time_limit
@@ -114,9 +123,20 @@ def solve_sequence_ls(
                 break
         seed = int(rng.integers(0, 2**31 - 1))
         ts = time.perf_counter()
-        _, best_cost = K.iterated_local_search(c, cur, best, ptr, idx, chunk, seed, KICK_LEN, RESTART_AFTER * n, SLACK_PPM * 1e-6, MAXSEG, POLISH)
-        best_cost = float(best_cost)
+        _, tc = K.iterated_local_search(c, cur, tbest, ptr, idx, chunk, seed, KICK_LEN, RESTART_AFTER * n,
+                                        SLACK_PPM * 1e-6, MAXSEG, POLISH)
         kicks_done += chunk
+        if tc < t_cost - 1e-9:
+            t_cost, last_gain = float(tc), kicks_done
+        if t_cost < best_cost - 1e-9:
+            best[:] = tbest
+            best_cost = t_cost
+        if kicks_done - last_gain > RESTART_KICKS * n:
+            cur = K.nearest_neighbour(c, ptr, idx, 0, 3, int(rng.integers(0, 2**31 - 1)))
+            tbest = cur.copy()
+            t_cost = float(K.path_cost(c, cur))
+            last_gain = kicks_done
+            restarts += 1
         now = time.perf_counter()
         per_kick = (now - ts) / max(chunk, 1)
         chunk = min(2 * chunk, 256)
@@ -126,4 +146,4 @@ def solve_sequence_ls(
                 chunk //= 2
             if now + 1.2 * per_kick * chunk > deadline:
                 break
-    return Heuristic(best, best_cost, kicks=kicks_done)
+    return Heuristic(best, best_cost, kicks=kicks_done, restarts=restarts)
