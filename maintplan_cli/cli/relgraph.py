@@ -70,7 +70,9 @@ def register(app: typer.Typer) -> None:
             if clearance is not None and not clearance > 0:
                 raise typer.BadParameter("must be > 0 (mm)", param_hint="--clearance")
             tol = DEFAULT if clearance is None else replace(DEFAULT, radial_clearance=clearance * 1e-3)
-            loaded = load_model(model, unit=unit, warn=warn, tol=tol)
+            # one generator from --seed: the contact samples of a mesh folder, then the sphere
+            rng = np.random.default_rng(seed)
+            loaded = load_model(model, unit=unit, warn=warn, tol=tol, rng=rng)
             timing["load_s"] = time.perf_counter() - t0
             if emit_model is not None:
                 if not loaded.from_meshes:
@@ -81,7 +83,6 @@ def register(app: typer.Typer) -> None:
 
                 write_model(emit_model, loaded, fmt=fmt)
                 info(f"wrote derived model {emit_model}")
-            rng = np.random.default_rng(seed)
             t1 = time.perf_counter()
             data = build_relation_graph(loaded.assembly, n_samples=samples, rng=rng, tol=tol)
             timing["sda_s"] = time.perf_counter() - t1

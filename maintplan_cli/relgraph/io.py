@@ -58,7 +58,7 @@ def component_meshes(assembly: AssemblyData, base_dir: Path) -> dict:
 
 
 def load_model(
-    path: Path, *, unit: str | None = None, warn: Callable[[str], None] | None = None, tol=None
+    path: Path, *, unit: str | None = None, warn: Callable[[str], None] | None = None, tol=None, rng=None
 ) -> LoadedModel:
     """Read a ``maintplan.assembly`` model (YAML or JSON), or derive one from a mesh folder."""
     from maintplan_cli.artifacts.assembly import Assembly
@@ -66,7 +66,7 @@ def load_model(
 
     p = Path(path)
     if p.is_dir():
-        return load_mesh_folder(p, unit=unit, warn=warn, tol=tol)
+        return load_mesh_folder(p, unit=unit, warn=warn, tol=tol, rng=rng)
     art = read_artifact(p, Assembly)
     files = [p]
     for i, c in enumerate(art.data.components):

@@ -69,6 +69,10 @@ def test_mesh_folder_and_emit_model(samples, tmp_path):
     assert {c["mesh"] for c in model["data"]["components"]} == {f"parts/{p}.stl" for p in sdof}
     again = _run(tmp_path / "model.yaml", "-o", tmp_path / "rg2.json", "-n", "500", "--json", "-q")
     assert json.loads(again.stdout)["components"] == sdof
+    _run(folder, "-o", tmp_path / "rg3.json", "-n", "500", "-q")
+    one, two = (json.loads((tmp_path / n).read_text()) for n in ("rg.json", "rg3.json"))
+    one.pop("timing"), two.pop("timing")
+    assert one == two  # same meshes and seed: the same artifact
 
 
 def test_unit_guess_warns(tmp_path):
