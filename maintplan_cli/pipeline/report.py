@@ -182,10 +182,39 @@ def asd_section(asd: Any) -> str:
     )
 
 
-def paths_section(paths: Any, vox: Any) -> str:
-    if paths is None:
-        return missing("pathplan")
+def symbolic_motions(mp: Any, seq: Any, placement: Any) -> list[Any]:
+    """Straight lines of the primitives in sequence order, world frame: each leg from the previous
+    primitive's end to the next approach pose, and each primitive's own motion (approach -> target)."""
+    from types import SimpleNamespace
+
+    from maintplan_cli.geometry.poses import to_world
+
+    prims = {p.id: p for p in mp.data.primitives}
+    order = [pid for pid in (seq.data.order if seq is not None else list(prims)) if pid in prims]
+    lines, last = [], None
+    for pid in order:
+        pose = prims[pid].pose
+        a = [float(x) for x in to_world(placement, pose.approach)[0]]
+        b = [float(x) for x in to_world(placement, pose.target)[0]]
+        if last is not None:
+            lines.append(SimpleNamespace(name=f"leg->{pid}", smoothed=[last, a], raw=[last, a]))
+        lines.append(SimpleNamespace(name=pid, smoothed=[a, b], raw=[a, b]))
+        last = b
+    return lines
+
+
+def paths_section(paths: Any, vox: Any, mp: Any = None, seq: Any = None, placement: Any = None) -> str:
     obstacles = figs.occupied_points(vox) if vox is not None else None
+    if paths is None:
+        if mp is None:
+            return missing("pathplan")
+        lines = symbolic_motions(mp, seq, placement)
+        return (
+            f'{missing("pathplan")}<p>The primitives\' symbolic motions instead, in the chosen order: straight '
+            f"legs between them and each pull/twist from its approach pose ({len(lines)} segments; grey: "
+            "occupied voxels). The program keeps these motions symbolic.</p>"
+            + img(figs.paths_3d(lines, obstacles), "symbolic motions in 3D")
+        )
     d = paths.data
     legend = table(["path", "kind", "planner", "step", "points"],
                    [[p.name, p.kind, p.planner, p.step, len(p.smoothed)] for p in d.paths], {4})
@@ -194,6 +223,17 @@ def paths_section(paths: Any, vox: Any) -> str:
         "grey: occupied voxels). The 3D scene is also in <code>scene.glb</code>.</p>"
         + img(figs.paths_3d(d.paths, obstacles), "paths in 3D") + legend
     )
+
+
+def _placement(ctx: RunContext) -> Any:
+    """The assembly's pose in the world, from the run's scene (None: identity)."""
+    if not ctx.data.scene:
+        return None
+    from maintplan_cli.artifacts.io import read_artifact
+    from maintplan_cli.artifacts.scene import Scene
+
+    sc = read_artifact(ctx.src(ctx.data.scene), Scene).data
+    return sc.assembly.pose if sc.assembly is not None else None
 
 
 def metrics_section(found: dict[str, Any], manifest_summary: dict[str, Any]) -> str:
@@ -234,7 +274,8 @@ def build_html(ctx: RunContext, found: dict[str, Any], manifest_summary: dict[st
         "beliefs": ("Beliefs, visibility and accessibility", beliefs_section(found.get("fuse"), found.get("simulate"))),
         "sequence": ("Sequence", sequence_section(seq)),
         "asd": ("Adaptive space division", asd_section(found.get("asd"))),
-        "paths": ("Paths", paths_section(found.get("pathplan"), found.get("voxelize"))),
+        "paths": ("Paths", paths_section(found.get("pathplan"), found.get("voxelize"), found.get("mp-plan"), seq,
+                                         _placement(ctx))),
         "metrics": ("Metrics", metrics_section(found, manifest_summary)),
         "program": ("Program", program_section(found.get("compile-dsl"))),
     }

@@ -132,35 +132,54 @@ def asd_leaves(leaves: list[Any]) -> str:
     return to_data_uri(fig)
 
 
-def occupied_points(voxelmap: Any, limit: int = 4000) -> np.ndarray:
+def occupied_points(voxelmap: Any, limit: int | None = None) -> np.ndarray:
     """(k, 3) centres of occupied voxels, evenly subsampled to at most ``limit``, world frame, m."""
     d = voxelmap.data
     lo = d.log_odds.to_numpy()
     occ = np.argwhere(lo > np.log(d.sensor.occupied / (1 - d.sensor.occupied)))
-    if len(occ) > limit:
+    if limit is not None and len(occ) > limit:
         occ = occ[np.linspace(0, len(occ) - 1, limit).astype(int)]
     return np.asarray(d.origin) + (occ + 0.5) * d.resolution
 
 
 def paths_3d(paths: list[Any], obstacles: np.ndarray | None) -> str:
-    """Three rendered views of the smoothed paths among the occupied voxels (paper Fig. 9-10)."""
+    """Three rendered views of the smoothed paths among the occupied voxels (paper Fig. 9-10).
+
+    The views are zoomed to the paths' bounding box plus a margin, so motions of a few
+    centimetres stay visible in a metre-sized cell; only obstacles inside it are drawn.
+    """
     plt = _plt()
-    fig = plt.figure(figsize=(10.5, 3.8))
+    pts_all = [np.asarray(p.smoothed if p.smoothed else p.raw, dtype=float) for p in paths]
+    pts_all = [q for q in pts_all if len(q)]
+    lo = hi = None
+    if pts_all:
+        stack = np.vstack(pts_all)
+        lo, hi = stack.min(axis=0), stack.max(axis=0)
+        margin = max(0.05, 0.25 * float((hi - lo).max()))
+        lo, hi = lo - margin, hi + margin
+        if obstacles is not None and len(obstacles):
+            inside = np.all((obstacles >= lo) & (obstacles <= hi), axis=1)
+            obstacles = obstacles[inside]
+    if obstacles is not None and len(obstacles) > 6000:  # evenly thinned: a picture, not a point cloud
+        obstacles = obstacles[np.linspace(0, len(obstacles) - 1, 6000).astype(int)]
+    fig = plt.figure(figsize=(11.0, 4.2))
     views = ((28, -60, "perspective"), (90, -90, "top (x-y)"), (0, -90, "front (x-z)"))
     colours = plt.get_cmap("tab10")
     for k, (elev, azim, title) in enumerate(views):
         ax = fig.add_subplot(1, 3, k + 1, projection="3d")
         if obstacles is not None and len(obstacles):
-            ax.scatter(obstacles[:, 0], obstacles[:, 1], obstacles[:, 2], s=1.5, c="#b0b0b0", alpha=0.35,
+            ax.scatter(obstacles[:, 0], obstacles[:, 1], obstacles[:, 2], s=5, c="#9a9a9a", alpha=0.45,
                        depthshade=False)
-        for i, p in enumerate(paths):
-            pts = np.asarray(p.smoothed if p.smoothed else p.raw, dtype=float)
-            if len(pts) == 0:
-                continue
+        for i, pts in enumerate(pts_all):
             c = colours(i % 10)
             ax.plot(pts[:, 0], pts[:, 1], pts[:, 2], color=c, lw=1.6)
             ax.scatter(*pts[0], color=c, s=12, marker="o")
             ax.scatter(*pts[-1], color=c, s=16, marker="^")
+        if lo is not None:
+            ax.set_xlim(lo[0], hi[0])
+            ax.set_ylim(lo[1], hi[1])
+            ax.set_zlim(lo[2], hi[2])
+            ax.set_box_aspect(tuple(float(v) for v in (hi - lo)))
         ax.view_init(elev=elev, azim=azim)
         ax.set_title(title, fontsize=8)
         ax.tick_params(labelsize=6)
