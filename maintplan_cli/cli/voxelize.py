@@ -80,6 +80,7 @@ def register(app: typer.Typer) -> None:
         npy: Annotated[Optional[Path], typer.Option("--npy", help="Import an occupancy .npy (x,y,z; 0 free).")] = None,
         origin: Annotated[Optional[str], typer.Option("--origin", help="x,y,z of the --npy grid's corner (m).")] = None,
         binvox: Annotated[Optional[Path], typer.Option("--binvox", help="Import a .binvox grid.")] = None,
+        bt: Annotated[Optional[Path], typer.Option("--bt", help="Import an OctoMap .bt (extra: maintplan[octomap]).")] = None,
         simulate_cameras: Annotated[bool, typer.Option("--simulate-cameras", help="Render and fuse a synthetic depth "
                                                        "frame of every scene camera.")] = False,
         noise: Annotated[float, typer.Option("--noise", help="Depth noise of simulated cameras, std dev (m).")] = 0.002,
@@ -93,6 +94,8 @@ def register(app: typer.Typer) -> None:
         export_npy: Annotated[Optional[Path], typer.Option("--export-npy", help="Also write the occupancy as .npy "
                                                            "(uint8, 1 occupied).")] = None,
         export_binvox: Annotated[Optional[Path], typer.Option("--export-binvox", help="Also write a .binvox.")] = None,
+        export_bt: Annotated[Optional[Path], typer.Option("--export-bt", help="Also write an OctoMap .bt of the known "
+                                                          "voxels (extra: maintplan[octomap]).")] = None,
         unknown: Annotated[str, typer.Option("--unknown", help="occupied|free: unknown voxels in exports.")] = "occupied",
         seed: SeedOpt = 0,
         fmt: FormatOpt = None,
@@ -128,14 +131,14 @@ def register(app: typer.Typer) -> None:
             scans = [Scan(c, mats[i if len(mats) > 1 else 0], fov) for i, c in enumerate(clouds)]
             spec = MapSpec(scene=scene, meshes=list(mesh or []), mesh_unit=unit,
                            box=(b[:3], b[3:]) if b else None, resolution=resolution, npy=npy,
-                           npy_origin=_floats(origin, (3,), "--origin"), binvox=binvox, scans=scans,
+                           npy_origin=_floats(origin, (3,), "--origin"), binvox=binvox, bt=bt, scans=scans,
                            max_range=max_range, cameras=simulate_cameras, noise=noise, cad_free=cad_free,
                            sensor=Sensor(p_hit, p_miss, clamp_min, clamp_max, threshold))
             grid, rep = build_voxel_map(spec, np.random.default_rng(seed))
             for w in rep.warnings:
                 warn(w)
-            paths = [scene, *spec.meshes, *clouds, npy, binvox]
-            roles = ["scene", *["mesh"] * len(spec.meshes), *["cloud"] * len(clouds), "npy", "binvox"]
+            paths = [scene, *spec.meshes, *clouds, npy, binvox, bt]
+            roles = ["scene", *["mesh"] * len(spec.meshes), *["cloud"] * len(clouds), "npy", "binvox", "bt"]
             extra = [f for f in dict.fromkeys(rep.files) if f not in paths]
             inputs = refs(output, *paths, *extra, roles=roles + ["mesh"] * len(extra))
             params = {"seed": seed, "resolution": grid.resolution, "origin": [float(v) for v in grid.origin],
@@ -150,6 +153,10 @@ def register(app: typer.Typer) -> None:
                 atomic_write_bytes(export_npy, write_npy_grid(export_npy, occ), forbid=forbid)
             if export_binvox is not None:
                 atomic_write_bytes(export_binvox, binvox_bytes(occ, grid.origin, grid.resolution), forbid=forbid)
+            if export_bt is not None:
+                from maintplan_cli.mapping.octomap_io import bt_bytes
+
+                atomic_write_bytes(export_bt, bt_bytes(grid), forbid=forbid)
             write_artifact(output, art, fmt=fmt)
             c = grid.counts()
             info(f"[green]voxel map[/] {list(grid.shape)} at {grid.resolution} m: {c['occupied']} occupied, "

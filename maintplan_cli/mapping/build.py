@@ -40,6 +40,7 @@ class MapSpec:
     npy: Path | None = None
     npy_origin: list[float] | None = None
     binvox: Path | None = None
+    bt: Path | None = None
     scans: list[Scan] = field(default_factory=list)
     max_range: float | None = None
     cameras: bool = False
@@ -48,12 +49,15 @@ class MapSpec:
     sensor: Sensor = field(default_factory=Sensor)
 
 
-def resample_into(grid: VoxelGrid, occ: np.ndarray, origin, resolution: float) -> int:
-    """Copy an imported occupancy (all known) into ``grid`` at its voxel centres; returns voxels set."""
+def resample_into(grid: VoxelGrid, occ: np.ndarray, origin, resolution: float, known: np.ndarray | None = None) -> int:
+    """Copy an imported occupancy into ``grid`` at its voxel centres (only ``known`` source
+    voxels, all by default); returns the voxels set."""
     ii = np.indices(grid.shape).reshape(3, -1).T
     centres = grid.centers(ii)
     src = np.floor((centres - np.asarray(origin, float)) / resolution).astype(np.int64)
     inside = np.all((src >= 0) & (src < np.asarray(occ.shape)), axis=1)
+    if known is not None:
+        inside[inside] = known[src[inside, 0], src[inside, 1], src[inside, 2]]
     s, d = src[inside], ii[inside]
     o = occ[s[:, 0], s[:, 1], s[:, 2]]
     mask_occ = np.zeros(grid.shape, bool)
@@ -80,6 +84,11 @@ def build_voxel_map(spec: MapSpec, rng: np.random.Generator | None = None) -> tu
                         check_resolution(spec.resolution, "--resolution")))
     if spec.binvox is not None:
         imports.append(read_binvox(spec.binvox))
+    bt_grid = None
+    if spec.bt is not None:
+        from maintplan_cli.mapping.octomap_io import read_bt
+
+        bt_grid = read_bt(spec.bt, spec.sensor)
     scene = None
     if spec.scene is not None:
         from maintplan_cli.artifacts.io import read_artifact
@@ -95,10 +104,14 @@ def build_voxel_map(spec: MapSpec, rng: np.random.Generator | None = None) -> tu
     elif imports:
         occ, org, res = imports.pop(0)
         grid = VoxelGrid.from_occupancy(occ, org, res, spec.sensor)
+    elif bt_grid is not None:
+        grid, bt_grid = bt_grid, None
     else:
-        raise InputError("no map to build: give --scene, --box with --resolution, --npy or --binvox")
+        raise InputError("no map to build: give --scene, --box with --resolution, --npy, --binvox or --bt")
     for occ, org, res in imports:
         resample_into(grid, occ, org, res)
+    if bt_grid is not None:
+        resample_into(grid, bt_grid.occupied(unknown="free"), bt_grid.origin, bt_grid.resolution, bt_grid.known)
 
     meshes = scene_meshes(scene, spec.scene, rep) if scene is not None else []
     for p in spec.meshes:

@@ -85,3 +85,19 @@ def test_bad_npy(tmp_path):
         read_npy_grid(tmp_path / "nan.npy")
     with pytest.raises(InputError, match="no such file"):
         read_npy_grid(tmp_path / "missing.npy")
+
+
+def test_octomap_bt_round_trip(tmp_path):
+    pytest.importorskip("pyoctomap")
+    from maintplan_cli.mapping.octomap_io import bt_bytes, read_bt
+
+    rng = np.random.default_rng(4)
+    g = VoxelGrid.empty([-0.2, 0.1, 0.0], [0.1, 0.3, 0.2], 0.02)
+    g.known[:] = rng.random(g.shape) < 0.6
+    g.known[0, 0, 0] = g.known[-1, -1, -1] = True  # span the whole box
+    g.log_odds[g.known] = np.where(rng.random(int(g.known.sum())) < 0.3, g.sensor.max_log, g.sensor.min_log)
+    (tmp_path / "m.bt").write_bytes(bt_bytes(g))
+    back = read_bt(tmp_path / "m.bt")
+    assert np.allclose(back.origin, g.origin) and back.shape == g.shape
+    assert np.array_equal(back.known, g.known)
+    assert np.array_equal(back.occupied(unknown="free"), g.occupied(unknown="free"))
