@@ -92,3 +92,38 @@ class FastTokenSource:
             self.pos = m.end()
             self._advance(s)
             return t
+
+
+def tokenize(text: str) -> list:
+    """All tokens of ``text`` at once (EOF last), indexed as ``CommonTokenStream`` would.
+
+    Filling the stream up front skips the runtime's per-token fetch machinery; used
+    for inputs of ordinary size (garbage stays lazy, see ``parse.EAGER_CHARS``).
+    """
+    src = FastTokenSource(text)
+    out = []
+    line, col = 1, 0
+    source = src._source
+    hidden, default, ident = Token.HIDDEN_CHANNEL, Token.DEFAULT_CHANNEL, L.ID
+    for m in _MASTER.finditer(text):
+        kind, s = m.lastgroup, m.group()
+        if kind != "WS":
+            if kind == "ID":
+                ttype = KEYWORDS.get(s, ident)
+            elif kind == "OP":
+                ttype = LITERALS[s]
+            else:
+                ttype = _TYPES[kind]
+            t = CommonToken(source, ttype, hidden if kind.endswith("COMMENT") else default, m.start(), m.end() - 1)
+            t.line, t.column, t.text, t.tokenIndex = line, col, s, len(out)
+            out.append(t)
+        nl = s.count("\n") if kind in ("WS", "BLOCK_COMMENT", "ERRCHAR") else 0
+        if nl:
+            line += nl
+            col = len(s) - s.rfind("\n") - 1
+        else:
+            col += len(s)
+    t = CommonToken(source, Token.EOF, default, len(text), len(text) - 1)
+    t.line, t.column, t.text, t.tokenIndex = line, col, "<EOF>", len(out)
+    out.append(t)
+    return out

@@ -20,7 +20,7 @@ from antlr4.error.Errors import ParseCancellationException
 from antlr4.error.ErrorStrategy import BailErrorStrategy, DefaultErrorStrategy
 
 from maintplan_cli.dsl.build import build_program
-from maintplan_cli.dsl.fastlex import FastTokenSource
+from maintplan_cli.dsl.fastlex import FastTokenSource, tokenize
 from maintplan_cli.dsl.generated.ManipulationProgramLexer import ManipulationProgramLexer
 from maintplan_cli.dsl.generated.ManipulationProgramParser import ManipulationProgramParser
 
@@ -148,8 +148,16 @@ def make_lexer(text: str, lexer: str = "fast"):
     return lex
 
 
+#: inputs up to this size are tokenized in one pass before parsing; larger ones lazily,
+#: so that bounded error recovery also bounds the lexing of garbage
+EAGER_CHARS = 200_000
+
+
 def _parser(text: str, lexer: str = "fast"):
     stream = CommonTokenStream(make_lexer(text, lexer))
+    if lexer == "fast" and len(text) <= EAGER_CHARS:
+        stream.tokens = tokenize(text)
+        stream.fetchedEOF = True
     parser = ManipulationProgramParser(stream)
     parser.removeErrorListeners()
     return parser, stream

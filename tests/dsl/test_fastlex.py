@@ -26,15 +26,23 @@ def _tokens(text: str, lexer: str):
             return out
 
 
+def _eager(text: str):
+    from maintplan_cli.dsl.fastlex import tokenize
+
+    toks = tokenize(text)
+    assert [t.tokenIndex for t in toks] == list(range(len(toks)))
+    return [(t.type, t.text, t.line, t.column, t.channel, t.start, t.stop) for t in toks]
+
+
 def test_sample_program_tokens_match():
-    assert _tokens(SAMPLE, "fast") == _tokens(SAMPLE, "antlr")
+    assert _tokens(SAMPLE, "fast") == _tokens(SAMPLE, "antlr") == _eager(SAMPLE)
 
 
 @settings(max_examples=300, deadline=None)
 @given(st.lists(st.sampled_from(PIECES), max_size=40))
 def test_token_streams_match_on_fragments(pieces):
     text = "".join(pieces)
-    assert _tokens(text, "fast") == _tokens(text, "antlr")
+    assert _tokens(text, "fast") == _tokens(text, "antlr") == _eager(text)
 
 
 def test_token_streams_match_on_garbage():
@@ -43,4 +51,4 @@ def test_token_streams_match_on_garbage():
     for _ in range(30):
         text = "".join(rng.choice(alphabet) for _ in range(300))
         text = text.replace("/*", "/ *")  # unclosed comments are cut before lexing (parse.unterminated_comment)
-        assert _tokens(text, "fast") == _tokens(text, "antlr")
+        assert _tokens(text, "fast") == _tokens(text, "antlr") == _eager(text)
