@@ -201,15 +201,18 @@ def _space(
     normals = cons.normals()
     axes = cons.axes()
     screwed = cons.screwed()
+    no_samples = np.zeros(index.n_samples, dtype=bool)
     if screwed:  # no translation at all
-        s_mask = np.zeros(index.n_samples, dtype=bool)
+        s_mask = no_samples
         r_mask = np.zeros(len(rays), dtype=bool)
     else:
         r_mask = halfspaces_mask(rays, normals, tol)
         for s in axes:
             r_mask &= axis_mask(rays, s.e, s.both_ways, tol)
         if axes:  # an axis has measure zero: no random sample lies on it
-            s_mask = np.zeros(index.n_samples, dtype=bool)
+            s_mask = no_samples
+        elif not full and cl.dimension(rays[r_mask]) == 3:
+            s_mask = no_samples  # the exact rays already span a solid cone: sdof needs no samples
         else:
             s_mask = halfspaces_mask(index.samples, normals, tol)
     ok_rays = rays[r_mask]

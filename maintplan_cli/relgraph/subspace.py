@@ -117,8 +117,10 @@ def halfspaces_mask(dirs: np.ndarray, normals: np.ndarray, tol: Tolerances = DEF
     """
     if len(normals) == 0:
         return np.ones(len(dirs), dtype=bool)
-    dots = dirs @ np.asarray(normals).T
-    return np.all(dots >= -halfspace_eps(tol), axis=1)
+    # (h, m): one contiguous row per half-space, so the AND runs along rows (several
+    # times faster than reducing a (m, h) array over its short axis)
+    dots = np.asarray(normals, dtype=np.float64) @ np.asarray(dirs).T
+    return np.logical_and.reduce(dots >= -halfspace_eps(tol), axis=0)
 
 
 def axis_mask(dirs: np.ndarray, e: np.ndarray, both_ways: bool, tol: Tolerances = DEFAULT) -> np.ndarray:
