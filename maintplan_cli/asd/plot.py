@@ -1,7 +1,8 @@
 """PNGs of an adaptive space division, like the paper's Fig. 7-8.
 
-Per axis one slice through the map: occupied voxels in black, every leaf the slice cuts
-drawn as a rectangle filled with the colour of its stepsize (larger steps lighter).
+Per axis one slice through the map where the division is finest: occupied voxels in
+black, every leaf the slice cuts drawn as a rectangle filled with the colour of its
+stepsize (Fig. 7); and a 3-D view of the refined leaves' edges over the obstacles (Fig. 8).
 """
 
 from __future__ import annotations
@@ -66,23 +67,77 @@ def busiest_slice(result, axis: int) -> int:
     return int(best[np.argmin(np.abs(best - (n - 1) / 2))])
 
 
-def plot_division(result, occupied: np.ndarray, out_dir: str | Path) -> list[Path]:
-    """Write ``asd_slice_{x,y,z}.png`` into ``out_dir`` (created); returns the files."""
+def leaves_figure(result, occupied: np.ndarray, max_points: int = 6000):
+    """3-D view like Fig. 8 (left): the edges of the refined leaves coloured by stepsize,
+    occupied voxels as grey dots (a deterministic subsample)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.colors import LogNorm
+    from mpl_toolkits.mplot3d.art3d import Line3DCollection
+
+    fig = plt.figure(figsize=(7.0, 6.0), dpi=110)
+    ax = fig.add_subplot(projection="3d")
+    occ = np.argwhere(occupied)
+    if len(occ):
+        occ = occ[:: max(1, len(occ) // max_points)]
+        c = result.origin + (occ + 0.5) * result.resolution
+        ax.scatter(c[:, 0], c[:, 1], c[:, 2], s=1, c="0.45", alpha=0.35, depthshade=False)
+    # the 12 edges of each leaf deeper than the root (the root's box is the map's frame)
+    sel = np.flatnonzero(result.depth > 0)
+    lo, hi = result.leaf_min[sel], result.leaf_max[sel]
+    corners = np.array([[i, j, k] for i in (0, 1) for j in (0, 1) for k in (0, 1)])
+    edges = [(a, b) for a in range(8) for b in range(a + 1, 8) if np.abs(corners[a] - corners[b]).sum() == 1]
+    segs = []
+    for a, b in edges:
+        pa = lo + corners[a] * (hi - lo)
+        pb = lo + corners[b] * (hi - lo)
+        segs.append(np.stack([pa, pb], axis=1))
+    if segs:
+        segs = np.concatenate(segs)
+        norm = LogNorm(vmin=result.s_min, vmax=result.s_max) if result.max_depth > 0 else None
+        lc = Line3DCollection(segs, cmap="viridis", norm=norm, linewidths=0.4, alpha=0.6)
+        lc.set_array(np.tile(result.step[sel], len(edges)))
+        ax.add_collection3d(lc)
+        fig.colorbar(lc, ax=ax, fraction=0.03, pad=0.08).set_label("stepsize s [m]")
+    gmax = result.origin + np.asarray(result.shape) * result.resolution
+    ax.set_xlim(result.origin[0], gmax[0])
+    ax.set_ylim(result.origin[1], gmax[1])
+    ax.set_zlim(result.origin[2], gmax[2])
+    ax.set_box_aspect(gmax - result.origin)
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_zlabel("z [m]")
+    per_depth = np.bincount(result.depth, minlength=result.max_depth + 1).tolist()
+    ax.set_title(f"ASD: {result.n_leaves} leaves, per depth {per_depth}, rho_global {result.rho_global:.3f}",
+                 fontsize=9)
+    return fig
+
+
+def _png(fig) -> bytes:
+    import io
+
     import matplotlib.pyplot as plt
 
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", metadata={"Software": None}, bbox_inches="tight")
+    plt.close(fig)
+    return buf.getvalue()
+
+
+def plot_division(result, occupied: np.ndarray, out_dir: str | Path) -> list[Path]:
+    """Write ``asd_slice_{x,y,z}.png`` and ``asd_leaves_3d.png`` into ``out_dir`` (created)."""
     from maintplan_cli.artifacts.io import atomic_write_bytes
 
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     files = []
     for axis in range(3):
-        fig = slice_figure(result, occupied, axis, busiest_slice(result, axis))
-        import io
-
-        buf = io.BytesIO()
-        fig.savefig(buf, format="png", metadata={"Software": None})
-        plt.close(fig)
         f = out / f"asd_slice_{_AXES[axis]}.png"
-        atomic_write_bytes(f, buf.getvalue())
+        atomic_write_bytes(f, _png(slice_figure(result, occupied, axis, busiest_slice(result, axis))))
         files.append(f)
+    f = out / "asd_leaves_3d.png"
+    atomic_write_bytes(f, _png(leaves_figure(result, occupied)))
+    files.append(f)
     return files
