@@ -2,7 +2,10 @@
 ``maintplan fuse`` on 100 components x 1,000 frames end to end (<= 2 s).
 
 Run alone: ``python -m tests.bench.run fuse``. Medians over several runs; the machine
-is shared, so the spread is printed too.
+is shared, so the spread and the CPU time (what the run itself used) are printed too.
+The end-to-end figure is measured for both forms of a detections file: one mapping per
+detection (``frames``, 9.9 MB) and the columnar ``table`` (0.5 MB), on a 10 x 10 grid of
+boxes seen from above, every detection with a pose.
 """
 
 from __future__ import annotations
