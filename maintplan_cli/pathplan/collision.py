@@ -37,7 +37,7 @@ class CollisionChecker:
     def check_motion(self, qs, spacing: float | None = None) -> bool:
         """Is the polyline through the (n, dof) configurations collision-free, sampled so
         that no robot point moves more than ``spacing`` (default half a voxel)?"""
-        from maintplan_cli.pathplan.kernels_robot import edge_valid
+        from maintplan_cli.pathplan.kernels_robot import edge_ok
 
         Q = np.ascontiguousarray(np.atleast_2d(np.asarray(qs, float)))
         if not self.check(Q[:1])[0]:
@@ -45,7 +45,7 @@ class CollisionChecker:
         sp = 0.5 * self.map.resolution if spacing is None else spacing
         n = self.M[0].shape[0]
         F, P, C = np.empty((n + 2, 4, 4)), np.empty((n + 2, 4, 4)), np.empty((self.M[7].shape[0], 3))
-        return all(edge_valid(Q[i], Q[i + 1], self.M, self.E, F, P, C, sp) for i in range(len(Q) - 1))
+        return all(edge_ok(Q[i], Q[i + 1], self.M, self.E, F, P, C, sp) for i in range(len(Q) - 1))
 
     def clearance(self, qs) -> np.ndarray:
         """(n,) smallest sphere clearance beyond its radius (m); negative in collision."""

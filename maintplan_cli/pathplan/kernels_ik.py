@@ -16,6 +16,34 @@ from maintplan_cli.pathplan.kernels_robot import fk_frames, valid_q
 
 
 @njit(cache=True)
+def _solve_spd(A, b, x, m):
+    """x = A^-1 b for a small symmetric positive definite A (Cholesky, in place on A).
+
+    Hand-written so the kernel needs no LAPACK bindings (they dominate compile time)."""
+    for j in range(m):
+        d = A[j, j]
+        for k in range(j):
+            d -= A[j, k] * A[j, k]
+        d = np.sqrt(max(d, 1e-300))
+        A[j, j] = d
+        for i in range(j + 1, m):
+            v = A[i, j]
+            for k in range(j):
+                v -= A[i, k] * A[j, k]
+            A[i, j] = v / d
+    for i in range(m):  # L z = b
+        v = b[i]
+        for k in range(i):
+            v -= A[i, k] * x[k]
+        x[i] = v / A[i, i]
+    for i in range(m - 1, -1, -1):  # L^T x = z
+        v = x[i]
+        for k in range(i + 1, m):
+            v -= A[k, i] * x[k]
+        x[i] = v / A[i, i]
+
+
+@njit(cache=True)
 def ik_dls(target, q0, M, F, P, qout, iters, tol, lam, orient):
     """Damped least squares: dq = J^T (J J^T + lam^2 I)^-1 e, warm-started at q0.
 
@@ -39,6 +67,9 @@ def ik_dls(target, q0, M, F, P, qout, iters, tol, lam, orient):
         qout[i] = q0[i]
     J = np.zeros((m, n))
     e = np.zeros(m)
+    JJ = np.empty((m, m))
+    y = np.empty(m)
+    dq = np.empty(n)
     for _ in range(iters):
         fk_frames(qout, M, F, P)
         T = F[n + 1]
@@ -75,12 +106,21 @@ def ik_dls(target, q0, M, F, P, qout, iters, tol, lam, orient):
                 J[0, i], J[1, i], J[2, i] = zx, zy, zz
                 if orient:
                     J[3, i], J[4, i], J[5, i] = 0.0, 0.0, 0.0
-        JJ = J @ J.T
         for r in range(m):
-            JJ[r, r] += lam * lam
-        y = np.linalg.solve(JJ, e)
-        dq = J.T @ y
-        nrm = np.sqrt(np.sum(dq * dq))
+            for c in range(m):
+                acc = 0.0
+                for k in range(n):
+                    acc += J[r, k] * J[c, k]
+                JJ[r, c] = acc + (lam * lam if r == c else 0.0)
+        _solve_spd(JJ, e, y, m)
+        nrm = 0.0
+        for k in range(n):
+            acc = 0.0
+            for r in range(m):
+                acc += J[r, k] * y[r]
+            dq[k] = acc
+            nrm += acc * acc
+        nrm = np.sqrt(nrm)
         if nrm > 0.5:  # a trust region: large DLS steps overshoot near singularities
             dq *= 0.5 / nrm
         for i in range(n):
@@ -91,7 +131,7 @@ def ik_dls(target, q0, M, F, P, qout, iters, tol, lam, orient):
     return err_p < tol * tol
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def realize(x, q_parent, qout, M, E, F, P, C):
     """Planning state x -> configuration qout; False when IK fails or it collides."""
     if M[14][0] != 2.0:

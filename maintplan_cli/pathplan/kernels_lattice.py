@@ -26,7 +26,7 @@ _EMPTY = -1
 _BAD = -2  # a lattice point whose state is invalid
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _key(u0, u1, u2):
     return ((u0 + _OFF) << 42) | ((u1 + _OFF) << 21) | (u2 + _OFF)
 
@@ -54,7 +54,7 @@ def _ht_grow(keys, vals):
     return nk, nv
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _push(hf, hn, size, f, node):
     i = size
     hf[i] = f
@@ -69,7 +69,7 @@ def _push(hf, hn, size, f, node):
     return size + 1
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _pop(hf, hn, size):
     node = hn[0]
     size -= 1

@@ -38,14 +38,14 @@ import numpy as np
 from numba import njit
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _mul44(a, b, out):
     for i in range(4):
         for j in range(4):
             out[i, j] = a[i, 0] * b[0, j] + a[i, 1] * b[1, j] + a[i, 2] * b[2, j] + a[i, 3] * b[3, j]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _mul3(a, ia, b, ib, out, io):
     """out[io] = a[ia] @ b[ib] for stacks of 4x4 matrices (no views: views cost refcounts)."""
     for i in range(4):
@@ -128,7 +128,7 @@ def sphere_centres(M, F, C):
                 C[k, r] = (1.0 - t) * F[f - 1, r, 3] + t * F[f, r, 3]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def clearance_at(x, y, z, E):
     """clear[voxel(p)] (m), or -1 outside the map."""
     clear, origin, res = E[0], E[2], E[3][0]
@@ -140,7 +140,7 @@ def clearance_at(x, y, z, E):
     return clear[i, j, k]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def step_at(x, y, z, E):
     """Local ASD stepsize at p (m); the step of the nearest border voxel outside the map."""
     st, origin, res = E[4], E[2], E[3][0]
@@ -223,7 +223,7 @@ def box_hits_voxels(T, half, E, cx, cy, cz, rad):
     return False
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def valid_q(q, M, E, F, P, C):
     """Two-stage validity of one configuration (point robot: q is the centre).
 
@@ -322,6 +322,8 @@ def advance_margin(q, M, E, F, P, C):
     a pair's gap shrinks at most twice as fast as either sphere moves. <= 0: no
     certificate (q may still be valid through stage 2).
     """
+    if M[14][0] == 0.0:
+        return clearance_at(q[0], q[1], q[2], E) - M[8][0] - 1.7321 * E[3][0]
     fk_frames(q, M, F, P)
     sphere_centres(M, F, C)
     srad = M[8]
@@ -378,7 +380,7 @@ def edge_valid(qa, qb, M, E, F, P, C, spacing):
             return False
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _edge_point(qa, qb, E, rad, spacing):
     """edge_valid for the point robot, inlined into the planners (no calls, no tuples)."""
     dx, dy, dz = qb[0] - qa[0], qb[1] - qa[1], qb[2] - qa[2]
@@ -395,7 +397,7 @@ def _edge_point(qa, qb, E, rad, spacing):
     return True
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def edge_ok(qa, qb, M, E, F, P, C, spacing):
     """The planners' edge test: inlined point-robot path, else :func:`edge_valid`."""
     if M[14][0] == 0.0:

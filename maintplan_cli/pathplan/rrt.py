@@ -56,6 +56,11 @@ def search(pm, M, E, mode, robot, xs, qs, xg, qg, *, bidirectional: bool, time_l
         cnt = np.array([1, 1, 0, -1, -1], np.int64)
     else:
         cnt = np.array([1, -1], np.int64)
+    # a zero-iteration call compiles (or loads) the kernel before the clock starts
+    if bidirectional:
+        birrt_chunk(*A, *B, cnt, np.empty((0, D)), lo, hi, wx, fixed, M, E, spacing)
+    else:
+        rrt_chunk(*A, cnt, np.empty((0, D + 1)), lo, hi, wx, fixed, x_g, goal_bias, M, E, spacing, np.asarray(qg, float))
     chunk, t0 = 64, time.perf_counter()
     status = 0
     while True:

@@ -24,7 +24,7 @@ def _scratch(M):
 
 
 def shortcut(Q, M, E, res, rng, tries: int = 20) -> np.ndarray:
-    from maintplan_cli.pathplan.kernels_robot import edge_valid
+    from maintplan_cli.pathplan.kernels_robot import edge_ok
 
     F, P, C = _scratch(M)
     sp = 0.5 * res
@@ -32,7 +32,7 @@ def shortcut(Q, M, E, res, rng, tries: int = 20) -> np.ndarray:
     out, i = [0], 0
     while i < len(Q) - 1:
         j = len(Q) - 1
-        while j > i + 1 and not edge_valid(Q[i], Q[j], M, E, F, P, C, sp):
+        while j > i + 1 and not edge_ok(Q[i], Q[j], M, E, F, P, C, sp):
             j -= 1
         out.append(j)
         i = j
@@ -41,7 +41,7 @@ def shortcut(Q, M, E, res, rng, tries: int = 20) -> np.ndarray:
         a, b = sorted(rng.integers(0, len(Q), 2))
         if b - a < 2:
             continue
-        if edge_valid(Q[a], Q[b], M, E, F, P, C, sp):
+        if edge_ok(Q[a], Q[b], M, E, F, P, C, sp):
             Q = np.concatenate((Q[: a + 1], Q[b:]))
     return np.ascontiguousarray(Q)
 
@@ -65,11 +65,11 @@ def bezier(CP, k) -> np.ndarray:
 
 
 def _first_collision(S, M, E, res):
-    from maintplan_cli.pathplan.kernels_robot import edge_valid
+    from maintplan_cli.pathplan.kernels_robot import edge_ok
 
     F, P, C = _scratch(M)
     for i in range(len(S) - 1):
-        if not edge_valid(S[i], S[i + 1], M, E, F, P, C, 0.5 * res):
+        if not edge_ok(S[i], S[i + 1], M, E, F, P, C, 0.5 * res):
             return i
     return -1
 

@@ -1,0 +1,59 @@
+"""Small maps and an independent validity check for the pathplan tests."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+from scipy import ndimage
+
+RES = 0.02
+ORIGIN = np.array([0.0, 0.0, 0.0])
+SHAPE = (40, 30, 30)  # 0.8 x 0.6 x 0.6 m
+
+
+def wall_grid(hole: bool = True) -> np.ndarray:
+    """A wall at x in [0.38, 0.42) m with (optionally) a 12 cm square hole, plus a pillar."""
+    occ = np.zeros(SHAPE, bool)
+    occ[19:21, :, :] = True
+    if hole:
+        occ[19:21, 12:18, 12:18] = False
+    occ[8:10, 5:25, 0:20] = True  # a pillar before the wall
+    return occ
+
+
+START = np.array([0.1, 0.3, 0.3])
+GOAL = np.array([0.7, 0.3, 0.3])
+
+
+def wall_map(hole: bool = True):
+    from maintplan_cli.pathplan.world import build_map
+
+    return build_map(wall_grid(hole), ORIGIN, RES, s_max=0.16, rho_limit=0.02, max_depth=3)
+
+
+def write_problem(tmp: Path, hole: bool = True, name: str = "wall") -> Path:
+    """A reference-style problem (.npy + .json) like ../shared/data/scenes."""
+    np.save(tmp / f"{name}.npy", wall_grid(hole).astype(np.uint8))
+    meta = {"name": name, "resolution": RES, "origin": ORIGIN.tolist(), "shape": list(SHAPE), "occupied_value": 1,
+            "start": START.tolist(), "goal": GOAL.tolist(), "robot_radius": 0.03}
+    p = tmp / f"{name}.json"
+    p.write_text(json.dumps(meta))
+    return p
+
+
+def independent_point_check(points, occ, origin, res, radius) -> bool:
+    """The README's rule on the polyline sampled every half voxel, from scratch (scipy EDT)."""
+    edt = ndimage.distance_transform_edt(occ == 0) * res
+    P = np.asarray(points, float)
+    samples = [P[:1]]
+    for a, b in zip(P[:-1], P[1:]):
+        k = max(int(np.ceil(np.linalg.norm(b - a) / (0.5 * res))), 1)
+        samples.append(a + np.linspace(0, 1, k + 1)[1:, None] * (b - a))
+    S = np.concatenate(samples)
+    idx = np.floor((S - origin) / res).astype(int)
+    inside = np.all((idx >= 0) & (idx < np.asarray(occ.shape)), axis=1)
+    if not inside.all():
+        return False
+    return bool(np.all(edt[idx[:, 0], idx[:, 1], idx[:, 2]] - 0.5 * res > radius))

@@ -1,0 +1,74 @@
+"""Planners: every path ends within half a voxel of its query and is collision-free
+under an independent half-voxel check; failures are exit-3 errors with progress."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from maintplan_cli.errors import InputError, NoSolution, UsageError
+from maintplan_cli.pathplan.planner import PLANNERS, PlanOptions, plan_path
+from maintplan_cli.pathplan.robots import load_robot
+from tests.pathplan.helpers import GOAL, RES, START, independent_point_check, wall_grid, wall_map
+
+
+@pytest.fixture(scope="module")
+def pmap():
+    return wall_map()
+
+
+@pytest.mark.parametrize("planner", PLANNERS)
+@pytest.mark.parametrize("step", ["min", "adaptive", "max"])
+def test_paths_end_at_query_and_are_free(pmap, planner, step):
+    robot = load_robot("sphere:0.03")
+    try:
+        res = plan_path(pmap, robot, START, GOAL, PlanOptions(planner=planner, step=step, time_limit=2.0),
+                        np.random.default_rng(3))
+    except NoSolution:
+        assert step == "max" and planner in ("greedy", "astar"), f"{planner}/{step} should find the hole"
+        return
+    for path in (res.raw, res.smoothed):
+        assert np.linalg.norm(path[0] - START) <= 0.5 * RES
+        assert np.linalg.norm(path[-1] - GOAL) <= 0.5 * RES
+        assert independent_point_check(path, wall_grid(), pmap.origin, RES, 0.03)
+    m = res.metrics
+    assert m["success"] and m["vertices"] > 0
+    assert m["length"] >= np.linalg.norm(GOAL - START) - 1e-9
+    assert m["deviation"] >= 1.0 - 1e-9
+    assert m["smoothness"] >= 0.0
+    assert m["t_c"] <= m["t_p"]
+
+
+def test_astar_adaptive_near_min_length(pmap):
+    robot = load_robot("sphere:0.03")
+    a_min = plan_path(pmap, robot, START, GOAL, PlanOptions(planner="astar", step="min"))
+    a_ad = plan_path(pmap, robot, START, GOAL, PlanOptions(planner="astar", step="adaptive"))
+    assert a_ad.metrics["vertices"] < a_min.metrics["vertices"]
+    assert a_ad.metrics["raw_length"] <= 1.1 * a_min.metrics["raw_length"]
+
+
+def test_seeded_runs_repeat(pmap):
+    robot = load_robot("sphere:0.03")
+    a = plan_path(pmap, robot, START, GOAL, PlanOptions(planner="birrt"), np.random.default_rng(7))
+    b = plan_path(pmap, robot, START, GOAL, PlanOptions(planner="birrt"), np.random.default_rng(7))
+    np.testing.assert_array_equal(a.raw, b.raw)
+    np.testing.assert_array_equal(a.smoothed, b.smoothed)
+
+
+def test_no_path_reports_closest_distance():
+    closed = wall_map(hole=False)
+    robot = load_robot("sphere:0.03")
+    with pytest.raises(NoSolution, match="closest distance reached"):
+        plan_path(closed, robot, START, GOAL, PlanOptions(planner="astar", step="adaptive"))
+    with pytest.raises(NoSolution, match="closest distance reached"):
+        plan_path(closed, robot, START, GOAL, PlanOptions(planner="birrt", time_limit=0.2))
+
+
+def test_bad_ends_name_start_goal_and_clearance(pmap):
+    robot = load_robot("sphere:0.03")
+    with pytest.raises(InputError, match=r"--start .* in collision: clearance"):
+        plan_path(pmap, robot, [0.4, 0.1, 0.1], GOAL)
+    with pytest.raises(InputError, match=r"--goal .* outside the map"):
+        plan_path(pmap, robot, START, [2.0, 0.3, 0.3])
+    with pytest.raises(UsageError):
+        plan_path(pmap, load_robot("ur5"), START, GOAL, PlanOptions(planner="astar", space="joint"))
