@@ -1,0 +1,174 @@
+"""pathplan figures (issue 8): bi-RRT vs OMPL RRTConnect, A* s_Delta vs s_min, UR5 joint
+space, and the paper-layout table (Tables II/III) with JSON and an OMPL benchmark log.
+
+Peers run in the same process on the same validity rule (../shared/data/scenes/README.md).
+"""
+
+from __future__ import annotations
+
+import heapq
+import json
+import time
+from pathlib import Path
+
+import numpy as np
+
+SCENES = Path(__file__).resolve().parents[2].parent / "shared" / "data" / "scenes"
+OUT = Path("bench_out")
+
+
+def _ours(pm, robot, start, goal, planner, step, runs, **kw):
+    from maintplan_cli.errors import NoSolution
+    from maintplan_cli.pathplan.planner import PlanOptions, plan_path
+
+    ts, ok, res = [], 0, None
+    for k in range(runs):
+        try:
+            res = plan_path(pm, robot, start, goal, PlanOptions(planner=planner, step=step, stage2=False,
+                                                                self_collision=False, **kw), np.random.default_rng(k))
+            ts.append(res.metrics["t_p"])
+            ok += 1
+        except NoSolution:
+            pass
+    return (float(np.median(ts)) if ts else float("nan")), ok, res
+
+
+def _ompl(pm, start, goal, radius, rng_range, runs):
+    """OMPL RRTConnect, Python validity checker with the README's rule."""
+    from ompl import base as ob
+    from ompl import geometric as og
+
+    lo, hi = pm.bounds
+    clear, origin, res, shape = pm.clear, pm.origin, pm.resolution, np.asarray(pm.shape)
+
+    def valid(s):
+        i, j, k = int((s[0] - origin[0]) / res), int((s[1] - origin[1]) / res), int((s[2] - origin[2]) / res)
+        if s[0] < lo[0] or s[1] < lo[1] or s[2] < lo[2] or i >= shape[0] or j >= shape[1] or k >= shape[2]:
+            return False
+        return clear[i, j, k] > radius
+
+    space = ob.RealVectorStateSpace(3)
+    b = ob.RealVectorBounds(3)
+    for a in range(3):
+        b.setLow(a, float(lo[a]))
+        b.setHigh(a, float(hi[a]) - 1e-9)
+    space.setBounds(b)
+    ts, ok = [], 0
+    for k in range(runs):
+        ob.RNG.setSeed(k + 1) if hasattr(ob.RNG, "setSeed") else None
+        ss = og.SimpleSetup(space)
+        ss.setStateValidityChecker(ob.StateValidityCheckerFn(valid))
+        st, gl = ob.State(space), ob.State(space)
+        for a in range(3):
+            st[a], gl[a] = float(start[a]), float(goal[a])
+        ss.setStartAndGoalStates(st, gl)
+        pl = og.RRTConnect(ss.getSpaceInformation())
+        pl.setRange(rng_range)
+        ss.setPlanner(pl)
+        ss.setup()
+        t = time.perf_counter()
+        solved = ss.solve(1.0)
+        dt = time.perf_counter() - t
+        if solved and ss.haveExactSolutionPath():
+            ok += 1
+            ts.append(dt)
+    return (float(np.median(ts)) if ts else float("nan")), ok
+
+
+def _heapq_astar(pm, start, goal, radius):
+    """A plain heapq A* in Python, 26-connected, one voxel per step (the README's peer)."""
+    res, origin, clear = pm.resolution, pm.origin, pm.clear
+    s = tuple(np.floor((np.asarray(start) - origin) / res).astype(int))
+    g = tuple(np.floor((np.asarray(goal) - origin) / res).astype(int))
+    nb = [(a, b, c) for a in (-1, 0, 1) for b in (-1, 0, 1) for c in (-1, 0, 1) if (a, b, c) != (0, 0, 0)]
+    cost = {d: float(np.sqrt(d[0] ** 2 + d[1] ** 2 + d[2] ** 2)) for d in nb}
+    shape = pm.shape
+
+    def h(u):
+        return ((u[0] - g[0]) ** 2 + (u[1] - g[1]) ** 2 + (u[2] - g[2]) ** 2) ** 0.5
+
+    G, openh, closed, exp = {s: 0.0}, [(h(s), s)], set(), 0
+    t = time.perf_counter()
+    while openh:
+        _, u = heapq.heappop(openh)
+        if u in closed:
+            continue
+        if u == g:
+            break
+        closed.add(u)
+        exp += 1
+        for d in nb:
+            v = (u[0] + d[0], u[1] + d[1], u[2] + d[2])
+            if not (0 <= v[0] < shape[0] and 0 <= v[1] < shape[1] and 0 <= v[2] < shape[2]):
+                continue
+            if v in closed or clear[v] <= radius:
+                continue
+            gv = G[u] + cost[d]
+            if gv < G.get(v, 1e300):
+                G[v] = gv
+                heapq.heappush(openh, (gv + h(v), v))
+    return time.perf_counter() - t, exp
+
+
+def run(quick: bool = False) -> dict:
+    from maintplan_cli.pathplan.bench import format_table, ompl_log, run_benchmark, to_json
+    from maintplan_cli.pathplan.dh import robot_from_reference
+    from maintplan_cli.pathplan.robots import load_robot
+    from maintplan_cli.pathplan.world import load_reference_problem
+
+    OUT.mkdir(exist_ok=True)
+    figures = {}
+    n_s = 10 if quick else 30
+    robot = load_robot("sphere:0.03")
+    print("bi-RRT (s_D) vs OMPL RRTConnect, sphere:0.03, README validity rule, medians of", n_s, "runs")
+    print(f"{'problem':10}{'ours ms':>10}{'ok':>5}{'OMPL best ms':>14}{'range':>7}{'ok':>5}{'ratio':>8}")
+    maps = {}
+    for name in ("bin", "clutter"):
+        pm, meta = load_reference_problem(SCENES / f"{name}_1cm.json")
+        maps[name] = (pm, meta)
+        _ours(pm, robot, meta["start"], meta["goal"], "birrt", "adaptive", 2)  # load the compiled kernels
+        t_ours, ok_ours, _ = _ours(pm, robot, meta["start"], meta["goal"], "birrt", "adaptive", n_s)
+        best = (float("nan"), 0, None)
+        try:
+            for rr in (0.02, 0.05, 0.1, 0.2):
+                t, ok = _ompl(pm, meta["start"], meta["goal"], 0.03, rr, n_s)
+                if ok == n_s and not (t >= best[0]):
+                    best = (t, ok, rr)
+        except ImportError:
+            best = (float("nan"), 0, "ompl not installed (README: bin 0.15/0.06 ms, clutter 5.4/0.81 ms)")
+        print(f"{name:10}{t_ours * 1e3:>10.3f}{ok_ours:>5}{best[0] * 1e3:>14.3f}{str(best[2]):>7}{best[1]:>5}"
+              f"{t_ours / best[0]:>8.2f}")
+        figures[f"birrt_vs_ompl/{name}"] = {"ours_ms": t_ours * 1e3, "ours_ok": ok_ours, "ompl_ms": best[0] * 1e3,
+                                            "ompl_range": best[2], "ratio": t_ours / best[0]}
+
+    print("\nA* s_D vs s_min (medians of 5), and per-expansion cost vs a heapq A* in Python")
+    print(f"{'problem':10}{'t min ms':>10}{'t sD ms':>10}{'t ratio':>9}{'len ratio':>10}{'us/exp sD':>10}{'heapq us/exp':>13}")
+    for name, (pm, meta) in maps.items():
+        tm, _, rm = _ours(pm, robot, meta["start"], meta["goal"], "astar", "min", 5)
+        ta, _, ra = _ours(pm, robot, meta["start"], meta["goal"], "astar", "adaptive", 5)
+        per = ta / max(ra.metrics["vertices"], 1) * 1e6
+        if name == "bin" or not quick:
+            th, eh = _heapq_astar(pm, meta["start"], meta["goal"], 0.03) if name == "bin" else (float("nan"), 1)
+        hq = th / max(eh, 1) * 1e6
+        lr = ra.metrics["raw_length"] / rm.metrics["raw_length"]
+        print(f"{name:10}{tm * 1e3:>10.2f}{ta * 1e3:>10.2f}{ta / tm:>9.2f}{lr:>10.3f}{per:>10.2f}{hq:>13.2f}")
+        figures[f"astar/{name}"] = {"t_min_ms": tm * 1e3, "t_adaptive_ms": ta * 1e3, "time_ratio": ta / tm,
+                                    "length_ratio": lr, "us_per_expansion": per, "heapq_us_per_expansion": hq}
+
+    pm, meta = load_reference_problem(SCENES / "bin_1cm_ur5_problem.json")
+    ur5 = robot_from_reference(meta)
+    pr = meta["problem"]
+    _ours(pm, ur5, pr["q_start"], pr["q_goal"], "birrt", "adaptive", 2, space="joint")
+    tu, oku, ru = _ours(pm, ur5, pr["q_start"], pr["q_goal"], "birrt", "adaptive", n_s, space="joint")
+    print(f"\nUR5 joint space, bin, bi-RRT s_D: median {tu * 1e3:.2f} ms, {oku}/{n_s} ok (target <= 3 ms; "
+          f"OMPL with a compiled checker: 1.2 ms per README)")
+    figures["ur5_joint_bin"] = {"median_ms": tu * 1e3, "ok": oku, "runs": n_s}
+
+    for name, (pm, meta) in maps.items():
+        res = run_benchmark(pm, robot, meta["start"], meta["goal"], runs_search=3 if quick else 5,
+                            runs_sampling=10 if quick else 30, time_limit=1.0, stage2=False, self_collision=False)
+        print("\n" + format_table(res, f"{name}: paper layout (Tables II/III)"))
+        (OUT / f"pathplan_{name}.json").write_text(json.dumps(to_json(res), indent=1) + "\n")
+        (OUT / f"pathplan_{name}.log").write_text(ompl_log(res, f"maintplan_{name}", 1.0))
+        figures[f"table/{name}"] = to_json(res)
+    return figures
