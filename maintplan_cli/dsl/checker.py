@@ -77,6 +77,8 @@ class _Checker:
                 self.reference(item)
             elif item.key == "units":
                 self.units_item(item)
+            elif item.key == "robot":
+                self.robot_item(item)
         target = self.p.header.get("target")
         if target is not None:
             self.component(target.values[0], "target")
@@ -92,6 +94,15 @@ class _Checker:
         except MaintplanError as exc:
             why = describe_load_error(exc, str(path))
             self.err(val.loc, f"{item.key} file {val.text!r}: {why}", len(val.text) + 2)
+
+    def robot_item(self, item: ast.HeaderItem) -> None:
+        """A robot given by a file (DH table or URDF) must exist, relative to the program."""
+        val = item.values[0]
+        if val.text.lower().endswith((".yaml", ".yml", ".urdf")):
+            path = self.ctx.base_dir / val.text
+            self.ctx.files["robot"] = path
+            if self.load_files and not path.is_file():
+                self.err(val.loc, f"robot file {val.text!r}: no such file", len(val.text) + 2)
 
     def units_item(self, item: ast.HeaderItem) -> None:
         dims: dict[str, ast.Name] = {}
@@ -178,7 +189,7 @@ class _Checker:
             return state
         name = g.component
         if self.ctx.beliefs is None:
-            if self.load_files:
+            if self.load_files and "beliefs" not in self.ctx.files:  # (a beliefs file that failed is reported)
                 self.err(name.loc, f"guard on belief({name.text}) but the header names no beliefs file "
                          '(add beliefs "beliefs.json";)', len(name.text))
         elif name.text not in self.ctx.beliefs:

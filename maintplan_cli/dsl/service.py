@@ -188,8 +188,15 @@ def run_command(path: Path, *, trace_out: Path | None = None, map_path: Path | N
     text = _decode(path)
     base = Path.cwd() if str(path) == "-" else path.resolve().parent
     result = check_program(text, base_dir=base)
+    if not result.ok:
+        from maintplan_cli.dsl.checker import render_issues
+
+        raise ProgramError(render_issues(result.issues, text, _shown(path)))
     lib = load_skills(skills)
-    robot = robot or result.program.header.value("robot")
+    if robot is None:
+        robot = result.program.header.value("robot")
+        if "robot" in result.context.files:  # a robot file named in the header: relative to the program
+            robot = str(result.context.files["robot"])
     replayer = None
     if map_path is not None:
         if robot is None:

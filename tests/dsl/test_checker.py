@@ -44,6 +44,7 @@ def _at(text: str, needle: str, nth: int = 0) -> tuple[int, int]:
         ('assembly "assembly.json"', 'assembly "missing.json"', '"missing.json"', "assembly file 'missing.json': no such file"),
         ('mpset "mpset.json"', 'mpset "beliefs.json"', '"beliefs.json"', "kind is 'maintplan.beliefs'"),
         ("units m, N, Nm, rad", "units m, N, Nm, grad", "grad", "unknown unit 'grad'"),
+        ('robot "sphere:0.02"', 'robot "arm.urdf"', '"arm.urdf"', "robot file 'arm.urdf': no such file"),
         (">= 0.9 {", ">= 1.9 {", "1.9", "not a probability"),
         ("along [0, 0, 1] force 15", "along [0, 1, 1] force 15", "[0, 1, 1]",
          "pull direction [0, 1, 1] leaves the disassembly space of 'airhose_1'"),
