@@ -160,8 +160,8 @@ def paths_3d(paths: list[Any], obstacles: np.ndarray | None) -> str:
         if obstacles is not None and len(obstacles):
             inside = np.all((obstacles >= lo) & (obstacles <= hi), axis=1)
             obstacles = obstacles[inside]
-    if obstacles is not None and len(obstacles) > 6000:  # evenly thinned: a picture, not a point cloud
-        obstacles = obstacles[np.linspace(0, len(obstacles) - 1, 6000).astype(int)]
+    if obstacles is not None and len(obstacles) > 1500:  # evenly thinned: a picture, not a point cloud
+        obstacles = obstacles[np.linspace(0, len(obstacles) - 1, 1500).astype(int)]
     fig = plt.figure(figsize=(11.0, 4.2))
     views = ((28, -60, "perspective"), (90, -90, "top (x-y)"), (0, -90, "front (x-z)"))
     colours = plt.get_cmap("tab10")
@@ -170,11 +170,15 @@ def paths_3d(paths: list[Any], obstacles: np.ndarray | None) -> str:
         if obstacles is not None and len(obstacles):
             ax.scatter(obstacles[:, 0], obstacles[:, 1], obstacles[:, 2], s=5, c="#9a9a9a", alpha=0.45,
                        depthshade=False)
-        for i, pts in enumerate(pts_all):
-            c = colours(i % 10)
-            ax.plot(pts[:, 0], pts[:, 1], pts[:, 2], color=c, lw=1.6)
-            ax.scatter(*pts[0], color=c, s=12, marker="o")
-            ax.scatter(*pts[-1], color=c, s=16, marker="^")
+        if pts_all:  # one collection per kind of mark: a 3D artist per segment costs ~10 ms to draw
+            from mpl_toolkits.mplot3d.art3d import Line3DCollection
+
+            cs = [colours(i % 10) for i in range(len(pts_all))]
+            ax.add_collection3d(Line3DCollection(pts_all, colors=cs, linewidths=1.6))
+            first = np.array([q[0] for q in pts_all])
+            last = np.array([q[-1] for q in pts_all])
+            ax.scatter(first[:, 0], first[:, 1], first[:, 2], c=cs, s=12, marker="o", depthshade=False)
+            ax.scatter(last[:, 0], last[:, 1], last[:, 2], c=cs, s=16, marker="^", depthshade=False)
         if lo is not None:
             ax.set_xlim(lo[0], hi[0])
             ax.set_ylim(lo[1], hi[1])

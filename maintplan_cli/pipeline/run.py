@@ -34,6 +34,7 @@ class StageResult:
     status: str  # ok | cached | failed | crashed | disabled
     output: str | None = None
     time: float = 0.0
+    cpu: float = 0.0  # CPU time of this process in the stage (wall time on a shared machine misleads)
     exit_code: int = 0
     message: str = ""
     counts: dict[str, Any] = field(default_factory=dict)
@@ -46,6 +47,7 @@ class RunSummary:
     status: str = "ok"
     exit_code: int = 0
     time: float = 0.0
+    cpu: float = 0.0
     stages: list[StageResult] = field(default_factory=list)
 
     def to_dict(self) -> dict[str, Any]:
@@ -159,7 +161,7 @@ def run_pipeline(
     """
     from maintplan_cli.cli.main import app
 
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     ctx = prepare(config_file, outdir, app)
     summary = RunSummary(config=str(config_file), outdir=str(outdir))
     manifest = Manifest(ctx.outdir)
@@ -185,11 +187,12 @@ def run_pipeline(
         if on_start:
             on_start(name)
         manifest.forget(name)
-        ts = time.perf_counter()
+        ts, cs = time.perf_counter(), time.process_time()
         params = command_params(app, STAGE_BY_NAME[name].cmd)
         extra = [f for f in ("--json", "--quiet") if f in params]
         code, stdout, stderr = invoke(argv + extra)
-        res = StageResult(name, "ok", out.name, time=time.perf_counter() - ts, exit_code=code)
+        res = StageResult(name, "ok", out.name, time=time.perf_counter() - ts, cpu=time.process_time() - cs,
+                          exit_code=code)
         _write_log(ctx.outdir, name, argv, stdout, stderr)
         if code == 0 and not out.exists():
             code, res.exit_code = 1, 1
@@ -202,7 +205,7 @@ def run_pipeline(
             summary.status, summary.exit_code = "failed", res.exit_code
             if on_done:
                 on_done(res)
-            summary.time = time.perf_counter() - t0
+            summary.time, summary.cpu = time.perf_counter() - t0, time.process_time() - c0
             return summary
         res.counts = _counts(stdout)
         manifest.record(name, key, out, hasher, res.counts)
@@ -211,7 +214,7 @@ def run_pipeline(
             on_done(res)
     if only is None or "report" in only:
         _report(ctx, manifest, hasher, summary, force, on_start, on_done)
-    summary.time = time.perf_counter() - t0
+    summary.time, summary.cpu = time.perf_counter() - t0, time.process_time() - c0
     return summary
 
 
@@ -237,9 +240,10 @@ def _report(ctx, manifest, hasher, summary, force, on_start, on_done) -> None:
             on_start("report")
         from maintplan_cli.pipeline.report import write_outputs
 
-        ts = time.perf_counter()
+        ts, cs = time.perf_counter(), time.process_time()
         counts = write_outputs(ctx, html=cfg.html, glb=cfg.glb)
-        res = StageResult("report", "ok", out.name, time=time.perf_counter() - ts, counts=counts)
+        res = StageResult("report", "ok", out.name, time=time.perf_counter() - ts, cpu=time.process_time() - cs,
+                          counts=counts)
         manifest.record("report", key, out, hasher, counts)
     summary.stages.append(res)
     if on_done:
