@@ -31,7 +31,7 @@ def _timed(argv: list[str]) -> tuple[float, subprocess.CompletedProcess]:
 def demo_figures(runs: int) -> dict:
     if not DEMO.exists():
         return {"error": f"{DEMO} missing"}
-    fresh, again = [], []
+    fresh, again, cpu = [], [], []
     for _ in range(runs):
         with tempfile.TemporaryDirectory() as tmp:
             out = Path(tmp) / "demo_out"
@@ -39,13 +39,15 @@ def demo_figures(runs: int) -> dict:
             if res.returncode != 0:
                 return {"error": f"demo failed (exit {res.returncode}): {res.stderr.strip()[-300:]}"}
             fresh.append(t)
+            cpu.append(json.loads(res.stdout)["cpu"])
             for _ in range(3):
                 t2, res2 = _timed([*MAINTPLAN, "run", str(DEMO), "-o", str(out), "--quiet", "--json"])
                 statuses = {s["status"] for s in json.loads(res2.stdout)["stages"]}
                 assert statuses <= {"cached", "disabled"}, f"the rerun did work: {statuses}"
                 again.append(t2)
     stages = {s["stage"]: round(s["time"], 3) for s in json.loads(res.stdout)["stages"] if s["status"] == "ok"}
-    return {"fresh_s": statistics.median(fresh), "rerun_s": statistics.median(again), "stage_s": stages}
+    return {"fresh_s": statistics.median(fresh), "fresh_cpu_s": statistics.median(cpu),
+            "rerun_s": statistics.median(again), "stage_s": stages}
 
 
 def _strip(rows: list[dict]) -> list[dict]:
@@ -87,14 +89,21 @@ def batch_figures(n: int) -> dict:
 
 
 def run(quick: bool = False) -> dict:
+    import os
+
+    load = [round(x, 1) for x in os.getloadavg()]
     demo = demo_figures(1 if quick else 3)
     n = 100 if quick else 1000
     batch = batch_figures(n)
+    load_after = [round(x, 1) for x in os.getloadavg()]
+    print(f"(load average before {load}, after {load_after} on {os.cpu_count()} cores: wall times on a shared "
+          "machine are upper bounds)")
     print(f"{'figure':44s} {'measured':>12s} {'target':>10s}")
     if "error" in demo:
         print(f"{'valve demo':44s} {demo['error']}")
     else:
         print(f"{'valve demo, fresh maintplan run (s)':44s} {demo['fresh_s']:12.2f} {'<= 10':>10s}")
+        print(f"{'  the same, CPU time of the run (s)':44s} {demo['fresh_cpu_s']:12.2f}")
         print(f"{'valve demo, rerun with nothing changed (s)':44s} {demo['rerun_s']:12.2f} {'<= 1':>10s}")
         print("  stage times of the fresh run (s): " + ", ".join(f"{k} {v}" for k, v in demo["stage_s"].items()))
     if "error" in batch:
@@ -106,7 +115,7 @@ def run(quick: bool = False) -> dict:
         print(f"{'speed-up 1 -> 2 workers':44s} {batch['speedup']:12.2f} {'>= 1.7':>10s}")
         print(f"{'rows ok (1 / 2 workers), identical rows':44s} {batch['ok_1w']:>5d} / {batch['ok_2w']:<5d} "
               f"{str(batch['same_rows']):>5s}")
-    return {"demo": demo, "batch": batch, "n": n}
+    return {"demo": demo, "batch": batch, "n": n, "load": [load, load_after]}
 
 
 if __name__ == "__main__":
