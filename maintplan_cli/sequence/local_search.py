@@ -27,6 +27,10 @@ MAXSEG = 8
 POLISH = False
 # a trajectory restarts from a randomised NN after this many kicks without a new best of its own
 RESTART_KICKS = 8  # x n
+# trajectories run side by side over the first PORTFOLIO_SHARE of the budget (measured at equal
+# kick budgets on ESC47, kro124p.1, rbg048a, ry48p.1, ft53.1: 2 and 0.2 beat 1, 3 and 0.1-0.3)
+PORTFOLIO = 2
+PORTFOLIO_SHARE = 0.2
 
 
 @dataclass
@@ -89,7 +93,9 @@ def solve_sequence_ls(
     (or, when precedences forbid every tried bridge, a random feasible reordering of a short
     window); the dirty-node 3-exchange descent repairs it and the result is accepted when it
     is at most ``SLACK_PPM`` ppm of the best worse than the current path (a slow random walk).
-    A trajectory whose best has not improved for ``RESTART_KICKS`` kicks (it sits in a poor
+    ``PORTFOLIO`` trajectories (the first from ``initial``, the others from randomised
+    nearest neighbours) share the first ``PORTFOLIO_SHARE`` of the budget, then the best
+    goes on alone. A trajectory whose best has not improved for ``RESTART_KICKS * n`` kicks (it sits in a poor
     basin: on ESC47 each seed settles within 0.25 s) restarts from a randomised nearest
     neighbour; the best path over all trajectories is returned.
     """
@@ -102,18 +108,24 @@ def solve_sequence_ls(
     n = problem.n
     if initial is None:
         initial, _ = solve_sequence_nn(problem)
-    cur = np.array(initial, dtype=np.int64)
-    tbest = cur.copy()  # the trajectory's best
-    best = cur.copy()
+    first = np.array(initial, dtype=np.int64)
+    best = first.copy()
     best_cost = float(K.path_cost(c, best))
     if n <= 3 or (time_limit <= 0 and max_kicks is None):
         return Heuristic(best, best_cost)
-    t_cost = best_cost
-    last_gain = 0
+
+    def fresh():
+        p = K.nearest_neighbour(c, ptr, idx, 0, 3, int(rng.integers(0, 2**31 - 1)))
+        return [p, p.copy(), float(K.path_cost(c, p)), 0]  # cur, its best, best cost, last gain
+
+    # a portfolio of trajectories shares the first PORTFOLIO_SHARE of the budget round-robin,
+    # then only the best one goes on (a poor first basin is the main risk at 1 s)
+    trajs = [[first, first.copy(), best_cost, 0]] + [fresh() for _ in range(PORTFOLIO - 1)]
     restarts = 0
     kicks_done = 0
     chunk = 8
     deadline = t0 + time_limit
+    turn = 0
     while True:
         if target is not None and best_cost <= target + 1e-9:
             break
@@ -121,25 +133,30 @@ def solve_sequence_ls(
             chunk = min(chunk, max_kicks - kicks_done)
             if chunk <= 0:
                 break
+        if len(trajs) > 1:
+            spent = kicks_done / max_kicks if max_kicks else (time.perf_counter() - t0) / time_limit
+            if spent >= PORTFOLIO_SHARE:
+                trajs = [min(trajs, key=lambda tr: tr[2])]
+        tr = trajs[turn % len(trajs)]
+        turn += 1
         seed = int(rng.integers(0, 2**31 - 1))
         ts = time.perf_counter()
-        _, tc = K.iterated_local_search(c, cur, tbest, ptr, idx, chunk, seed, KICK_LEN, RESTART_AFTER * n,
+        _, tc = K.iterated_local_search(c, tr[0], tr[1], ptr, idx, chunk, seed, KICK_LEN, RESTART_AFTER * n,
                                         SLACK_PPM * 1e-6, MAXSEG, POLISH)
         kicks_done += chunk
-        if tc < t_cost - 1e-9:
-            t_cost, last_gain = float(tc), kicks_done
-        if t_cost < best_cost - 1e-9:
-            best[:] = tbest
-            best_cost = t_cost
-        if kicks_done - last_gain > RESTART_KICKS * n:
-            cur = K.nearest_neighbour(c, ptr, idx, 0, 3, int(rng.integers(0, 2**31 - 1)))
-            tbest = cur.copy()
-            t_cost = float(K.path_cost(c, cur))
-            last_gain = kicks_done
+        if tc < tr[2] - 1e-9:
+            tr[2], tr[3] = float(tc), kicks_done
+        if tr[2] < best_cost - 1e-9:
+            best[:] = tr[1]
+            best_cost = tr[2]
+        if len(trajs) == 1 and kicks_done - tr[3] > RESTART_KICKS * n:
+            trajs = [fresh()]
+            trajs[0][3] = kicks_done
             restarts += 1
         now = time.perf_counter()
         per_kick = (now - ts) / max(chunk, 1)
-        chunk = min(2 * chunk, 256)
+        if turn % len(trajs) == 0:
+            chunk = min(2 * chunk, 256)
         if max_kicks is None:
             # near the deadline the chunk shrinks so the limit is kept within a few percent
             while chunk > 1 and now + 1.2 * per_kick * chunk > deadline:

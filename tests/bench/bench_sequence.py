@@ -207,7 +207,7 @@ def bench_fig6(instances: int, sizes: list[int]) -> dict:
                "dijkstra": lambda p: solve_sequence_astar(p, heuristic="zero").cost,
                "astar-nn": lambda p: solve_sequence_astar(p, heuristic="nn").cost,
                "astar-mst": lambda p: solve_sequence_astar(p, heuristic="mst").cost,
-               "dp": lambda p: solve_sequence_dp(p).cost}
+               "dp": lambda p: solve_sequence_dp(p, incumbent=solve_sequence_nn(p)[0]).cost}
     out = {}
     for label, make in (("random U[1,100]", lambda rng, m: rng.integers(1, 101, size=(m + 1, m + 1)).astype(float)),
                         ("robot-like", _robot_like)):
