@@ -97,6 +97,11 @@ def test_simulated_camera_sees_the_block(tmp_path):
     assert s["scans"][0]["occupied_updates"] > 0
     g = VoxelGrid.load(tmp_path / "m.json")
     assert g.known[:, :, 6:].any()  # the camera cleared the air above the block
+    runner.invoke(app, ["voxelize", "--scene", str(scene), "--cad-unknown", "--simulate-cameras", "--seed", "3",
+                        "-o", str(tmp_path / "m2.json")])
+    a, b = (json.loads((tmp_path / f).read_text()) for f in ("m.json", "m2.json"))
+    a.pop("timing"), b.pop("timing")
+    assert a == b  # same seed, same noise, same map
 
 
 def test_mesh_outside_the_box_is_a_warning(tmp_path):
