@@ -159,8 +159,8 @@ def solve_sequence_ls(
             chunk = min(2 * chunk, 256)
         if max_kicks is None:
             # near the deadline the chunk shrinks so the limit is kept within a few percent
-            while chunk > 1 and now + 1.2 * per_kick * chunk > deadline:
+            while chunk > 1 and now + 1.5 * per_kick * chunk > deadline:
                 chunk //= 2
-            if now + 1.2 * per_kick * chunk > deadline:
+            if now + 1.5 * per_kick * chunk > deadline:
                 break
     return Heuristic(best, best_cost, kicks=kicks_done, restarts=restarts)

@@ -103,27 +103,45 @@ def big_m(costs: np.ndarray) -> float:
 
 
 def transitive_closure(before: np.ndarray, labels: list[str]) -> np.ndarray:
-    """Reachability of the precedence graph; a cycle is an ``InputError`` naming it."""
-    import networkx as nx
+    """Reachability of the precedence graph; a cycle is an ``InputError`` naming it.
 
+    Kahn's topological order, then rows OR-ed in reverse order (numpy rows, O(n^2) row ops).
+    """
     n = len(labels)
-    g = nx.DiGraph()
-    g.add_nodes_from(range(n))
-    g.add_edges_from(zip(*np.nonzero(before)))
-    try:
-        cycle = nx.find_cycle(g)
-    except nx.NetworkXNoCycle:
-        cycle = None
-    if cycle:
-        names = [labels[a] for a, _ in cycle] + [labels[cycle[0][0]]]
+    indeg = before.sum(axis=0).astype(np.int64)
+    succ = [np.nonzero(before[i])[0] for i in range(n)]
+    order = []
+    ready = [i for i in range(n) if indeg[i] == 0]
+    while ready:
+        i = ready.pop()
+        order.append(i)
+        for j in succ[i]:
+            indeg[j] -= 1
+            if indeg[j] == 0:
+                ready.append(int(j))
+    if len(order) < n:
+        cycle = _find_cycle(before, {i for i in range(n) if indeg[i] > 0})
+        names = [labels[a] for a in cycle] + [labels[cycle[0]]]
         raise InputError(f"precedence cycle: {' -> '.join(names)} (remove one of these requirements)")
     out = np.zeros((n, n), dtype=bool)
-    order = list(nx.topological_sort(g))
     for i in reversed(order):
-        for j in g.successors(i):
+        for j in succ[i]:
             out[i, j] = True
             out[i] |= out[j]
     return out
+
+
+def _find_cycle(before: np.ndarray, left: set[int]) -> list[int]:
+    """A cycle among the nodes Kahn's algorithm could not order (each has a predecessor there)."""
+    node = min(left)
+    seen: dict[int, int] = {}
+    path: list[int] = []
+    while node not in seen:
+        seen[node] = len(path)
+        path.append(node)
+        node = next(int(i) for i in np.nonzero(before[:, node])[0] if int(i) in left)
+    cyc = path[seen[node]:]
+    return cyc[::-1]  # predecessors were followed: reverse to read "i before j"
 
 
 def open_path_problem(travel: np.ndarray, before: np.ndarray, labels: list[str]) -> Problem:

@@ -103,7 +103,7 @@ def _auto(problem: Problem, time_limit: float, rng, max_states, t0: float) -> So
     from maintplan_cli.sequence.dp import DEFAULT_MAX_STATES, MAX_NODES, solve_sequence_dp
     from maintplan_cli.sequence.local_search import solve_sequence_ls, solve_sequence_nn
 
-    budget = 0.95 * time_limit
+    budget = 0.93 * time_limit
     path, cost = solve_sequence_nn(problem)
     if problem.n - 2 <= SMALL:
         r = solve_sequence_dp(problem, incumbent=path, time_limit=budget)
