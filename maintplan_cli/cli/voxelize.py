@@ -84,6 +84,8 @@ def register(app: typer.Typer) -> None:
         simulate_cameras: Annotated[bool, typer.Option("--simulate-cameras", help="Render and fuse a synthetic depth "
                                                        "frame of every scene camera.")] = False,
         noise: Annotated[float, typer.Option("--noise", help="Depth noise of simulated cameras, std dev (m).")] = 0.002,
+        assembly: Annotated[bool, typer.Option("--assembly/--no-assembly", help="Rasterise the scene's placed "
+                                               "assembly (off: only the cell, e.g. to plan up to contact).")] = True,
         cad_free: Annotated[bool, typer.Option("--cad-free/--cad-unknown", help="Voxels outside the CAD meshes are "
                                                "known free (else unknown until seen).")] = True,
         p_hit: Annotated[float, typer.Option("--p-hit")] = 0.7,
@@ -133,6 +135,7 @@ def register(app: typer.Typer) -> None:
                            box=(b[:3], b[3:]) if b else None, resolution=resolution, npy=npy,
                            npy_origin=_floats(origin, (3,), "--origin"), binvox=binvox, bt=bt, scans=scans,
                            max_range=max_range, cameras=simulate_cameras, noise=noise, cad_free=cad_free,
+                           assembly=assembly,
                            sensor=Sensor(p_hit, p_miss, clamp_min, clamp_max, threshold))
             grid, rep = build_voxel_map(spec, np.random.default_rng(seed))
             for w in rep.warnings:
@@ -143,7 +146,7 @@ def register(app: typer.Typer) -> None:
             inputs = refs(output, *paths, *extra, roles=roles + ["mesh"] * len(extra))
             params = {"seed": seed, "resolution": grid.resolution, "origin": [float(v) for v in grid.origin],
                       "max_range": max_range, "simulate_cameras": simulate_cameras, "noise": noise,
-                      "cad_free": cad_free, "mesh_unit": unit, "fov_deg": fov, "meshes": rep.meshes,
+                      "cad_free": cad_free, "assembly": assembly, "mesh_unit": unit, "fov_deg": fov, "meshes": rep.meshes,
                       "scans": rep.scans}
             art = grid.to_artifact(inputs=inputs, params=params)
             art = art.model_copy(update={"timing": {"voxelize_s": round(time.perf_counter() - t0, 4)}})

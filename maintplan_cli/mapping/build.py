@@ -46,6 +46,7 @@ class MapSpec:
     cameras: bool = False
     noise: float = 0.002
     cad_free: bool = True
+    assembly: bool = True  # rasterise the scene's placed assembly (off: the map holds only the cell)
     sensor: Sensor = field(default_factory=Sensor)
 
 
@@ -113,7 +114,7 @@ def build_voxel_map(spec: MapSpec, rng: np.random.Generator | None = None) -> tu
     if bt_grid is not None:
         resample_into(grid, bt_grid.occupied(unknown="free"), bt_grid.origin, bt_grid.resolution, bt_grid.known)
 
-    meshes = scene_meshes(scene, spec.scene, rep) if scene is not None else []
+    meshes = scene_meshes(scene, spec.scene, rep, assembly=spec.assembly) if scene is not None else []
     for p in spec.meshes:
         meshes.append((p.stem, load_mesh(p, spec.mesh_unit)))
         rep.files.append(p)

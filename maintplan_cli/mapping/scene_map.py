@@ -45,8 +45,10 @@ def load_mesh(path: Path, unit_to_m: float = 1.0):
     return mesh
 
 
-def scene_meshes(scene, scene_path: str | Path, report: MapReport | None = None) -> list[tuple[str, object]]:
-    """World-frame meshes of a scene: ``[(name, trimesh.Trimesh)]``, static first, then assembly parts."""
+def scene_meshes(scene, scene_path: str | Path, report: MapReport | None = None, *,
+                 assembly: bool = True) -> list[tuple[str, object]]:
+    """World-frame meshes of a scene: ``[(name, trimesh.Trimesh)]``, static first, then assembly
+    parts (unless ``assembly`` is False)."""
     import trimesh
 
     from maintplan_cli.artifacts.io import read_artifact
@@ -68,7 +70,7 @@ def scene_meshes(scene, scene_path: str | Path, report: MapReport | None = None)
             raise InputError(f"{scene_path}: data.static[{i}] ({sm.name}): give a mesh file or a box")
         mesh.apply_transform(sm.pose.matrix())
         out.append((sm.name, mesh))
-    if d.assembly is not None:
+    if d.assembly is not None and assembly:
         model = base / d.assembly.model
         place = d.assembly.pose.matrix()
         if model.is_dir():
@@ -119,13 +121,13 @@ def rasterise(grid: VoxelGrid, meshes, report: MapReport, *, cad_free: bool = Tr
 
 def build_scene_map(scene, scene_path: str | Path, *, sensor: Sensor | None = None, cad_free: bool = True,
                     cameras: bool = False, noise: float = 0.002, rng: np.random.Generator | None = None,
-                    report: MapReport | None = None) -> tuple[VoxelGrid, MapReport]:
+                    report: MapReport | None = None, assembly: bool = True) -> tuple[VoxelGrid, MapReport]:
     """Voxel map of a scene: its workspace box at its resolution, the CAD meshes rasterised and,
     with ``cameras``, a synthetic depth frame of every scene camera fused in."""
     d = getattr(scene, "data", scene)
     rep = report if report is not None else MapReport()
     grid = VoxelGrid.empty(d.workspace.min, d.workspace.max, d.resolution, sensor)
-    meshes = scene_meshes(scene, scene_path, rep)
+    meshes = scene_meshes(scene, scene_path, rep, assembly=assembly)
     rasterise(grid, meshes, rep, cad_free=cad_free)
     if cameras:
         simulate_cameras(grid, d.cameras, meshes, rep, noise=noise, rng=rng)

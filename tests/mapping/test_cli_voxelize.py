@@ -142,3 +142,18 @@ def test_empty_scene_map_is_an_error(tmp_path):
         "workspace": {"min": [0, 0, 0], "max": [0, 1, 1]}, "resolution": 0.1}}))
     r = runner.invoke(app, ["voxelize", "--scene", str(p), "-o", str(tmp_path / "m.json")])
     assert "zero or negative size" in one_line_error(r)
+
+
+def test_valve_scene_rasterises_the_placed_assembly(tmp_path, samples):
+    scene = samples / "valve" / "scene.yaml"
+    with_asm, without = tmp_path / "a.json", tmp_path / "b.json"
+    assert runner.invoke(app, ["voxelize", "--scene", str(scene), "-o", str(with_asm)]).exit_code == 0
+    assert runner.invoke(app, ["voxelize", "--scene", str(scene), "--no-assembly", "-o", str(without)]).exit_code == 0
+    a, b = VoxelGrid.load(with_asm), VoxelGrid.load(without)
+    extra = a.occupied() & ~b.occupied()
+    assert extra.any() and not (b.occupied() & ~a.occupied()).any()
+    centres = a.centers(np.argwhere(extra))
+    # the valve assembly sits 0.45 m in front of the robot, on the table
+    assert np.all(np.abs(centres[:, 0] - 0.45) < 0.1) and centres[:, 2].min() >= 0.0
+    roles = {r.role for r in read_artifact(with_asm, VoxelMap).inputs}
+    assert {"scene", "mesh"} <= roles  # the component meshes and the model are recorded
