@@ -228,7 +228,7 @@ def fuse_beliefs(
     verdict = judge.judge_all(
         mpset, plan, states=dict(zip(ids, states)), final=dict(zip(ids, final.tolist())), table=table,
         meshes=placed, kb=kb, reach=reach, placement=placement, absent=absent, components=set(ids),
-        obstacles=obstacles or {},
+        obstacles=obstacles or {}, observed=dict(zip(ids, updates.tolist())),
         poses=primitive_poses, opts=opts, checks=checks,
     )
     data = BeliefsData(

@@ -77,10 +77,14 @@ def _try_fix(plan: PlanStates, pid: str, blockers: list[str], why: str) -> list[
 
 
 def judge_all(mpset, plan: PlanStates, *, states, final, table, meshes, kb, reach, placement, absent, components,
-              poses, opts, checks, obstacles=None) -> Verdict:
+              poses, opts, checks, obstacles=None, observed=None) -> Verdict:
     """Judge every primitive; see the module notes. ``poses``: primitive id -> moved SymbolicPose.
 
-    ``obstacles``: static scene meshes (always present, never removed by the plan).
+    ``obstacles``: static scene meshes (always present, never removed by the plan);
+    ``observed``: component -> number of frames that updated its belief. A component
+    that no frame has seen yet (hidden by others, out of view) is judged on its CAD
+    pose and listed in ``freed`` with that note; one seen but still uncertain, or
+    rejected, is excluded.
     """
     obstacles = obstacles or {}
     world = CollisionWorld({**obstacles, **meshes}) if meshes else None
@@ -100,13 +104,20 @@ def judge_all(mpset, plan: PlanStates, *, states, final, table, meshes, kb, reac
         pose = poses.get(pid, p.pose)
         own = {p.component, *(p.members or [])}
         state = states.get(p.component, "uncertain")
-        if state != "accepted":
+        unseen = state == "uncertain" and not (observed or {}).get(p.component, 0)
+        if state != "accepted" and not unseen:
             out.excluded.append(Exclusion(
                 primitive=pid, reason="not_accepted",
                 detail=f"{p.component} is {state} (belief {final.get(p.component, 0.5):.3f}); "
                 + ("vision says it is not where CAD puts it: re-plan" if state == "rejected" else "needs more frames"),
             ))
             continue
+        if unseen:  # hidden in every frame so far: the CAD model stands until the camera sees it
+            added.setdefault(pid, []).append(Exclusion(
+                primitive=pid, reason="not_accepted", resolved=True,
+                detail=f"{p.component} was never in view (belief stays at its prior); its CAD pose is used, "
+                "confirm it with the camera once the parts before it are removed",
+            ))
         # (2) visibility at the disassembly state
         if table is not None and p.component in table.counted:
             present = plan.present(pid, components, absent) | fixed
@@ -176,8 +187,10 @@ def judge_all(mpset, plan: PlanStates, *, states, final, table, meshes, kb, reac
                     out.precedences.append((b, a, r))
                 added.setdefault(pid, []).append(exc)
         out.accessible.append(pid)
-    for pid in plan.order:  # exclusions the extra precedences resolved
-        out.freed.extend(added.get(pid, []))
+    still_out = {e.primitive for e in out.excluded}
+    for pid in plan.order:  # what was resolved, for the primitives that made it
+        if pid not in still_out:
+            out.freed.extend(added.get(pid, []))
     order = {pid: k for k, pid in enumerate(plan.order)}
     out.visible.sort(key=order.get)
     out.accessible.sort(key=order.get)

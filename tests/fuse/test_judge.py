@@ -115,3 +115,26 @@ def test_plan_states_disassembly_reassembly_and_cycles():
     assert plan.present("put:screw", comps, set()) == {"base", "block"}
     assert plan.fix_for("put:block", "screw") == ("put:block", "put:screw")
     assert plan.fix_for("put:screw", "block") is None
+
+
+def test_component_never_in_view_is_judged_on_its_cad_pose():
+    """The cover hides the block in every frame; the plan removes the cover first."""
+    from maintplan_cli.artifacts.detections import DetectionsData
+
+    meshes = {"base": S.BASE, "block": S.BLOCK, "cover": S.COVER}
+    frames = [{"t": 0.1 * k, "visible": ["base", "cover"],
+               "detections": [{"component": "base", "p": 0.9}, {"component": "cover", "p": 0.9}]} for k in range(5)]
+    det = DetectionsData.model_validate({"frames": frames})
+    mp = S.mpset(S.prim("cover", approach=(0, 0, 0.09)), S.prim("block", requires=["pull:cover"]))
+    res = fuse_beliefs(mp, det, components=list(meshes), meshes=meshes, camera=S.TOP)
+    block = next(b for b in res.data.components if b.id == "block")
+    assert block.state == "uncertain" and block.updates == 0
+    assert res.data.accessible == ["pull:cover", "pull:block"] and res.unresolved == []
+    (note,) = res.data.freed
+    assert note.primitive == "pull:block" and note.reason == "not_accepted" and "never in view" in note.detail
+    # seen but inconclusive is another matter: excluded
+    frames = [{"t": 0.1 * k, "detections": [{"component": c, "p": 0.9 if c != "block" else 0.5}
+                                            for c in meshes]} for k in range(5)]
+    res = fuse_beliefs(mp, DetectionsData.model_validate({"frames": frames}), components=list(meshes),
+                       meshes=meshes, camera=S.TOP)
+    assert [e.primitive for e in res.unresolved] == ["pull:block"]
