@@ -65,7 +65,9 @@ class BeliefsData(Strict):
     accessible: list[str]
     excluded: list[Exclusion] = Field(default_factory=list, description="primitives the plan cannot free as it stands")
     freed: list[Exclusion] = Field(
-        default_factory=list, description="hidden or blocked at first, freed by the extra precedences (resolved)"
+        default_factory=list,
+        description="hidden or blocked at first and freed by the extra precedences, or (not_accepted) never in "
+        "view yet and judged on the CAD pose; these primitives are in visible/accessible",
     )
     precedences: list[Precedence] = Field(default_factory=list, description="extra precedences for sequence")
     times: list[float] = Field(default_factory=list, description="time stamp of every frame, s")
