@@ -173,3 +173,25 @@ def test_same_seed_same_graph_and_requery_equal():
     assert np.allclose(pin.space.extreme_rays, [[0, 2**-0.5, 2**-0.5]])
     idx = pin.space.indices.to_numpy()
     assert np.allclose(index.directions[idx], [[0, 2**-0.5, 2**-0.5]])
+
+
+def test_requery_from_artifact_directions(samples):
+    """mp-plan's path: the stored direction set of an artifact, a modified model, some ids."""
+    from maintplan_cli.artifacts.assembly import Assembly
+    from maintplan_cli.artifacts.io import read_artifact
+    from maintplan_cli.relgraph.sda import directions_of
+
+    asm = read_artifact(samples / "screwed_block" / "assembly.yaml", Assembly).data
+    rg = build_relation_graph(asm, n_samples=400, rng=np.random.default_rng(0))
+    index = directions_of(rg)
+    assert np.array_equal(index.directions, rg.directions.to_numpy()) and index.n_samples == 400
+    loose = asm.model_copy(update={"connections": [c for c in asm.connections if "screw" not in c.a]})
+    got = analyze_components(loose, rg.directions.to_numpy(), ["block"], n_samples=400)
+    assert list(got) == ["block"] and got["block"].sdof == "agpp"
+    assert got["block"].neighbours == ["base"]
+    idx = got["block"].space.indices.to_numpy()
+    assert np.all(index.directions[idx] @ np.array([0, 0, 1.0]) >= -1e-6)
+    with pytest.raises(KeyError):
+        analyze_components(loose, index, ["nope"])
+    with pytest.raises(ValueError, match="n_samples"):
+        analyze_components(loose, rg.directions.to_numpy(), ["block"])
