@@ -97,14 +97,20 @@ def write_valve(folder: Path, *, obstacle: bool = False, paths: bool = True) -> 
     if paths:
         start = np.array([0.3, 0.0, 0.5])
         legs, prev = [], start
-        for p in prims:
+        for k, p in enumerate(prims):
             a = np.asarray(p["pose"]["approach"]) + PLACEMENT
             up = np.array([a[0], a[1], 0.45])
             pts = [prev.tolist(), [prev[0], prev[1], 0.45], up.tolist(), a.tolist()]
             prev = np.asarray(p["pose"]["target"]) + PLACEMENT
-            legs.append({"name": f"leg:{len(legs)}->{p['id']}", "kind": "leg", "primitive": p["id"], "planner": "astar",
+            metrics = {"length": 1.0, "deviation": 1.0, "smoothness": 0.0, "vertices": 4, "success": True}
+            legs.append({"name": f"leg:{k}->{p['id']}", "kind": "leg", "primitive": p["id"], "planner": "astar",
                          "step": "adaptive", "start": pts[0], "goal": pts[-1], "raw": pts, "smoothed": pts,
-                         "metrics": {"length": 1.0, "deviation": 1.0, "smoothness": 0.0, "vertices": 4, "success": True}})
+                         "metrics": metrics})
+            if p["op"] == "pull":  # the planner's straight primitive motions (as pathplan names them: the id)
+                line = [a.tolist(), prev.tolist()]
+                legs.append({"name": p["id"], "kind": "primitive", "primitive": p["id"], "planner": "line",
+                             "step": "adaptive", "start": line[0], "goal": line[1], "raw": line, "smoothed": line,
+                             "metrics": metrics})
         write_artifact(f["paths"], Paths(data={"robot": "sphere:0.02", "map": "voxelmap.json", "paths": legs},
                                          inputs=refs(f["paths"], f["sequence"], f["scene"])))
     else:

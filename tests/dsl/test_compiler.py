@@ -31,6 +31,9 @@ def test_one_statement_per_primitive_in_sequence_order(valve_program):
     assert (twist.transition.pre.text, twist.transition.post.text) == ("rot", "fits")
     moves = [s for s in ast.walk(prog.body) if isinstance(s, ast.Primitive) and s.op == "move"]
     assert all(m.via is not None for m in moves)  # with paths: every leg follows its planned path
+    pulls = [p for p in prims if p.op == "pull"]
+    assert all(p.via is not None and p.via.text == f"{p.component.text}.pull.path" for p in pulls)
+    assert prog.path_refs()["connector.pull.path"].ref.text == "pull:connector"
 
 
 def test_emit_parse_emit_is_stable(valve_program):
