@@ -80,7 +80,8 @@ def register(app: typer.Typer) -> None:
         npy: Annotated[Optional[Path], typer.Option("--npy", help="Import an occupancy .npy (x,y,z; 0 free).")] = None,
         origin: Annotated[Optional[str], typer.Option("--origin", help="x,y,z of the --npy grid's corner (m).")] = None,
         binvox: Annotated[Optional[Path], typer.Option("--binvox", help="Import a .binvox grid.")] = None,
-        bt: Annotated[Optional[Path], typer.Option("--bt", help="Import an OctoMap .bt (extra: maintplan[octomap]).")] = None,
+        bt: Annotated[Optional[Path], typer.Option("--octomap", "--bt", help="Import an OctoMap .bt or .ot "
+                                                   "(extra: maintplan[octomap]).")] = None,
         simulate_cameras: Annotated[bool, typer.Option("--simulate-cameras", help="Render and fuse a synthetic depth "
                                                        "frame of every scene camera.")] = False,
         noise: Annotated[float, typer.Option("--noise", help="Depth noise of simulated cameras, std dev (m).")] = 0.002,
@@ -96,8 +97,9 @@ def register(app: typer.Typer) -> None:
         export_npy: Annotated[Optional[Path], typer.Option("--export-npy", help="Also write the occupancy as .npy "
                                                            "(uint8, 1 occupied).")] = None,
         export_binvox: Annotated[Optional[Path], typer.Option("--export-binvox", help="Also write a .binvox.")] = None,
-        export_bt: Annotated[Optional[Path], typer.Option("--export-bt", help="Also write an OctoMap .bt of the known "
-                                                          "voxels (extra: maintplan[octomap]).")] = None,
+        export_bt: Annotated[Optional[Path], typer.Option("--export-octomap", "--export-bt", help="Also write an "
+                                                          "OctoMap .bt (occupied/free) or .ot (exact log-odds) of the "
+                                                          "known voxels (extra: maintplan[octomap]).")] = None,
         unknown: Annotated[str, typer.Option("--unknown", help="occupied|free: unknown voxels in exports.")] = "occupied",
         seed: SeedOpt = 0,
         fmt: FormatOpt = None,
@@ -159,7 +161,7 @@ def register(app: typer.Typer) -> None:
             if export_bt is not None:
                 from maintplan_cli.mapping.octomap_io import bt_bytes
 
-                atomic_write_bytes(export_bt, bt_bytes(grid), forbid=forbid)
+                atomic_write_bytes(export_bt, bt_bytes(grid, full=export_bt.suffix.lower() == ".ot"), forbid=forbid)
             write_artifact(output, art, fmt=fmt)
             c = grid.counts()
             info(f"[green]voxel map[/] {list(grid.shape)} at {grid.resolution} m: {c['occupied']} occupied, "

@@ -101,3 +101,19 @@ def test_octomap_bt_round_trip(tmp_path):
     assert np.allclose(back.origin, g.origin) and back.shape == g.shape
     assert np.array_equal(back.known, g.known)
     assert np.array_equal(back.occupied(unknown="free"), g.occupied(unknown="free"))
+
+
+def test_octomap_ot_round_trip_keeps_log_odds(tmp_path):
+    pytest.importorskip("pyoctomap")
+    from maintplan_cli.mapping.fusion import integrate_points
+    from maintplan_cli.mapping.octomap_io import bt_bytes, read_bt
+
+    g = VoxelGrid.empty([-0.3, -0.3, 0.0], [0.3, 0.3, 0.4], 0.02)
+    rng = np.random.default_rng(5)
+    for _ in range(3):
+        integrate_points(g, rng.random((300, 3)) * [0.6, 0.6, 0.2] + [-0.3, -0.3, 0.0], [0.01, 0.02, 0.39])
+    g.known[0, 0, 0] = g.known[-1, -1, -1] = True
+    (tmp_path / "m.ot").write_bytes(bt_bytes(g, full=True))
+    back = read_bt(tmp_path / "m.ot")
+    assert back.shape == g.shape and np.array_equal(back.known, g.known)
+    assert np.array_equal(back.log_odds, g.log_odds)
