@@ -66,19 +66,21 @@ def register(app: typer.Typer) -> None:
             mp = read_artifact(mpset, MPSet)
             det, columns = read_detection_columns(detections)
             t_read = time.perf_counter() - t0
-            if assembly is None:
-                check_inputs(mpset, mp.inputs)
-                assembly_path = find_assembly(mpset, mp.inputs)
-                if assembly_path is None:
-                    raise InputError(f"{display(mpset)}: names no assembly model in its inputs (give --assembly)")
-            else:
-                assembly_path = assembly
-            geo = load_geometry(assembly_path)
             scene_art = None
             if scene is not None:
                 from maintplan_cli.artifacts.scene import Scene
 
                 scene_art = read_artifact(scene, Scene)
+            if assembly is None:
+                check_inputs(mpset, mp.inputs)
+                assembly_path = find_assembly(mpset, mp.inputs)
+                if assembly_path is None and scene_art is not None and scene_art.data.assembly is not None:
+                    assembly_path = Path(scene).resolve().parent / scene_art.data.assembly.model
+                if assembly_path is None:
+                    raise InputError(f"{display(mpset)}: names no assembly model in its inputs (give --assembly)")
+            else:
+                assembly_path = assembly
+            geo = load_geometry(assembly_path)
             from maintplan_cli.mp_plan.kb import load_kb
 
             knowledge = load_kb(kb)
