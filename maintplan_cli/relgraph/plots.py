@@ -1,8 +1,9 @@
 """``--plot DIR``: one PNG per component, the sphere and its disassembly space (paper Fig. 2-3).
 
-Grey dots are the Marsaglia samples S, coloured dots the allowed samples W_D,i, red
-arrows the allowed exact rays (a line or the edges of a fan, which no random sample
-can show), black arrows the free coordinate axes.
+Grey dots are the Marsaglia samples S, blue dots the allowed samples W_D,i, an orange
+arc the allowed part of a planar fan (dimension 2, which no random sample can hit),
+red arrows the exact extreme rays (an axis or the edges of a cone), black arrows the
+free coordinate axes.
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ import numpy as np
 
 from maintplan_cli.artifacts.relgraph import RelGraphData
 from maintplan_cli.errors import InputError
+from maintplan_cli.geometry.tol import DEFAULT
 
 #: grey background samples drawn per plot (enough to read the sphere, light files)
 BACKGROUND = 1500
@@ -44,6 +46,9 @@ def plot_component(data: RelGraphData, k: int, dirs: np.ndarray | None = None) -
     if len(allowed):
         a = samples[allowed][:: max(1, len(allowed) // BACKGROUND)]
         ax.scatter(a[:, 0], a[:, 1], a[:, 2], s=3, c="tab:blue", depthshade=False)
+    fan = _fan(data, k) if comp.space.summary.dimension == 2 else None
+    if fan is not None and len(fan):
+        ax.plot(fan[:, 0], fan[:, 1], fan[:, 2], ".", ms=2, color="tab:orange")
     for r in comp.space.extreme_rays:
         ax.quiver(0, 0, 0, *r, color="tab:red", linewidth=2, arrow_length_ratio=0.15)
     axis_vec = {"+x": (1, 0, 0), "-x": (-1, 0, 0), "+y": (0, 1, 0), "-y": (0, -1, 0), "+z": (0, 0, 1), "-z": (0, 0, -1)}
@@ -61,6 +66,34 @@ def plot_component(data: RelGraphData, k: int, dirs: np.ndarray | None = None) -
     fig.savefig(buf, format="png", metadata={"Software": None})
     plt.close(fig)
     return buf.getvalue()
+
+
+def _fan(data: RelGraphData, k: int) -> np.ndarray | None:
+    """Directions of a planar fan (dimension 2), which random samples cannot show: the
+    great circle through its exact rays, kept where the component's Eq. (1) allows it."""
+    from maintplan_cli.relgraph.sda import _constraints
+    from maintplan_cli.relgraph.verify import _masks
+
+    idx = data.components[k].space.indices.to_numpy()
+    exact = data.directions.to_numpy()[idx[idx >= data.n_samples]]
+    rays = np.concatenate([np.array(data.components[k].space.extreme_rays).reshape(-1, 3), exact])
+    normal = None
+    for i in range(len(rays)):
+        for j in range(i + 1, len(rays)):
+            c = np.cross(rays[i], rays[j])
+            if np.linalg.norm(c) > 1e-6:
+                normal = c / np.linalg.norm(c)
+                break
+        if normal is not None:
+            break
+    if normal is None:
+        return None
+    u = rays[0] / np.linalg.norm(rays[0])
+    v = np.cross(normal, u)
+    t = np.linspace(0.0, 2 * np.pi, 721)
+    circle = np.outer(np.cos(t), u) + np.outer(np.sin(t), v)
+    cons = _constraints(data.assembly)[data.components[k].id]
+    return circle[_masks(cons, circle, DEFAULT)]
 
 
 def plot_spaces(data: RelGraphData, out_dir: str | Path) -> list[Path]:
