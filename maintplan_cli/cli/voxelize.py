@@ -89,11 +89,11 @@ def register(app: typer.Typer) -> None:
                                                "assembly (off: only the cell, e.g. to plan up to contact).")] = True,
         cad_free: Annotated[bool, typer.Option("--cad-free/--cad-unknown", help="Voxels outside the CAD meshes are "
                                                "known free (else unknown until seen).")] = True,
-        p_hit: Annotated[float, typer.Option("--p-hit")] = 0.7,
-        p_miss: Annotated[float, typer.Option("--p-miss")] = 0.4,
-        clamp_min: Annotated[float, typer.Option("--clamp-min")] = 0.1192,
-        clamp_max: Annotated[float, typer.Option("--clamp-max")] = 0.971,
-        threshold: Annotated[float, typer.Option("--occupancy-threshold")] = 0.5,
+        p_hit: Annotated[float, typer.Option("--p-hit", help="Sensor model: P(occupied | hit) (OctoMap's).")] = 0.7,
+        p_miss: Annotated[float, typer.Option("--p-miss", help="P(occupied | ray passes).")] = 0.4,
+        clamp_min: Annotated[float, typer.Option("--clamp-min", help="Lower clamping probability.")] = 0.1192,
+        clamp_max: Annotated[float, typer.Option("--clamp-max", help="Upper clamping probability.")] = 0.971,
+        threshold: Annotated[float, typer.Option("--occupancy-threshold", help="Occupied iff P >= this.")] = 0.5,
         export_npy: Annotated[Optional[Path], typer.Option("--export-npy", help="Also write the occupancy as .npy "
                                                            "(uint8, 1 occupied).")] = None,
         export_binvox: Annotated[Optional[Path], typer.Option("--export-binvox", help="Also write a .binvox.")] = None,
