@@ -3,7 +3,8 @@
 The one place where the DSL meets the path planner's models: the map is read with
 the mapping stage's :class:`~maintplan_cli.mapping.grid.VoxelGrid`, its clearance
 field and the robot's kinematics and validity check come from ``pathplan``
-(:func:`~maintplan_cli.pathplan.robots.load_robot`, IK, the compiled two-stage
+(:func:`~maintplan_cli.pathplan.robots.load_robot` and its IK,
+:class:`~maintplan_cli.pathplan.collision.CollisionChecker`: the planners' two-stage
 sphere/box check). A TCP point is *unreachable* when it lies outside the map or no IK
 solution within the joint limits reaches it, in *collision* when the robot (a sphere
 of radius R for ``sphere:R``, the arm's spheres and boxes otherwise) overlaps an
@@ -50,12 +51,14 @@ class Replayer:
     def __init__(self, map_path, robot_spec: str, base: np.ndarray | None = None, unknown: str = "occupied",
                  contact_radius: float = CONTACT_RADIUS) -> None:
         from maintplan_cli.mapping.grid import VoxelGrid
+        from maintplan_cli.pathplan.collision import CollisionChecker
         from maintplan_cli.pathplan.robots import load_robot
         from maintplan_cli.pathplan.world import build_map
 
         grid = VoxelGrid.load(map_path)
         self.pmap = build_map(grid.occupied(unknown), grid.origin, grid.resolution, source=str(map_path))
         self.robot = load_robot(robot_spec, base=base)
+        self.checker = CollisionChecker(self.pmap, self.robot)
         self.spacing = 0.5 * grid.resolution
         self.contact_radius = contact_radius
         self.q = None  # warm start of the arm's IK: the previous configuration
@@ -80,35 +83,28 @@ class Replayer:
             i = int(np.argmin(inside))
             return Verdict("unreachable", i, f"TCP {np.round(pts[i], 4).tolist()} is outside the map", i)
         if self.robot.is_point:
-            if contact:
-                return Verdict("ok", checked=len(pts))
-            clear = self.pmap.clearance(pts)
-            bad = (clear <= self.robot.radius) & ~near
-            if bad.any():
-                i = int(np.argmax(bad))
-                return Verdict("collision", i, f"TCP {np.round(pts[i], 4).tolist()} is {max(clear[i], 0):.4f} m from "
-                               f"an obstacle (robot radius {self.robot.radius:g} m)", i)
-            return Verdict("ok", checked=len(pts))
-        Q = []
-        for i, p in enumerate(pts):
-            T = np.eye(4)
-            T[:3, 3] = p
-            try:
-                q = self.robot.ik(T, self.q, orientation=False)
-            except InputError:
-                return Verdict("unreachable", i, f"no IK solution reaches TCP {np.round(p, 4).tolist()}", i)
-            self.q = q
-            Q.append(q)
+            Q = pts
+        else:
+            Q = []
+            for i, p in enumerate(pts):
+                T = np.eye(4)
+                T[:3, 3] = p
+                try:
+                    q = self.robot.ik(T, self.q, orientation=False)
+                except InputError:
+                    return Verdict("unreachable", i, f"no IK solution reaches TCP {np.round(p, 4).tolist()}", i)
+                self.q = q
+                Q.append(q)
+            Q = np.asarray(Q, dtype=float)
         if contact:
             return Verdict("ok", checked=len(pts))
-        from maintplan_cli.pathplan.kernels_robot import valid_batch
-        from maintplan_cli.pathplan.model import env_tuple, robot_model
-
-        ok = valid_batch(np.asarray(Q, dtype=float), robot_model(self.robot), env_tuple(self.pmap))
-        ok = np.asarray(ok, dtype=bool) | near
+        ok = np.asarray(self.checker.check(Q), dtype=bool) | near
         if not ok.all():
             i = int(np.argmin(ok))
-            return Verdict("collision", i, f"the arm collides at TCP {np.round(pts[i], 4).tolist()}", i)
+            margin = float(self.checker.clearance(Q[i:i + 1])[0])
+            who = "the robot" if self.robot.is_point else "the arm"
+            return Verdict("collision", i, f"{who} collides at TCP {np.round(pts[i], 4).tolist()} "
+                           f"(clearance {margin:.4f} m)", i)
         return Verdict("ok", checked=len(pts))
 
 
