@@ -121,6 +121,7 @@ def solve_sequence_dp(
     layers: list[tuple[np.ndarray, np.ndarray]] = [(lasts, np.array([-1], dtype=np.int64))]
     expanded = generated = 0
     rate = RATE_GUESS / n  # each child costs one O(n) bound
+    measured = 0.0
     for _t in range(1, n - 1):
         budget = 2**62
         if time_limit is not None:
@@ -136,8 +137,11 @@ def solve_sequence_dp(
         )
         took = time.perf_counter() - ts
         generated += int(gen)
-        if gen > 1000 and took > 1e-3:
-            rate = gen / took  # generated children per second, measured on the last layer
+        if gen > 1000 and took > 5e-3:
+            # generated children per second; the best layer so far, as a slow layer is more
+            # often a hiccup of a shared machine than a change of pace
+            measured = max(measured, gen / took)
+            rate = measured
         if overflow:
             lb = _frontier_bound(K, c, masks, lasts, gs, bd, inc_cost, root)
             why = "time limit" if overflow == 2 else f"more than {max_states} states in a layer"

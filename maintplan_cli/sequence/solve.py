@@ -33,7 +33,7 @@ LS_PER_NODE = 0.004
 # goes to the local search instead.
 DP_MAX_AUTO = 40
 # Share of the time left that the DP may spend trying to prove (the rest goes back to the LS).
-DP_SHARE = 0.5
+DP_SHARE = 0.8
 
 
 @dataclass
