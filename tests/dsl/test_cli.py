@@ -34,6 +34,10 @@ def test_compile_check_run_round_trip(valve, tmp_path):
     art = json.loads(trace.read_text())
     assert art["kind"] == "maintplan.trace" and art["data"]["outcome"] == "completed" and art["data"]["dry_run"]
     assert runner.invoke(app, ["validate", str(trace)]).exit_code == 0
+    again = tmp_path / "trace2.json"
+    assert _invoke("--run", out, "--trace", again, "--dry-run", valve["voxelmap"]).exit_code == 0
+    strip = lambda p: json.loads(p.read_text())["data"]  # noqa: E731 - the envelope differs only in its own path
+    assert strip(again) == strip(trace)
 
 
 def test_check_reports_every_error_with_caret_and_exit_1(valve_program):
