@@ -71,8 +71,7 @@ def plot_component(data: RelGraphData, k: int, dirs: np.ndarray | None = None) -
 def _fan(data: RelGraphData, k: int) -> np.ndarray | None:
     """Directions of a planar fan (dimension 2), which random samples cannot show: the
     great circle through its exact rays, kept where the component's Eq. (1) allows it."""
-    from maintplan_cli.relgraph.sda import _constraints
-    from maintplan_cli.relgraph.verify import _masks
+    from maintplan_cli.relgraph.sda import _constraints, membership
 
     idx = data.components[k].space.indices.to_numpy()
     exact = data.directions.to_numpy()[idx[idx >= data.n_samples]]
@@ -93,7 +92,7 @@ def _fan(data: RelGraphData, k: int) -> np.ndarray | None:
     t = np.linspace(0.0, 2 * np.pi, 721)
     circle = np.outer(np.cos(t), u) + np.outer(np.sin(t), v)
     cons = _constraints(data.assembly)[data.components[k].id]
-    return circle[_masks(cons, circle, DEFAULT)]
+    return circle[membership(cons, circle, DEFAULT)]
 
 
 def plot_spaces(data: RelGraphData, out_dir: str | Path) -> list[Path]:

@@ -251,6 +251,24 @@ def _space(
     return dof, sdof
 
 
+def membership(cons: _Constraints, dirs: np.ndarray, tol: Tolerances = DEFAULT) -> np.ndarray:
+    """Membership of any ``dirs`` (m, 3) in a component's space under ``tol`` (Eq. 1, exact test).
+
+    Used for directions outside the stored set (the verify sweep's relaxed test, the
+    arc of a planar fan in the plots).
+    """
+    mask = np.ones(len(dirs), dtype=bool)
+    normals = [s.e for s in cons.subspaces if s.kind == HALFSPACE]
+    if normals:
+        mask &= halfspaces_mask(dirs, np.array(normals), tol)
+    for s in cons.subspaces:
+        if s.kind == AXIS:
+            mask &= axis_mask(dirs, s.e, s.both_ways, tol)
+        elif s.kind == NONE:
+            mask[:] = False
+    return mask
+
+
 def analyze_components(
     assembly: AssemblyData,
     directions: DirectionIndex | np.ndarray,

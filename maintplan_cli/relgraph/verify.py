@@ -66,22 +66,6 @@ def _geometric_assembly(data: RelGraphData):
     return data.assembly.model_copy(update={"connections": cons})
 
 
-def _masks(cons, dirs: np.ndarray, tol: Tolerances) -> np.ndarray:
-    """Membership of ``dirs`` in the component's space under ``tol`` (Eq. 1, exact test)."""
-    from maintplan_cli.relgraph.subspace import AXIS, HALFSPACE, NONE, axis_mask, halfspaces_mask
-
-    mask = np.ones(len(dirs), dtype=bool)
-    normals = [s.e for s in cons.subspaces if s.kind == HALFSPACE]
-    if normals:
-        mask &= halfspaces_mask(dirs, np.array(normals), tol)
-    for s in cons.subspaces:
-        if s.kind == AXIS:
-            mask &= axis_mask(dirs, s.e, s.both_ways, tol)
-        elif s.kind == NONE:
-            mask[:] = False
-    return mask
-
-
 def verify_relation_graph(
     data: RelGraphData,
     meshes: dict,
@@ -106,7 +90,7 @@ def verify_relation_graph(
     """
     import fcl
 
-    from maintplan_cli.relgraph.sda import _constraints
+    from maintplan_cli.relgraph.sda import _constraints, membership
 
     geo = _geometric_assembly(data)
     cons = _constraints(geo)
@@ -138,8 +122,8 @@ def verify_relation_graph(
         c = cons[cid]
         own_rays = [np.array(r) for r in data.components[[x.id for x in data.components].index(cid)].space.extreme_rays]
         test = np.concatenate([AXIS_RAYS, np.array(own_rays).reshape(-1, 3), pick])
-        strict = _masks(c, test, tol)
-        loose = _masks(c, test, relaxed)
+        strict = membership(c, test, tol)
+        loose = membership(c, test, relaxed)
         start_hit = hits(np.zeros(3))
         allowed_colliding = forbidden_free = blocked_far = n_tested = 0
         free_axes = []
