@@ -36,8 +36,7 @@ def test_compile_check_run_round_trip(valve, tmp_path):
     assert runner.invoke(app, ["validate", str(trace)]).exit_code == 0
     again = tmp_path / "trace2.json"
     assert _invoke("--run", out, "--trace", again, "--dry-run", valve["voxelmap"]).exit_code == 0
-    strip = lambda p: json.loads(p.read_text())["data"]  # noqa: E731 - the envelope differs only in its own path
-    assert strip(again) == strip(trace)
+    assert again.read_bytes() == trace.read_bytes()  # same program and map: byte-identical trace
 
 
 def test_check_reports_every_error_with_caret_and_exit_1(valve_program):
