@@ -197,6 +197,8 @@ def run_command(path: Path, *, trace_out: Path | None = None, map_path: Path | N
         robot = result.program.header.value("robot")
         if "robot" in result.context.files:  # a robot file named in the header: relative to the program
             robot = str(result.context.files["robot"])
+        elif robot is None and result.context.artifacts.get("scene") is not None:
+            robot = result.context.artifacts["scene"].data.robot
     replayer = None
     if map_path is not None:
         if robot is None:
