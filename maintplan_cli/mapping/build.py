@@ -1,8 +1,9 @@
 """``voxelize`` as a library call: combine a scene, meshes, imports and scans into one voxel map.
 
 Which grid: the scene's workspace box and resolution; else an explicit ``box`` and
-``resolution``; else the first imported grid (``.npy``/``.binvox``). Imports given with
-another grid are resampled at its voxel centres. Then CAD meshes are rasterised, then
+``resolution``; else the first imported grid (``.npy``/``.binvox``/OctoMap). Imports given
+with another grid are resampled at its voxel centres. Then CAD meshes are rasterised
+(occupied over everything; with ``cad_free`` the voxels still unknown become free), then
 scans are fused in the order given.
 """
 
@@ -109,16 +110,16 @@ def build_voxel_map(spec: MapSpec, rng: np.random.Generator | None = None) -> tu
         grid, bt_grid = bt_grid, None
     else:
         raise InputError("no map to build: give --scene, --box with --resolution, --npy, --binvox or --bt")
-    for occ, org, res in imports:
-        resample_into(grid, occ, org, res)
-    if bt_grid is not None:
-        resample_into(grid, bt_grid.occupied(unknown="free"), bt_grid.origin, bt_grid.resolution, bt_grid.known)
-
     meshes = scene_meshes(scene, spec.scene, rep, assembly=spec.assembly) if scene is not None else []
     for p in spec.meshes:
         meshes.append((p.stem, load_mesh(p, spec.mesh_unit)))
         rep.files.append(p)
-    if meshes:
+    # imports are kept where they are known; CAD occupies its voxels over them
+    for occ, org, res in imports:
+        resample_into(grid, occ, org, res)
+    if bt_grid is not None:
+        resample_into(grid, bt_grid.occupied(unknown="free"), bt_grid.origin, bt_grid.resolution, bt_grid.known)
+    if meshes or scene is not None:  # a scene is the CAD model of the cell, even without meshes
         rasterise(grid, meshes, rep, cad_free=spec.cad_free)
     if spec.cameras:
         if scene is None or not scene.data.cameras:

@@ -104,7 +104,8 @@ def _check_inside(name: str, mesh, lo: np.ndarray, hi: np.ndarray, rep: MapRepor
 
 
 def rasterise(grid: VoxelGrid, meshes, report: MapReport, *, cad_free: bool = True) -> np.ndarray:
-    """Mark the meshes' voxels occupied in ``grid``; with ``cad_free`` the other voxels become known free."""
+    """Mark the meshes' voxels occupied in ``grid``; with ``cad_free`` the other voxels that are still
+    unknown become known free (an import or a scan already in the grid is kept)."""
     from maintplan_cli.mapping.voxelize_mesh import voxelize_mesh
 
     lo, hi = grid.bounds
@@ -114,7 +115,7 @@ def rasterise(grid: VoxelGrid, meshes, report: MapReport, *, cad_free: bool = Tr
         if _check_inside(name, mesh, lo, hi, report):
             occ |= voxelize_mesh(mesh, grid.origin, grid.resolution, grid.shape)
     if cad_free:
-        grid.set_free(~occ)
+        grid.set_free(~occ & ~grid.known)
     grid.set_occupied(occ)
     return occ
 

@@ -157,3 +157,15 @@ def test_valve_scene_rasterises_the_placed_assembly(tmp_path, samples):
     assert np.all(np.abs(centres[:, 0] - 0.45) < 0.1) and centres[:, 2].min() >= 0.0
     roles = {r.role for r in read_artifact(with_asm, VoxelMap).inputs}
     assert {"scene", "mesh"} <= roles  # the component meshes and the model are recorded
+
+
+def test_import_into_a_scene_grid_is_resampled(tmp_path):
+    scene = small_scene(tmp_path, static=[])
+    occ = np.zeros((4, 3, 3), np.uint8)
+    occ[0, 0, 0] = 1  # one 0.1 m voxel at the corner = 5 x 5 x 5 voxels of 0.02 m
+    np.save(tmp_path / "g.npy", occ)
+    r = runner.invoke(app, ["voxelize", "--scene", str(scene), "--npy", str(tmp_path / "g.npy"), "--origin", "0,0,0",
+                            "--resolution", "0.1", "-o", str(tmp_path / "m.json"), "--json"])
+    assert r.exit_code == 0, r.stderr
+    c = json.loads(r.stdout)["counts"]
+    assert c == {"occupied": 125, "free": 20 * 15 * 15 - 125, "unknown": 0}
