@@ -168,6 +168,12 @@ def enabled_stages(data: Any, available: set[str]) -> set[str]:
 _GROUPS: dict[int, Any] = {}
 
 
+def use_group(app: Any, group: Any) -> None:
+    """Reuse the click group typer already built for this invocation (``ctx.find_root().command``)."""
+    if hasattr(group, "commands"):
+        _GROUPS.setdefault(id(app), group)
+
+
 def click_group(app: Any) -> Any:
     """The click group of the typer app, built once (building it costs tens of ms)."""
     import typer
