@@ -11,6 +11,7 @@ from __future__ import annotations
 import json
 import math
 from dataclasses import dataclass
+from itertools import chain
 from pathlib import Path
 from typing import Any, Literal
 
@@ -231,21 +232,15 @@ def parse_frames(doc: Any, where: str) -> FrameColumns:
         if not isinstance(dets, list):
             raise ArtifactError(f"{where}: frame {k} (t={t:g} s): detections must be a list")
         n0 = len(comp)
-        try:  # fast path: comprehensions over well-formed detections
+        try:  # fast path: comprehensions over well-formed detections; lengths are checked by numpy below
             if not all(type(d) is dict and d.keys() <= _DET_KEYS for d in dets):
                 raise TypeError
             names = [d["component"] for d in dets]
-            if not all(type(c) is str for c in names):
-                raise TypeError
             poses = [d.get("pose") for d in dets]
-            for q in poses:
-                if q is not None and not (type(q) is dict and q.keys() <= _POSE_KEYS):
-                    raise TypeError
+            if not all(q is None or (type(q) is dict and q.keys() <= _POSE_KEYS) for q in poses):
+                raise TypeError
             pp = [_ORIGIN if q is None else q.get("position", _ORIGIN) for q in poses]
             pq = [_IDENTITY if q is None else q.get("quaternion", _IDENTITY) for q in poses]
-            if not all(type(a) is list and len(a) == 3 for a in pp) or not all(
-                    type(b) is list and len(b) == 4 for b in pq):
-                raise TypeError
         except (TypeError, KeyError):
             _frame_problem(dets, where, k, t)
             raise  # pragma: no cover - _frame_problem always raises
@@ -281,13 +276,17 @@ def parse_frames(doc: Any, where: str) -> FrameColumns:
     if bad.any():
         i = int(np.argmax(bad))
         raise ArtifactError(f"{at(i)}: p = {P[i]:g} is outside (0, 1) (write a probability strictly between 0 and 1)")
-    try:
-        X = np.asarray(pos, dtype=float)
-        Q = np.asarray(quat, dtype=float)
+    if not all(type(c) is str for c in comp):
+        i = next(i for i, c in enumerate(comp) if type(c) is not str)
+        raise ArtifactError(f"{where}: frame {frame[i]}: a detection's component must be a string id, got {comp[i]!r}")
+    try:  # lengths first (cheap), then a flat fromiter: ~2.5x faster than np.asarray on nested lists
+        if set(map(len, pos)) - {3} or set(map(len, quat)) - {4}:
+            raise ValueError
+        X = np.fromiter(chain.from_iterable(pos), dtype=float, count=3 * len(pos)).reshape(-1, 3)
+        Q = np.fromiter(chain.from_iterable(quat), dtype=float, count=4 * len(quat)).reshape(-1, 4)
     except (TypeError, ValueError):
         i = next(i for i in range(len(pos)) if has[i] and _pose_problem({"position": pos[i], "quaternion": quat[i]}))
         raise ArtifactError(f"{at(i)}: {_pose_problem({'position': pos[i], 'quaternion': quat[i]})}") from None
-    X, Q = X.reshape(-1, 3), Q.reshape(-1, 4)
     bad = ~np.isfinite(X).all(axis=1) | ~np.isfinite(Q).all(axis=1) | (np.abs(np.linalg.norm(Q, axis=1) - 1.0) > 1e-3)
     if bad.any():
         i = int(np.argmax(bad))
