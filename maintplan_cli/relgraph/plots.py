@@ -71,7 +71,7 @@ def plot_component(data: RelGraphData, k: int, dirs: np.ndarray | None = None) -
 def _fan(data: RelGraphData, k: int) -> np.ndarray | None:
     """Directions of a planar fan (dimension 2), which random samples cannot show: the
     great circle through its exact rays, kept where the component's Eq. (1) allows it."""
-    from maintplan_cli.relgraph.sda import _constraints, membership
+    from maintplan_cli.relgraph.constraints import _constraints, membership
 
     idx = data.components[k].space.indices.to_numpy()
     exact = data.directions.to_numpy()[idx[idx >= data.n_samples]]

@@ -90,7 +90,7 @@ def verify_relation_graph(
     """
     import fcl
 
-    from maintplan_cli.relgraph.sda import _constraints, membership
+    from maintplan_cli.relgraph.constraints import _constraints, membership
 
     geo = _geometric_assembly(data)
     cons = _constraints(geo)
