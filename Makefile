@@ -11,7 +11,7 @@ OUT ?= demo_out
 $(STAMP): pyproject.toml
 	@test -x $(BIN)/python || $(PY) -m venv $(VENV)
 	$(BIN)/python -m pip install -q --upgrade pip
-	$(BIN)/python -m pip install -q -e '.[dev,urdf]'
+	$(BIN)/python -m pip install -q -e '.[dev,urdf,dask]'
 	@touch $(STAMP)
 
 install: $(STAMP)
