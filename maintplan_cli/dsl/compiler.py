@@ -56,7 +56,8 @@ def _paths_by_primitive(paths) -> tuple[dict[str, str], dict[str, str], list[str
 
 def compile_program(sequence, mpset, *, paths=None, beliefs=None, files: dict[str, str] | None = None,
                     robot: str | None = None, name: str | None = None, guard: float | None = 0.9,
-                    retry: int = 0, retry_ops: tuple[str, ...] = ("twist",), source: str = "sequence") -> ast.Program:
+                    retry: int = 0, retry_ops: tuple[str, ...] = ("twist",), source: str = "sequence",
+                    tool_descriptions: dict[str, str] | None = None) -> ast.Program:
     """Build the program of a sequenced primitive set.
 
     Parameters
@@ -78,6 +79,8 @@ def compile_program(sequence, mpset, *, paths=None, beliefs=None, files: dict[st
         Robot spec for the header (``sphere:R``, ``ur5``, a DH YAML or URDF path).
     retry : int
         Wrap primitives whose op is in ``retry_ops`` in ``retry N { }`` (0 = never).
+    tool_descriptions : dict, optional
+        Tool name -> description for the tool declarations (from the knowledge base).
 
     Returns
     -------
@@ -113,7 +116,8 @@ def compile_program(sequence, mpset, *, paths=None, beliefs=None, files: dict[st
     for prim in prims:
         if prim.tool not in tools:
             tools.append(prim.tool)
-    decls += [ast.ToolDecl(name=_n(t)) for t in tools]
+    descriptions = tool_descriptions or {}
+    decls += [ast.ToolDecl(name=_n(t), description=descriptions.get(t)) for t in tools]
     for prim in prims:
         a, b = _pose_names(prim)
         decls.append(ast.PoseDecl(name=_n(a), position=ast.Vector(_r(prim.pose.approach))))

@@ -108,7 +108,8 @@ def compile_command(sequence: Path, out: Path, *, paths: Path | None = None, mps
         if p is not None:
             files[key] = Path(os.path.relpath(Path(p).resolve(), base)).as_posix()
     text = compile_text(seq.data, mp.data, paths=pa.data if pa else None, beliefs=bel.data if bel else None,
-                        files=files, robot=robot, guard=guard, retry=retry, source=Path(sequence).name)
+                        files=files, robot=robot, guard=guard, retry=retry, source=Path(sequence).name,
+                        tool_descriptions=tool_descriptions(mp, mpset))
     from maintplan_cli.dsl.checker import check_program, render_issues
 
     result = check_program(text, base_dir=base)
@@ -123,6 +124,30 @@ def compile_command(sequence: Path, out: Path, *, paths: Path | None = None, mps
     guarded = bool(result.program.body) and isinstance(result.program.body[0], Guard)
     return {"program": str(out), "statements": count_statements(result.program), "guarded": guarded,
             "paths": paths is not None, "seed": seed}
+
+
+def tool_descriptions(mp, mpset_path: Path) -> dict[str, str]:
+    """Descriptions of the mpset's tools from the knowledge base it was planned with."""
+    from maintplan_cli.errors import MaintplanError
+
+    spec = (mp.params or {}).get("kb", "default")
+    try:
+        from maintplan_cli.mp_plan.kb import load_kb
+
+        path = None
+        if spec not in (None, "default"):
+            path = Path(str(spec))
+            if not path.is_absolute() and not path.exists():
+                path = Path(mpset_path).resolve().parent / path
+        kb = load_kb(path)
+    except (MaintplanError, ImportError, OSError):
+        return {}  # descriptions are a courtesy: a program without them is as valid
+    out = {}
+    for p in mp.data.primitives:
+        ts = kb.spec(p.tool)
+        if ts is not None and getattr(ts, "description", None):
+            out[p.tool] = ts.description
+    return out
 
 
 def count_statements(program) -> int:

@@ -13,10 +13,10 @@ robot "ur5";
 target valve;
 units m, N, Nm, rad;
 
-tool gr.ah;
-tool sd.M4;
-tool gr.3f;
-tool gr.2f;
+tool gr.ah "air-hose gripper: presses the push-in collet and pulls";
+tool sd.M4 "screwdriver with the bit for that metric thread";
+tool gr.3f "three-finger centric gripper for screws and pins";
+tool gr.2f "two-finger parallel gripper";
 
 pose airhose_3.pull.approach = [0.018, 0.01, 0.07];
 pose airhose_3.pull.target = [0.018, 0.01, 0.09];
