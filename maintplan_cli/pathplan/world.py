@@ -106,7 +106,10 @@ def build_map(occupied, origin, resolution, *, s_max: float | None = None, rho_l
     if occ.ndim != 3 or min(occ.shape) < 1:
         raise InputError(f"{source or 'map'}: occupancy must be a non-empty 3-D grid, got shape {list(occ.shape)}")
     res = float(resolution)
-    edt = ndimage.distance_transform_edt(~occ).astype(np.float32) * np.float32(res)
+    if occ.any():
+        edt = ndimage.distance_transform_edt(~occ).astype(np.float32) * np.float32(res)
+    else:  # scipy's EDT is undefined without a background voxel: nothing is near anything
+        edt = np.full(occ.shape, 1e6, np.float32)
     clear = np.ascontiguousarray(edt - np.float32(0.5 * res))
     if leaves is None:
         s_max = default_s_max(occ.shape, res, max_depth) if s_max is None else float(s_max)

@@ -37,6 +37,9 @@ def _ompl(pm, start, goal, radius, rng_range, runs):
     """OMPL RRTConnect, Python validity checker with the README's rule."""
     from ompl import base as ob
     from ompl import geometric as og
+    from ompl import util as ou
+
+    ou.setLogLevel(ou.LogLevel.LOG_WARN)
 
     lo, hi = pm.bounds
     clear, origin, res, shape = pm.clear, pm.origin, pm.resolution, np.asarray(pm.shape)
@@ -45,7 +48,7 @@ def _ompl(pm, start, goal, radius, rng_range, runs):
         i, j, k = int((s[0] - origin[0]) / res), int((s[1] - origin[1]) / res), int((s[2] - origin[2]) / res)
         if s[0] < lo[0] or s[1] < lo[1] or s[2] < lo[2] or i >= shape[0] or j >= shape[1] or k >= shape[2]:
             return False
-        return clear[i, j, k] > radius
+        return bool(clear[i, j, k] > radius)
 
     space = ob.RealVectorStateSpace(3)
     b = ob.RealVectorBounds(3)
@@ -54,11 +57,10 @@ def _ompl(pm, start, goal, radius, rng_range, runs):
         b.setHigh(a, float(hi[a]) - 1e-9)
     space.setBounds(b)
     ts, ok = [], 0
-    for k in range(runs):
-        ob.RNG.setSeed(k + 1) if hasattr(ob.RNG, "setSeed") else None
+    for _ in range(runs):
         ss = og.SimpleSetup(space)
-        ss.setStateValidityChecker(ob.StateValidityCheckerFn(valid))
-        st, gl = ob.State(space), ob.State(space)
+        ss.setStateValidityChecker(valid)
+        st, gl = space.allocState(), space.allocState()
         for a in range(3):
             st[a], gl[a] = float(start[a]), float(goal[a])
         ss.setStartAndGoalStates(st, gl)

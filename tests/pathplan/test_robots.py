@@ -1,0 +1,88 @@
+"""Robots: published DH forward kinematics, IK round trips, DH YAML and URDF loading."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from maintplan_cli.errors import InputError
+from maintplan_cli.pathplan.robots import load_robot, rot_z
+
+
+def test_ur5_and_panda_zero_pose():
+    T = load_robot("ur5").fk(np.zeros((1, 6)))[0]
+    # standard DH UR5 at q = 0: x = a2 + a3, y = -(d4 + d6), z = d1 - d5
+    np.testing.assert_allclose(T[:3, 3], [-0.81725, -0.19145, -0.005491], atol=1e-6)
+    P = load_robot("panda").fk(np.zeros((1, 7)))[0]
+    np.testing.assert_allclose(P[:3, 3], [0.088, 0.0, 0.926], atol=1e-6)  # Franka's flange at q = 0
+
+
+@pytest.mark.parametrize("spec", ["ur5", "panda"])
+def test_ik_round_trip_warm_started(spec):
+    r = load_robot(spec)
+    rng = np.random.default_rng(0)
+    lo, hi = r.limits[:, 0], r.limits[:, 1]
+    for _ in range(3):
+        q = np.clip(rng.uniform(-1.5, 1.5, r.dof), lo + 0.1, hi - 0.1)
+        T = r.fk(q)[0]
+        q0 = np.clip(q + rng.normal(0, 0.1, r.dof), lo, hi)
+        qi = r.ik(T, q0)
+        np.testing.assert_allclose(r.fk(qi)[0][:3, 3], T[:3, 3], atol=2e-4)
+
+
+def test_ik_unreachable_is_an_input_error():
+    r = load_robot("ur5")
+    T = np.eye(4)
+    T[:3, 3] = [3.0, 0, 0]
+    with pytest.raises(InputError, match="no IK solution"):
+        r.ik(T, orientation=False)
+
+
+def test_vectorised_fk_matches_single():
+    r = load_robot("ur5")
+    Q = np.random.default_rng(1).uniform(-3, 3, (50, 6))
+    batch = r.fk(Q)
+    np.testing.assert_allclose(batch[7], r.fk(Q[7])[0])
+
+
+def test_dh_yaml_loads_and_bad_rows_name_the_line(tmp_path: Path):
+    good = tmp_path / "arm.yaml"
+    good.write_text("name: arm\nconvention: modified\ndh:\n  - [0, 0, 0.3, 0, -3, 3]\n  - [0.4, 0, 0, 0, -3, 3, 0.04]\n"
+                    "tool_length: 0.1\n")
+    r = load_robot(str(good))
+    assert r.dof == 2 and r.name == "arm"
+    np.testing.assert_allclose(r.fk(np.zeros((1, 2)))[0][:3, 3], [0.4, 0, 0.4], atol=1e-9)
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("convention: standard\ndh:\n  - [0, 0, 0.3, 0, -3, 3]\n  - [0.4, 0, 0, 0, -3]\n")
+    with pytest.raises(InputError, match=r"bad.yaml:4: dh row 2 has 5 columns"):
+        load_robot(str(bad))
+
+
+def _erd_urdf(name: str) -> Path:
+    pytest.importorskip("yourdfpy")
+    import sys
+
+    for base in map(Path, sys.path):
+        p = base / "cmeel.prefix" / "share" / "example-robot-data" / "robots" / name
+        if p.exists():
+            return p
+    pytest.skip("example-robot-data not installed")
+
+
+def test_urdf_ur5_matches_dh_up_to_the_base_turn():
+    u = load_robot(str(_erd_urdf("ur_description/urdf/ur5_robot.urdf")))
+    d = load_robot("ur5")
+    Q = np.random.default_rng(2).uniform(-2, 2, (5, 6))
+    # ROS's UR description turns base_link by pi about z relative to the DH base
+    np.testing.assert_allclose(u.fk(Q)[:, :3, 3], (rot_z(np.pi)[:3, :3] @ d.fk(Q)[:, :3, 3].T).T, atol=1e-4)
+    assert len(u.spheres) > 6 and len(u.box_half) == 6
+
+
+def test_bad_urdf_is_an_input_error(tmp_path: Path):
+    pytest.importorskip("yourdfpy")
+    p = tmp_path / "broken.urdf"
+    p.write_text("<robot name='x'><link name='a'/><joint name='j' type='revolute'>\n<parent link='a'/>")
+    with pytest.raises(InputError, match="broken.urdf"):
+        load_robot(str(p))
