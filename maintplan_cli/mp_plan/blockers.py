@@ -9,9 +9,8 @@ import numpy as np
 
 from maintplan_cli.geometry.sphere import AXIS_RAYS
 from maintplan_cli.mp_plan.query import Answer, RelationQuery, State, dedupe_rays, unit
-from maintplan_cli.mp_plan.rewrite import unscrew_features
 from maintplan_cli.relgraph import classify as cl
-from maintplan_cli.relgraph.subspace import AXIS, HALFSPACE, axis_mask, get_sub_space, halfspaces_mask
+from maintplan_cli.relgraph.subspace import axis_mask, halfspaces_mask
 
 
 def group_query(q: RelationQuery, members: list[str], state: State) -> Answer:
@@ -56,29 +55,47 @@ def blocker_sets(q: RelationQuery, cid: str, state: State) -> list[frozenset[str
     -----
     For a direction d, the neighbours whose side of the connection excludes d are
     B(d); removing B(d) frees d. The minimal sets among all B(d) are the ways to free
-    the component (a set cover read off the per-side masks, one bit per neighbour).
-    The component's candidate rays suffice: the half-spaces are closed, so every
-    direction on the boundary of an open cell of their arrangement is excluded by
+    the component (a set cover read off the per-side ray bitsets, one bit per
+    neighbour). The component's candidate rays suffice: the half-spaces are closed, so
+    every direction on the boundary of an open cell of their arrangement is excluded by
     at most the neighbours that exclude the cell, and the cell's boundary holds a
     candidate ray (a cross product of two of its normals, or the normal itself when
     only one plane bounds it); axis constraints are candidate rays themselves.
+    Cached per state key (the component's removed neighbours and unscrewed partners).
     """
-    act = q.active_sides(cid, state)
+    key = q.state_key(cid, state)
+    got = q.blockers.get(key)
+    if got is not None:
+        return got
+    _, rem, uns = key
+    act = q._active(cid, rem, uns)
     if not act:
-        return [frozenset()]
+        q.blockers[key] = out = [frozenset()]
+        return out
+    c = q.compiled(cid)
     partners = [q.sides[cid][k].partner for k, _ in act]
-    if len(act) > 62:  # codes are int64 bit sets
-        return [frozenset(partners)]
-    code = np.zeros(len(q.candidate_rays(cid)), dtype=np.int64)
-    for bit, (k, u) in enumerate(act):
-        code |= (~q.side_geom(cid, k, u).rays).astype(np.int64) << bit
-    sets = [frozenset(p for b, p in enumerate(partners) if (int(c) >> b) & 1) for c in set(code.tolist())]
+    full = (1 << len(c.rays)) - 1
+    # rays grouped by the sides that exclude them: split the ray set side by side
+    groups: dict[int, int] = {full: 0}  # ray bitset -> bitset of the excluding sides
+    for bit, a in enumerate(act):
+        m = c.side_rays[a]
+        nxt: dict[int, int] = {}
+        for rays, code in groups.items():
+            inside, outside = rays & m, rays & ~m
+            if inside:
+                nxt[inside] = code
+            if outside:
+                nxt[outside] = code | (1 << bit)
+        groups = nxt
+    sets = [frozenset(p for b, p in enumerate(partners) if (code >> b) & 1) for code in set(groups.values())]
     sets.sort(key=lambda s: (len(s), sorted(s)))
     minimal: list[frozenset[str]] = []
     for s in sets:
         if not any(m <= s for m in minimal):
             minimal.append(s)
+    q.blockers[key] = minimal
     return minimal
+
 
 def blocked_directions(q: RelationQuery, cid: str, partner: str, state: State) -> str:
     """Words for what ``partner``'s relation leaves ``cid`` (for explanations)."""
@@ -112,17 +129,10 @@ def axis_name(e: np.ndarray, both: bool = False) -> str:
 
 def side_allows(q: RelationQuery, cid: str, partner: str, unscrewed: set[str], d: np.ndarray) -> bool:
     """Does ``partner``'s relation to ``cid`` allow the direction ``d`` (unit)?"""
-    ok = True
-    for s in q.sides[cid]:
+    for k, s in enumerate(q.sides[cid]):
         if s.partner != partner:
             continue
         u = s.screwed and (cid in unscrewed or partner in unscrewed)
-        for ff in unscrew_features(s.features) if u else s.features:
-            sub = get_sub_space(ff.ssr, ff.fg, ff.origin, unit(ff.axis), blind=ff.blind, sign=s.sign)
-            if sub.kind == HALFSPACE:
-                ok &= bool(halfspaces_mask(d[None, :], sub.e[None, :], q.tol)[0])
-            elif sub.kind == AXIS:
-                ok &= bool(axis_mask(d[None, :], sub.e, sub.both_ways, q.tol)[0])
-            else:
-                ok = False
-    return ok
+        if not q.side_allows(cid, k, u, d):
+            return False
+    return True

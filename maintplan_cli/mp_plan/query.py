@@ -4,34 +4,43 @@ After every primitive the relational model changes: a ``pull`` removes the compo
 and with it its connections; a ``twist`` that unscrews a part rewrites its ``screwed``
 features as ``concentric`` ones on the same axis. :class:`RelationQuery` answers, for
 a component in such a modified model, Eq. (1) and the sdof rule of the relation graph
-stage: the cells of ``relgraph.subspace.get_sub_space`` (vectorised over a component's
-features, with that module's tolerance tests), ``relgraph.classify.dimension`` and
-``classify``, over the relation graph's stored direction set.
+stage: the cells of ``relgraph.subspace.get_sub_space`` with that module's tolerance
+tests, ``relgraph.classify.dimension`` and ``classify``, over the relation graph's
+stored direction set.
 
-It caches, per component side (one connection seen from one end), the boolean masks
-over the direction set, so a re-query is an AND of a few masks: O(n) per side, not a
-rebuild of the whole model. The same per-side masks tell which neighbours block which
-directions (:meth:`RelationQuery.blocker_sets`), which the planner needs to choose the
-parts to remove first. ``tests/mp_plan/test_query.py`` checks the answers against
-``relgraph.sda.analyze_components`` on rebuilt models.
+How a re-query stays cheap
+--------------------------
+* Each component is compiled once (:mod:`maintplan_cli.mp_plan.cells`): its candidate
+  rays, its distinct cells and, per side (one connection seen from it, as modelled and
+  with the screw twisted out), the cells it contributes and the rays it allows, all as
+  Python ``int`` bitsets.
+* A component's answer depends only on which of *its* neighbours are gone and which of
+  its screwed partners are twisted out, so the cache key is the component and those two
+  small sets (``neighbours & removed``): a ``pull`` invalidates nothing but the answers
+  of the removed part's neighbours, because only their keys change.
+* On a miss the allowed rays are the AND of the active sides' ray bitsets, and the
+  rank of Eq. (1)'s set is cached per distinct *cell set* (the OR of the sides' cell
+  bitsets), which many states share: removing a neighbour whose cells another
+  neighbour repeats changes nothing.
+
+``tests/mp_plan/test_query.py`` checks the answers against
+``relgraph.sda.analyze_components`` on rebuilt models (samples, random states).
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from maintplan_cli.artifacts.assembly import AssemblyData, Component, Feature
-from maintplan_cli.geometry.sphere import AXIS_RAYS, ray_keys
+from maintplan_cli.geometry.sphere import ray_keys
 from maintplan_cli.geometry.tol import DEFAULT, Tolerances
+from maintplan_cli.mp_plan.cells import AXIS, HALF, SCREW, Compiled, compile_component
 from maintplan_cli.mp_plan.rewrite import rewrite_unscrewed, unscrew_features  # noqa: F401 - re-exported
 from maintplan_cli.relgraph import classify as cl
-from maintplan_cli.relgraph.subspace import (
-    axis_cos,
-    halfspace_eps,
-    halfspaces_mask,
-)
+from maintplan_cli.relgraph.subspace import halfspace_eps, halfspaces_mask
 
 #: allowed random samples used for the rank test: a set that any sample hits is a
 #: solid cone (rank 3), which a few hundred of its samples already show; the exact
@@ -43,6 +52,7 @@ RANK_SAMPLES = 512
 #: of 0.1 rad holds ~25 of them), so the sample masks are skipped; thinner cones fall
 #: back to the samples, as the relation graph does.
 SOLID_MARGIN = float(np.sin(0.1))
+_NO_NORMALS = np.zeros((0, 3))
 
 
 @dataclass(slots=True)
@@ -58,7 +68,7 @@ class Side:
 
 @dataclass
 class SideGeom:
-    """getSubSpace of one side over the component's candidate rays."""
+    """getSubSpace of one side over the component's candidate rays (distinct cells)."""
 
     rays: np.ndarray  # (r,) bool over the component's candidate rays
     normals: np.ndarray  # (h, 3) half-space normals, signed for the component
@@ -85,7 +95,7 @@ class Answer:
 
     sdof: str
     rays: np.ndarray  # (k, 3) allowed exact candidate rays
-    normals: np.ndarray  # (h, 3) active half-space normals
+    normals: np.ndarray  # (h, 3) active half-space normals (distinct)
     confined: bool  # an axis or screwed feature holds it: no random sample is allowed
     rotation_axis: np.ndarray | None
     rotation_origin: np.ndarray | None
@@ -124,6 +134,11 @@ class RelationQuery:
     directions : (N, 3) float, the relation graph's stored direction set
     n_samples : how many of them are Marsaglia samples (the rest are exact rays)
     tol : tolerances (the relation graph's)
+
+    Notes
+    -----
+    Every cache is a pure function of the original model, so one query object can serve
+    any number of plans on the same relation graph (``plan_primitives(query=...)``).
     """
 
     def __init__(self, assembly: AssemblyData, directions: np.ndarray, n_samples: int, tol: Tolerances = DEFAULT):
@@ -133,42 +148,36 @@ class RelationQuery:
         self.n_samples = int(n_samples)
         self.samples = self.directions[: self.n_samples]
         self.comps: dict[str, Component] = {c.id: c for c in assembly.components}
-        self.sides: dict[str, list[Side]] = {c.id: [] for c in assembly.components}
+        sides: dict[str, list[Side]] = {c.id: [] for c in assembly.components}
         for ci, con in enumerate(assembly.connections):
             feats = con.features
             scr = any(f.ssr == "screwed" for f in feats)
-            self.sides[con.a].append(Side(con.b, ci, feats, 1.0, scr))
-            self.sides[con.b].append(Side(con.a, ci, feats, -1.0, scr))
-        self.neighbours = {cid: sorted({s.partner for s in ss}) for cid, ss in self.sides.items()}
-        self._rays: dict[str, np.ndarray] = {}
+            sides[con.a].append(Side(con.b, ci, feats, 1.0, scr))
+            sides[con.b].append(Side(con.a, ci, feats, -1.0, scr))
+        self.sides = sides
+        self._nb = {cid: frozenset(s.partner for s in ss) for cid, ss in sides.items()}
+        self.neighbours = {cid: sorted(nb) for cid, nb in self._nb.items()}
+        self._screw_nb = {cid: frozenset(s.partner for s in ss if s.screwed) for cid, ss in sides.items()}
+        self._compiled: dict[str, Compiled] = {}
         self._geom: dict[tuple[str, int, bool], SideGeom] = {}
-        self._cache: dict[tuple, Answer] = {}
-        self.n_queries = 0
+        self._answers: dict[tuple, Answer] = {}
+        self._cores: dict[tuple[str, int], tuple[np.ndarray, np.ndarray, bool, int]] = {}
+        self.blockers: dict[tuple, list[frozenset[str]]] = {}  # filled by blockers.blocker_sets
+        self.n_queries = 0  # answers computed (cache misses)
+        self.n_cores = 0  # ranks computed (distinct cell sets)
 
-    # ------------------------------------------------------------------ one side
+    # ------------------------------------------------------------------ one component
+    def compiled(self, cid: str) -> Compiled:
+        """The compiled cells of ``cid`` (built on first use)."""
+        got = self._compiled.get(cid)
+        if got is None:
+            got = self._compiled[cid] = compile_component(self.sides[cid], self.tol)
+        return got
+
     def candidate_rays(self, cid: str) -> np.ndarray:
         """(r, 3) exact rays of a component: the six axes, its feature axes (both signs),
         cross products of pairs of its planar normals, over all its original sides."""
-        got = self._rays.get(cid)
-        if got is not None:
-            return got
-        feats = [f for s in self.sides[cid] for f in s.features]
-        parts = [AXIS_RAYS]
-        if feats:
-            a = np.array([f.axis for f in feats], dtype=np.float64)
-            a = a / np.linalg.norm(a, axis=1)[:, None]
-            parts += [a, -a]
-            n = a[[f.ssr == "congruent" for f in feats]]
-            if len(n) >= 2:
-                i, j = np.triu_indices(len(n), k=1)
-                cr = _cross(n[i], n[j])
-                norm = np.linalg.norm(cr, axis=1)
-                ok = norm > 1e-9
-                cr = cr[ok] / norm[ok, None]
-                parts += [cr, -cr]
-        rays = dedupe_rays(np.concatenate(parts))
-        self._rays[cid] = rays
-        return rays
+        return self.compiled(cid).rays
 
     def side_features(self, cid: str, k: int, unscrewed: bool) -> list[Feature]:
         feats = self.sides[cid][k].features
@@ -179,49 +188,16 @@ class RelationQuery:
         key = (cid, k, unscrewed)
         got = self._geom.get(key)
         if got is None:
-            if unscrewed:
-                self._build(cid, [k], True)
-            else:
-                self._build(cid, list(range(len(self.sides[cid]))), False)
-            got = self._geom[key]
-        return got
-
-    def _build(self, cid: str, ks: list[int], unscrewed: bool) -> None:
-        """Side geometries of ``ks``: the getSubSpace cells of all their features at once.
-
-        The cells are those of ``relgraph.subspace.get_sub_space`` (congruent: the
-        half-space of ``e``; concentric line/circle: the axis, one way when ``blind``;
-        concentric plane/point: ``+e``; screwed: no translation), ``e`` signed for the
-        component, tested with its tolerances: ``d . e >= -sin(tol)`` for half-spaces,
-        ``|d . e| >= cos(tol)`` (one way: ``d . e >= cos(tol)``) for axes.
-        """
-        rays = self.candidate_rays(cid)
-        feats, owner, signs = [], [], []
-        for k in ks:
-            fs = self.side_features(cid, k, unscrewed)
-            feats += fs
-            owner += [k] * len(fs)
-            signs += [self.sides[cid][k].sign] * len(fs)
-        E = np.array([f.axis for f in feats], dtype=np.float64).reshape(-1, 3)
-        E = E / np.linalg.norm(E, axis=1)[:, None] * np.array(signs)[:, None]
-        org = np.array([f.origin for f in feats], dtype=np.float64).reshape(-1, 3)
-        kind = np.array([0 if f.ssr == "congruent" else 1 if f.ssr == "concentric" else 2 for f in feats], dtype=int)
-        both = np.array([f.ssr == "concentric" and f.fg in ("line", "circle") and not f.blind for f in feats])
-        dots = rays @ E.T
-        cos_t = axis_cos(self.tol)
-        ok = np.where(kind == 0, dots >= -halfspace_eps(self.tol),
-                      np.where(both, np.abs(dots) >= cos_t, dots >= cos_t) & (kind == 1))
-        owner_arr = np.array(owner, dtype=int)
-        for k in ks:
-            cols = owner_arr == k
-            idx = np.flatnonzero(cols)
-            self._geom[(cid, k, unscrewed)] = SideGeom(
-                ok[:, cols].all(axis=1),
-                E[cols & (kind == 0)],
-                [(E[i], org[i]) for i in idx if kind[i] == 1],
-                [(E[i], org[i]) for i in idx if kind[i] == 2],
-                [bool(both[i]) for i in idx if kind[i] == 1],
+            c = self.compiled(cid)
+            cells = [c.cells[i] for i in c.side_cells[(k, unscrewed)]]
+            got = self._geom[key] = SideGeom(
+                c.ray_bool(c.side_rays[(k, unscrewed)]),
+                np.array([x.e for x in cells if x.kind == HALF], dtype=np.float64).reshape(-1, 3),
+                [(x.e, x.o) for x in cells if x.kind == AXIS],
+                [(x.e, x.o) for x in cells if x.kind == SCREW],
+                [x.both for x in cells if x.kind == AXIS],
             )
+        return got
 
     def side_samples(self, cid: str, k: int, unscrewed: bool) -> np.ndarray:
         """(n,) bool: the samples side ``k`` allows (none when an axis or screw holds it)."""
@@ -233,16 +209,46 @@ class RelationQuery:
                 g.samples = halfspaces_mask(self.samples, g.normals, self.tol)
         return g.samples
 
+    def side_allows(self, cid: str, k: int, unscrewed: bool, d) -> bool:
+        """Does side ``k`` of ``cid`` allow the unit direction ``d`` (the cells' own tests)?"""
+        c = self.compiled(cid)
+        eps, cos_t = halfspace_eps(self.tol), math.cos(self.tol.angular)
+        x, y, z = (float(v) for v in d)
+        for i in c.side_cells[(k, unscrewed)]:
+            cell = c.cells[i]
+            if cell.kind == SCREW:
+                return False
+            e = cell.e
+            dot = x * float(e[0]) + y * float(e[1]) + z * float(e[2])
+            if cell.kind == HALF:
+                if dot < -eps:
+                    return False
+            elif not (dot >= cos_t or (cell.both and dot <= -cos_t)):
+                return False
+        return True
+
+    # ------------------------------------------------------------------ state keys
+    def state_key(self, cid: str, state: State, extra_removed: tuple[str, ...] = ()) -> tuple:
+        """What of ``state`` the answer for ``cid`` depends on: its removed neighbours and
+        its twisted-out screw partners (``True``: it is itself twisted out)."""
+        nb = self._nb[cid]
+        rem = nb & state.removed
+        if extra_removed:
+            rem = rem | nb.intersection(extra_removed)
+        uns = True if cid in state.unscrewed else self._screw_nb[cid] & state.unscrewed
+        return cid, rem, uns
+
+    def _active(self, cid: str, rem: frozenset, uns) -> list[tuple[int, bool]]:
+        return [(k, s.screwed and (uns is True or s.partner in uns))
+                for k, s in enumerate(self.sides[cid]) if s.partner not in rem]
+
     def active_sides(self, cid: str, state: State) -> list[tuple[int, bool]]:
-        out = []
-        for k, s in enumerate(self.sides[cid]):
-            if s.partner in state.removed:
-                continue
-            out.append((k, s.screwed and (cid in state.unscrewed or s.partner in state.unscrewed)))
-        return out
+        """(side, unscrewed) of the connections of ``cid`` whose partner is present."""
+        _, rem, uns = self.state_key(cid, state)
+        return self._active(cid, rem, uns)
 
     # ------------------------------------------------------------------ Eq. (1) + sdof
-    def dimension(self, normals: np.ndarray, ok_rays: np.ndarray, confined: bool) -> int:
+    def dimension(self, normals: np.ndarray, ok_rays: np.ndarray, confined: bool, *, distinct: bool = False) -> int:
         """Rank of the allowed set, as the relation graph computes it.
 
         Notes
@@ -258,7 +264,7 @@ class RelationQuery:
         """
         if confined or len(normals) == 0:
             return cl.dimension(ok_rays) if confined else 3
-        uniq = dedupe_rays(normals)
+        uniq = normals if distinct else dedupe_rays(normals)
         probes = [uniq.sum(axis=0)]
         if len(ok_rays):
             probes.append(ok_rays.sum(axis=0))
@@ -286,37 +292,48 @@ class RelationQuery:
             return cl.dimension(np.concatenate([self.samples[smask][:RANK_SAMPLES], ok_rays]))
         return cl.dimension(ok_rays)
 
+    def _core(self, cid: str, c: Compiled, bits: int, ray_bits: int) -> tuple[np.ndarray, np.ndarray, bool, int]:
+        """(allowed rays, distinct normals, confined, rank) of one set of cells."""
+        key = (cid, bits)
+        got = self._cores.get(key)
+        if got is None:
+            self.n_cores += 1
+            confined = bool(bits & (c.axis_bits | c.screw_bits))
+            half = bits & c.half_bits
+            normals = np.array([c.cells[i].e for i in c.ray_indices(half)], dtype=np.float64).reshape(-1, 3)
+            ok_rays = c.ray_array(ray_bits)
+            got = self._cores[key] = (ok_rays, normals, confined, self.dimension(normals, ok_rays, confined,
+                                                                                distinct=True))
+        return got
+
     def query(self, cid: str, state: State, *, extra_removed: tuple[str, ...] = ()) -> Answer:
         """sdof and allowed directions of ``cid`` in ``state`` (minus ``extra_removed``)."""
-        act = self.active_sides(cid, state)
-        if extra_removed:
-            act = [(k, u) for k, u in act if self.sides[cid][k].partner not in extra_removed]
-        key = (cid, tuple(act))
-        got = self._cache.get(key)
+        key = self.state_key(cid, state, extra_removed)
+        got = self._answers.get(key)
         if got is not None:
             return got
+        return self._answer(key)
+
+    def _answer(self, key: tuple) -> Answer:
         self.n_queries += 1
-        rays = self.candidate_rays(cid)
+        cid, rem, uns = key
+        c = self.compiled(cid)
+        act = self._active(cid, rem, uns)
         if not act:
-            ans = Answer("free", rays, np.zeros((0, 3)), False, None, None, [])
-            self._cache[key] = ans
+            ans = self._answers[key] = Answer("free", c.rays, _NO_NORMALS, False, None, None, [])
             return ans
-        rmask = np.ones(len(rays), dtype=bool)
-        normals, conc, scr = [], [], []
-        for k, u in act:
-            g = self.side_geom(cid, k, u)
-            rmask &= g.rays
-            normals.append(g.normals)
-            conc += g.axes
-            scr += g.screwed
-        n = np.concatenate(normals)
-        ok_rays = rays[rmask]
-        confined = bool(conc or scr)
-        dim = self.dimension(n, ok_rays, confined)
+        bits, ray_bits = 0, (1 << len(c.rays)) - 1
+        order: dict[int, None] = {}
+        for a in act:
+            bits |= c.side_bits[a]
+            ray_bits &= c.side_rays[a]
+            order.update(dict.fromkeys(c.side_cells[a]))
+        ok_rays, normals, confined, dim = self._core(cid, c, bits, ray_bits)
+        conc = [(c.cells[i].e, c.cells[i].o) for i in order if c.cells[i].kind == AXIS]
+        scr = [(c.cells[i].e, c.cells[i].o) for i in order if c.cells[i].kind == SCREW]
         sdof, rax, rorg = cl.classify(dim, ok_rays, conc, scr, True, self.tol)
-        partners = [self.sides[cid][k].partner for k, _ in act]
-        ans = Answer(sdof, ok_rays, n, confined, rax, rorg, partners)
-        self._cache[key] = ans
+        sides = self.sides[cid]
+        ans = self._answers[key] = Answer(sdof, ok_rays, normals, confined, rax, rorg, [sides[k].partner for k, _ in act])
         return ans
 
     def allowed_samples(self, ans: Answer) -> np.ndarray:
