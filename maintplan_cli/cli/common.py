@@ -57,7 +57,9 @@ def user_errors(quiet: bool = False) -> Iterator[None]:
     try:
         yield
     except MaintplanError as exc:
-        text = str(exc).replace("\n", " ")
+        from rich.markup import escape
+
+        text = escape(str(exc).replace("\n", " "))  # user text may hold [x, y, z]: not markup
         label = "no solution" if getattr(exc, "exit_code", 1) == 3 else "error"
         err_console.print(f"[red]{label}:[/] {text}", markup=True, highlight=False, emoji=False)
         raise typer.Exit(getattr(exc, "exit_code", 1)) from None

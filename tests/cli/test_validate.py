@@ -128,3 +128,13 @@ def test_corrupted_artifacts_exit_1_one_line(tmp_path, kind, seed, cut):
     assert r.exit_code == 1, (action, key, r.stdout, r.stderr)
     _one_line_error(r)
     assert set(tmp_path.iterdir()) == before
+
+
+def test_error_text_keeps_square_brackets(tmp_path):
+    p = tmp_path / "bad.json"
+    doc = EXAMPLES["maintplan.mpset"]().model_dump(mode="json")
+    del doc["data"]["primitives"][0]["tool"]
+    p.write_text(json.dumps(doc))
+    r = runner.invoke(app, ["validate", str(p)])
+    assert r.exit_code == 1
+    assert "data.primitives[0].tool" in r.stderr
