@@ -1,0 +1,133 @@
+"""``maintplan pathplan``: exit codes 0/1/2/3, one-line errors, artifacts that validate."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+from maintplan_cli.cli.main import app
+from tests.pathplan.helpers import write_problem
+
+runner = CliRunner()
+
+
+def _run(*args):
+    return runner.invoke(app, ["pathplan", *map(str, args)])
+
+
+def test_plans_a_reference_problem_and_repeats(tmp_path: Path):
+    prob = write_problem(tmp_path)
+    a, b = tmp_path / "a.json", tmp_path / "b.json"
+    r = _run(prob, "-o", a, "--planner", "astar", "--json")
+    assert r.exit_code == 0, r.output
+    assert _run(prob, "-o", b, "--planner", "astar").exit_code == 0
+    from maintplan_cli.artifacts.io import read_artifact
+    from maintplan_cli.artifacts.paths import Paths
+
+    art = read_artifact(a, Paths)
+    p = art.data.paths[0]
+    assert p.metrics.success and p.metrics.length > 0.6 and p.trajectory.time_from_start[-1] > 0
+    assert f"{p.name}.t_p" in art.timing and art.params["seed"] == 0
+    da, db = json.loads(a.read_text()), json.loads(b.read_text())
+    da.pop("timing"), db.pop("timing")
+    assert da == db  # only timing may differ between two runs
+
+
+def test_start_goal_options_and_bad_ends(tmp_path: Path):
+    prob = write_problem(tmp_path)
+    out = tmp_path / "o.json"
+    r = _run(prob, "-o", out, "--start", "0.1,0.3,0.3", "--goal", "0.7,0.3,0.3", "--planner", "birrt")
+    assert r.exit_code == 0, r.output
+    r = _run(prob, "-o", out, "--start", "0.4,0.1,0.1", "--goal", "0.7,0.3,0.3", "--quiet")
+    assert r.exit_code == 1 and "--start" in r.output and "clearance" in r.output
+    assert len(r.output.strip().splitlines()) == 1
+    r = _run(prob, "-o", out, "--start", "0.1,0.3,0.3")
+    assert r.exit_code == 2
+
+
+def test_no_path_is_exit_3_with_progress(tmp_path: Path):
+    prob = write_problem(tmp_path, hole=False, name="closed")
+    out = tmp_path / "o.json"
+    r = _run(prob, "-o", out, "--planner", "astar")
+    assert r.exit_code == 3 and "closest distance reached" in r.output
+    assert not out.exists()
+
+
+def test_bad_dh_table_names_the_line(tmp_path: Path):
+    prob = write_problem(tmp_path)
+    dh = tmp_path / "arm.yaml"
+    dh.write_text("dh:\n  - [0, 0, 0.3, 0, -3, 3]\n  - [0.4, 0, 0]\n")
+    r = _run(prob, "-o", tmp_path / "o.json", "--robot", dh)
+    assert r.exit_code == 1 and "arm.yaml:3" in r.output and "columns" in r.output
+
+
+def test_pairwise_cost_matrix_and_sequence_legs(tmp_path: Path):
+    from maintplan_cli.artifacts.io import read_artifact, write_artifact
+    from maintplan_cli.artifacts.mpset import MPSet
+    from maintplan_cli.artifacts.paths import Paths
+    from maintplan_cli.artifacts.sequence import CostMatrix, Sequence
+
+    prob = write_problem(tmp_path)
+
+    def prim(pid, a, t):
+        d = (np.array(t) - np.array(a)) / np.linalg.norm(np.array(t) - np.array(a))
+        return {"id": pid, "op": "pull", "component": pid.split(":")[1], "tool": "gripper", "pre": "lin",
+                "post": "free", "pose": {"approach": a, "direction": d.tolist(),
+                                         "distance": float(np.linalg.norm(np.array(t) - np.array(a))), "target": t}}
+
+    mp = MPSet(data={"target": "b", "primitives": [prim("pull:a", [0.1, 0.3, 0.3], [0.1, 0.3, 0.4]),
+                                                     prim("pull:b", [0.7, 0.3, 0.3], [0.7, 0.3, 0.4])]})
+    mp_path = tmp_path / "mp.json"
+    write_artifact(mp_path, mp)
+    cm = tmp_path / "cm.json"
+    r = _run(prob, "-o", cm, "--mpset", mp_path, "--pairwise")
+    assert r.exit_code == 0, r.output
+    c = read_artifact(cm, CostMatrix).data
+    assert c.ids == ["start", "pull:a", "pull:b"] and c.unit == "m"
+    assert c.costs[1][2] == c.costs[2][1] and c.costs[1][2] >= 0.6
+    seq = Sequence(data={"order": ["pull:a", "pull:b"], "cost": 1.0, "solver": "test", "optimal": True,
+                         "lower_bound": None, "start": [0.1, 0.2, 0.2]})
+    seq_path = tmp_path / "seq.json"
+    write_artifact(seq_path, seq)
+    out = tmp_path / "paths.json"
+    r = _run(prob, "-o", out, "--sequence", seq_path, "--mpset", mp_path)
+    assert r.exit_code == 0, r.output
+    names = [p.name for p in read_artifact(out, Paths).data.paths]
+    assert names == ["leg:start->pull:a", "pull:a", "leg:pull:a->pull:b", "pull:b"]
+
+
+@pytest.mark.parametrize("name", ["bin", "clutter"])
+def test_reference_problems_birrt(shared_data, name):
+    from maintplan_cli.pathplan.planner import PlanOptions, plan_path
+    from maintplan_cli.pathplan.robots import load_robot
+    from maintplan_cli.pathplan.world import load_reference_problem
+    from tests.pathplan.helpers import independent_point_check
+
+    pm, meta = load_reference_problem(shared_data / "scenes" / f"{name}_1cm.json")
+    res = plan_path(pm, load_robot("sphere:0.03"), meta["start"], meta["goal"],
+                    PlanOptions(planner="birrt", stage2=False), np.random.default_rng(0))
+    for path in (res.raw, res.smoothed):
+        assert np.linalg.norm(path[0] - meta["start"]) <= 0.005 and np.linalg.norm(path[-1] - meta["goal"]) <= 0.005
+        assert independent_point_check(path, pm.occupied, pm.origin, pm.resolution, 0.03)
+
+
+def test_reference_ur5_joint_space(shared_data):
+    from maintplan_cli.pathplan.collision import CollisionChecker
+    from maintplan_cli.pathplan.dh import robot_from_reference
+    from maintplan_cli.pathplan.planner import PlanOptions, plan_path
+    from maintplan_cli.pathplan.world import load_reference_problem
+
+    pm, meta = load_reference_problem(shared_data / "scenes" / "bin_1cm_ur5_problem.json")
+    r = robot_from_reference(meta)
+    pr = meta["problem"]
+    res = plan_path(pm, r, pr["q_start"], pr["q_goal"], PlanOptions(planner="birrt", space="joint", stage2=False,
+                                                                    self_collision=False), np.random.default_rng(0))
+    np.testing.assert_allclose(res.raw_q[0], pr["q_start"])
+    np.testing.assert_allclose(res.smoothed_q[-1], pr["q_goal"])
+    cc = CollisionChecker(pm, r, stage2=False, self_collision=False)
+    assert cc.check_motion(res.raw_q) and cc.check_motion(res.smoothed_q)
+    assert np.linalg.norm(res.smoothed[-1] - r.fk(np.array(pr["q_goal"]))[0, :3, 3]) <= 0.005
