@@ -302,10 +302,10 @@ def _push_all(p, stack, queued):
 
 
 @njit(cache=True)
-def iterated_local_search(c, cur, best, ptr, idx, kicks, seed, kick_len, restart_after, slack, maxseg, polish):
+def iterated_local_search(c, cur, best, ptr, idx, kicks, seed, kick_len, restart_after, slack, maxseg, polish, p_shuffle):
     """Iterated local search: a random local double bridge (``X A B C Y -> X C B A Y`` within
-    ``3 .. kick_len + 2`` positions; a random precedence-feasible shuffle of a short window when
-    no feasible bridge is found), then the dirty-node 3-exchange :func:`descent` (shorter segment
+    ``3 .. kick_len + 2`` positions), or with probability ``p_shuffle`` (and when no feasible
+    bridge is found) a random precedence-feasible shuffle of a short window, then the dirty-node 3-exchange :func:`descent` (shorter segment
     at most ``maxseg`` nodes; a new best is polished with the full neighbourhood). A path is
     accepted when it is at most ``slack * best`` worse; after ``restart_after`` rejected kicks
     in a row the search goes back to the best path. ``cur`` and ``best`` are updated in place;
@@ -340,7 +340,8 @@ def iterated_local_search(c, cur, best, ptr, idx, kicks, seed, kick_len, restart
         s = 1
         length = 3
         la = lb = lc = 1
-        for _ in range(20):
+        tries = 20 if np.random.random() >= p_shuffle else 0
+        for _ in range(tries):
             length = min(inner, 3 + np.random.randint(0, kick_len))
             s = 1 + np.random.randint(0, inner - length + 1)
             la = 1 + np.random.randint(0, length - 2)

@@ -25,6 +25,8 @@ SLACK_PPM = 10000
 MAXSEG = 8
 # polish every new best with the unrestricted neighbourhood (measured: not worth its time)
 POLISH = False
+# share of kicks (ppm) that reorder a short window at random (feasibly) instead of a double bridge
+SHUFFLE_PPM = 300_000  # 30 %: at equal kicks (12 seeds) mean gap 1.51 -> 1.03 % on ESC47, kro124p.1, rbg048a, ft53.1
 # a trajectory restarts from a randomised NN after this many kicks without a new best of its own
 RESTART_KICKS = 8  # x n
 # trajectories run side by side over the first PORTFOLIO_SHARE of the budget (measured at equal
@@ -142,7 +144,7 @@ def solve_sequence_ls(
         seed = int(rng.integers(0, 2**31 - 1))
         ts = time.perf_counter()
         _, tc = K.iterated_local_search(c, tr[0], tr[1], ptr, idx, chunk, seed, KICK_LEN, RESTART_AFTER * n,
-                                        SLACK_PPM * 1e-6, MAXSEG, POLISH)
+                                        SLACK_PPM * 1e-6, MAXSEG, POLISH, SHUFFLE_PPM * 1e-6)
         kicks_done += chunk
         if tc < tr[2] - 1e-9:
             tr[2], tr[3] = float(tc), kicks_done
