@@ -13,6 +13,8 @@ import numpy as np
 
 from maintplan_cli.pathplan.model import JOINT
 
+_WARM: set = set()
+
 
 def _trees(cap, D, dof):
     return [np.empty((cap, D)), np.empty((cap, dof)), np.empty((cap, 3)), np.full(cap, -1, np.int64)]
@@ -56,12 +58,16 @@ def search(pm, M, E, mode, robot, xs, qs, xg, qg, *, bidirectional: bool, time_l
         cnt = np.array([1, 1, 0, -1, -1], np.int64)
     else:
         cnt = np.array([1, -1], np.int64)
-    # a zero-iteration call compiles (or loads) the kernel before the clock starts
-    if bidirectional:
-        birrt_chunk(*A, *B, cnt, np.empty((0, D)), lo, hi, wx, fixed, M, E, spacing)
-    else:
-        rrt_chunk(*A, cnt, np.empty((0, D + 1)), lo, hi, wx, fixed, x_g, goal_bias, M, E, spacing, np.asarray(qg, float))
-    chunk, t0 = 64, time.perf_counter()
+    # a zero-iteration call compiles (or loads) the kernel before the clock starts, once
+    if bidirectional not in _WARM:
+        if bidirectional:
+            birrt_chunk(*A, *B, cnt, np.empty((0, D)), lo, hi, wx, fixed, M, E, spacing)
+        else:
+            rrt_chunk(*A, cnt, np.empty((0, D + 1)), lo, hi, wx, fixed, x_g, goal_bias, M, E, spacing,
+                      np.asarray(qg, float))
+        _WARM.add(bidirectional)
+    # each kernel call costs tens of us of argument checking: start with 256 iterations
+    chunk, t0 = 256, time.perf_counter()
     status = 0
     while True:
         U = rng.random((chunk, D + (0 if bidirectional else 1)))

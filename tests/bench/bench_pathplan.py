@@ -166,6 +166,18 @@ def run(quick: bool = False) -> dict:
           f"OMPL with a compiled checker: 1.2 ms per README)")
     figures["ur5_joint_bin"] = {"median_ms": tu * 1e3, "ok": oku, "runs": n_s}
 
+    # the paper's scenario 2 (sample scene): voxelize + asd with their defaults
+    import subprocess
+    import sys
+
+    scene = Path(__file__).resolve().parents[2] / "sample_assemblies" / "scenes" / "scenario2_occupied.yaml"
+    exe = [sys.executable, "-m", "maintplan_cli"]
+    vm, am = OUT / "scenario2.voxelmap.json", OUT / "scenario2.asdmap.json"
+    subprocess.run([*exe, "voxelize", "--scene", str(scene), "-o", str(vm), "-q"], check=True)
+    subprocess.run([*exe, "asd", str(vm), "-o", str(am), "-q"], check=True)
+    from maintplan_cli.pathplan.world import load_map
+
+    maps["scenario2"] = (load_map(am), {"start": [-0.45, 0.0, 0.5], "goal": [0.45, 0.0, 0.5]})
     for name, (pm, meta) in maps.items():
         res = run_benchmark(pm, robot, meta["start"], meta["goal"], runs_search=3 if quick else 5,
                             runs_sampling=10 if quick else 30, time_limit=1.0, stage2=False, self_collision=False)
