@@ -19,12 +19,18 @@ SCENE1 = REPO / "sample_assemblies" / "scenes" / "scenario1_bin.yaml"
 SCENE2 = REPO / "sample_assemblies" / "scenes" / "scenario2_occupied.yaml"
 
 
-def _median(fn, n: int) -> tuple[float, object]:
-    times, out = [], None
+def _median(fn, n: int, cpu: list | None = None) -> tuple[float, object]:
+    """Median wall time of ``n`` calls; with ``cpu`` also appends the median CPU time (the
+    machine is shared, so CPU time shows what the code costs when wall time is inflated)."""
+    times, cpus, out = [], [], None
     for _ in range(n):
+        c = time.process_time()
         t = time.perf_counter()
         out = fn()
         times.append(time.perf_counter() - t)
+        cpus.append(time.process_time() - c)
+    if cpu is not None:
+        cpu.append(statistics.median(cpus))
     return statistics.median(times), out
 
 
@@ -64,8 +70,9 @@ def bench_fusion(quick: bool) -> dict:
         return g
 
     ours()  # compile / load the cached kernel
-    t_ours, grid = _median(ours, 3 if quick else 7)
-    out = {"points": len(pts), "ours_s": t_ours, "ours_points_per_s": len(pts) / t_ours}
+    cpu = []
+    t_ours, grid = _median(ours, 3 if quick else 7, cpu)
+    out = {"points": len(pts), "ours_s": t_ours, "ours_cpu_s": cpu[0], "ours_points_per_s": len(pts) / t_ours}
     try:
         import pyoctomap
     except ImportError:
@@ -77,7 +84,7 @@ def bench_fusion(quick: bool) -> dict:
         tree.insertPointCloud(pts, origin, max_range, True, False)
         return tree
 
-    t_oct, tree = _median(octo, 1 if quick else 3)
+    t_oct, tree = _median(octo, 1 if quick else 3, cpu)
     k0 = np.round(grid.origin / grid.resolution).astype(int)
     seen = np.zeros(grid.shape, bool)
     mismatch = 0
@@ -86,7 +93,8 @@ def bench_fusion(quick: bool) -> dict:
         if np.all(idx >= 0) and np.all(idx < grid.shape):
             seen[tuple(idx)] = True
             mismatch += int(grid.log_odds[tuple(idx)] != np.float32(leaf.current_node.getLogOdds()))
-    out.update({"octomap_s": t_oct, "octomap_points_per_s": len(pts) / t_oct, "ratio": t_oct / t_ours,
+    out.update({"octomap_s": t_oct, "octomap_cpu_s": cpu[1], "cpu_ratio": cpu[1] / cpu[0],
+                "octomap_points_per_s": len(pts) / t_oct, "ratio": t_oct / t_ours,
                 "voxels_compared": int(seen.sum()), "state_mismatches": mismatch + int((seen != grid.known).sum())})
     return out
 
@@ -116,22 +124,20 @@ def box_map(n: int):
 
 
 def bench_asd(quick: bool) -> dict:
-    from maintplan_cli.asd.division import default_rho_limit, default_s_max, divide_octree
+    from maintplan_cli.asd.division import divide_grid
 
     out = {}
     reps = 3 if quick else 7
     for n, depth in ((256, 3), (256, 6), (512, 3)):
         g = box_map(n)
 
-        def run(g=g, depth=depth):
-            occ = g.occupied()
-            return divide_octree(occ, g.origin, g.resolution, s_max=default_s_max(g.shape, g.resolution, depth),
-                                 rho_limit=default_rho_limit(float(np.count_nonzero(occ)) / occ.size),
-                                 max_depth=depth)
+        def run(g=g, depth=depth):  # from the loaded map, defaults for s_max and rho_limit
+            return divide_grid(g, max_depth=depth)
 
         run()
-        t, res = _median(run, reps)
-        out[f"{n}^3 depth {depth}"] = {"s": t, "leaves": res.n_leaves}
+        cpu = []
+        t, res = _median(run, reps, cpu)
+        out[f"{n}^3 depth {depth}"] = {"s": t, "cpu_s": cpu[0], "leaves": res.n_leaves}
         if n == 256 and depth == 3:
             pts = g.origin + np.random.default_rng(2).random((5_000_000, 3)) * np.asarray(g.shape) * g.resolution
             res.step_at(pts[:1000])
@@ -151,11 +157,12 @@ def bench_io(quick: bool) -> dict:
     reps = 3 if quick else 5
     with tempfile.TemporaryDirectory() as tmp:
         f = Path(tmp) / "map.json"
-        tw, _ = _median(lambda: write_artifact(f, g.to_artifact()), reps)
-        tr, back = _median(lambda: VoxelGrid.load(f), reps)
+        cpu = []
+        tw, _ = _median(lambda: write_artifact(f, g.to_artifact()), reps, cpu)
+        tr, back = _median(lambda: VoxelGrid.load(f), reps, cpu)
         size = f.stat().st_size
     assert np.array_equal(back.log_odds, g.log_odds) and np.array_equal(back.known, g.known)
-    return {"write_s": tw, "read_s": tr, "file_mb": size / 1e6}
+    return {"write_s": tw, "read_s": tr, "write_cpu_s": cpu[0], "read_cpu_s": cpu[1], "file_mb": size / 1e6}
 
 
 def run(quick: bool = False) -> dict:
@@ -163,22 +170,26 @@ def run(quick: bool = False) -> dict:
     asd = bench_asd(quick)
     io = bench_io(quick)
     print("\nray-cast fusion, 640x480 depth frame of scenario 1 at 1 cm (median)")
-    print(f"  ours (numba DDA)   {fusion['ours_s']:.3f} s  {fusion['ours_points_per_s'] / 1e3:8.1f} k points/s")
+    print(f"  ours (numba DDA)    {fusion['ours_s']:.3f} s (cpu {fusion['ours_cpu_s']:.3f} s) "
+          f"{fusion['ours_points_per_s'] / 1e3:8.1f} k points/s")
     if "octomap_s" in fusion:
-        print(f"  OctoMap (pyoctomap){fusion['octomap_s']:.3f} s  {fusion['octomap_points_per_s'] / 1e3:8.1f} k points/s")
-        print(f"  ratio {fusion['ratio']:.2f}x (target >= 2x); {fusion['voxels_compared']} voxels compared, "
-              f"{fusion['state_mismatches']} state mismatches")
+        print(f"  OctoMap (pyoctomap) {fusion['octomap_s']:.3f} s (cpu {fusion['octomap_cpu_s']:.3f} s) "
+              f"{fusion['octomap_points_per_s'] / 1e3:8.1f} k points/s")
+        print(f"  ratio {fusion['ratio']:.2f}x wall, {fusion['cpu_ratio']:.2f}x cpu (target >= 2x); "
+              f"{fusion['voxels_compared']} voxels compared, {fusion['state_mismatches']} state mismatches")
     else:
         print(f"  {fusion['octomap']}")
     print("\nasd in-process (occupancy + Algorithm 2 + lookup grid, median)")
     targets = {"256^3 depth 3": 0.06, "256^3 depth 6": 0.2, "512^3 depth 3": 0.3}
     for k, v in asd.items():
         if isinstance(v, dict):
-            print(f"  {k:14s} {v['s'] * 1e3:8.1f} ms  ({v['leaves']} leaves; target <= {targets[k] * 1e3:.0f} ms)")
+            print(f"  {k:14s} {v['s'] * 1e3:8.1f} ms (cpu {v['cpu_s'] * 1e3:6.1f} ms; {v['leaves']} leaves; "
+                  f"target <= {targets[k] * 1e3:.0f} ms)")
     print(f"  point queries      {asd['queries_per_s'] / 1e6:8.1f} M/s (target >= 5 M/s)")
     print(f"  dense storage      {asd['bytes_per_voxel']:.1f} bytes/voxel (target <= 5)")
     print("\nvoxelmap artifact 256^3 (median)")
-    print(f"  write {io['write_s']:.3f} s, read {io['read_s']:.3f} s (target <= 0.5 s each), {io['file_mb']:.2f} MB")
+    print(f"  write {io['write_s']:.3f} s (cpu {io['write_cpu_s']:.3f}), read {io['read_s']:.3f} s "
+          f"(cpu {io['read_cpu_s']:.3f}) (target <= 0.5 s each), {io['file_mb']:.2f} MB")
     return {"fusion": fusion, "asd": asd, "io": io}
 
 
