@@ -56,11 +56,11 @@ def solve_sequence_nn(problem: Problem) -> tuple[np.ndarray, float]:
     order : (n,) int64, node indices from 0 to n-1
     cost : float, path cost (>= ``problem.big`` when it had to take a forbidden arc)
     """
-    from maintplan_cli.sequence import kernels_ls as K
+    from maintplan_cli.sequence import kernels_nn as N
 
     ptr, idx = problem.pred_lists()
-    p = K.nearest_neighbour(problem.costs, ptr, idx, 0, 1, -1)
-    return p, float(K.path_cost(problem.costs, p))
+    p = N.nearest_neighbour(problem.costs, ptr, idx, 0, 1, -1)
+    return p, float(N.path_cost(problem.costs, p))
 
 
 def solve_sequence_ls(
@@ -102,6 +102,7 @@ def solve_sequence_ls(
     neighbour; the best path over all trajectories is returned.
     """
     from maintplan_cli.sequence import kernels_ls as K
+    from maintplan_cli.sequence import kernels_nn as N
 
     t0 = time.perf_counter()
     rng = rng or np.random.default_rng(0)
@@ -112,13 +113,13 @@ def solve_sequence_ls(
         initial, _ = solve_sequence_nn(problem)
     first = np.array(initial, dtype=np.int64)
     best = first.copy()
-    best_cost = float(K.path_cost(c, best))
+    best_cost = float(N.path_cost(c, best))
     if n <= 3 or (time_limit <= 0 and max_kicks is None):
         return Heuristic(best, best_cost)
 
     def fresh():
-        p = K.nearest_neighbour(c, ptr, idx, 0, 3, int(rng.integers(0, 2**31 - 1)))
-        return [p, p.copy(), float(K.path_cost(c, p)), 0]  # cur, its best, best cost, last gain
+        p = N.nearest_neighbour(c, ptr, idx, 0, 3, int(rng.integers(0, 2**31 - 1)))
+        return [p, p.copy(), float(N.path_cost(c, p)), 0]  # cur, its best, best cost, last gain
 
     # a portfolio of trajectories shares the first PORTFOLIO_SHARE of the budget round-robin,
     # then only the best one goes on (a poor first basin is the main risk at 1 s)
