@@ -22,7 +22,8 @@ Python ints) instead of recomputing dot products: ``query.RelationQuery`` does t
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import math
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -44,6 +45,8 @@ class Cell:
     o: np.ndarray
     both: bool  # AXIS: -e allowed too
     rays: int  # bitset of the candidate rays it allows
+    et: tuple[float, float, float]  # e as plain floats (scalar tests)
+    ot: tuple[float, float, float]  # o as plain floats
 
 
 @dataclass(slots=True)
@@ -58,6 +61,7 @@ class Compiled:
     half_bits: int  # cells that are half-spaces
     axis_bits: int
     screw_bits: int
+    ray_tuples: list[tuple[float, float, float]] = field(default_factory=list)
 
     def ray_indices(self, bits: int) -> list[int]:
         """Indices of the set bits of a ray bitset, ascending."""
@@ -80,21 +84,44 @@ class Compiled:
         return out
 
 
+#: components whose (candidate rays x feature cells) exceed this are compiled with
+#: numpy; below it plain floats are faster than numpy's per-call overhead. Both paths
+#: evaluate the same expressions in the same order (``tests/mp_plan/test_cells.py``).
+VECTORISE_ABOVE = 4096
+_AXES = [tuple(float(x) for x in r) for r in AXIS_RAYS]
+_SCALE = 10.0**RAY_DECIMALS
+
+
+def _key(v) -> tuple[int, int, int]:
+    """``ray_keys`` of one vector as integers: numpy rounds as rint(x 10^d) / 10^d, so two
+    vectors have equal ``ray_keys`` exactly when these are equal."""
+    return round(v[0] * _SCALE), round(v[1] * _SCALE), round(v[2] * _SCALE)
+
+
+def _unit(v) -> tuple[float, float, float]:
+    x, y, z = float(v[0]), float(v[1]), float(v[2])
+    n = math.sqrt(x * x + y * y + z * z)
+    return x / n, y / n, z / n
+
+
 def _cross_rows(x: np.ndarray, y: np.ndarray) -> np.ndarray:
     return np.stack([x[:, 1] * y[:, 2] - x[:, 2] * y[:, 1], x[:, 2] * y[:, 0] - x[:, 0] * y[:, 2],
                      x[:, 0] * y[:, 1] - x[:, 1] * y[:, 0]], axis=1)
 
 
-def first_rows(keys: np.ndarray) -> list[int]:
+def first_rows(keys) -> list[int]:
     """Row indices of the first occurrence of each distinct row of ``keys``, in order."""
     seen: dict[tuple, int] = {}
-    for i, k in enumerate(map(tuple, keys.tolist())):
+    rows = keys.tolist() if isinstance(keys, np.ndarray) else keys
+    for i, k in enumerate(map(tuple, rows)):
         seen.setdefault(k, i)
     return list(seen.values())
 
 
 def candidate_rays(features: list[Feature]) -> np.ndarray:
-    """(r, 3) distinct exact rays of a component's original features (first occurrences)."""
+    """(r, 3) distinct exact rays of a component's original features (first occurrences):
+    the six axes, every axis with both signs, the unit cross products of every pair of
+    congruent normals with both signs (``relgraph.sda.candidate_rays``' set and order)."""
     parts = [AXIS_RAYS]
     if features:
         a = np.array([f.axis for f in features], dtype=np.float64)
@@ -112,6 +139,22 @@ def candidate_rays(features: list[Feature]) -> np.ndarray:
     return rays[first_rows(np.round(rays, RAY_DECIMALS) + 0.0)]
 
 
+def candidate_rays_scalar(features: list[Feature]) -> list[tuple[float, float, float]]:
+    """:func:`candidate_rays` in plain floats (for small components)."""
+    a = [_unit(f.axis) for f in features]
+    rays = _AXES + a + [(-x, -y, -z) for x, y, z in a]
+    n = [u for u, f in zip(a, features) if f.ssr == "congruent"]
+    cr = []
+    for i, (x0, y0, z0) in enumerate(n):
+        for x1, y1, z1 in n[i + 1:]:
+            c = (y0 * z1 - z0 * y1, z0 * x1 - x0 * z1, x0 * y1 - y0 * x1)
+            norm = math.sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2])
+            if norm > 1e-9:
+                cr.append((c[0] / norm, c[1] / norm, c[2] / norm))
+    rays += cr + [(-x, -y, -z) for x, y, z in cr]
+    return [rays[i] for i in first_rows([_key(r) for r in rays])]
+
+
 def _pack(ok: np.ndarray) -> list[int]:
     """Columns of a (r, m) bool matrix as m Python int bitsets (bit i = row i)."""
     if ok.shape[1] == 0:
@@ -120,54 +163,91 @@ def _pack(ok: np.ndarray) -> list[int]:
     return [int.from_bytes(row, "little") for row in map(bytes, packed)]
 
 
-def compile_component(sides: list, tol: Tolerances) -> Compiled:
+def _masks_scalar(rays, cells_e, kinds, both, tol: Tolerances) -> list[int]:
+    eps, cos_t = halfspace_eps(tol), axis_cos(tol)
+    out = []
+    for (ex, ey, ez), kd, bw in zip(cells_e, kinds, both):
+        m, bit = 0, 1
+        if kd != SCREW:
+            for x, y, z in rays:
+                d = x * ex + y * ey + z * ez
+                if (d >= -eps) if kd == HALF else (d >= cos_t or (bw and d <= -cos_t)):
+                    m |= bit
+                bit <<= 1
+        out.append(m)
+    return out
+
+
+def _masks_vector(rays: np.ndarray, E: np.ndarray, kinds, both, tol: Tolerances) -> list[int]:
+    kc, bc = np.array(kinds), np.array(both, dtype=bool)
+    dots = rays @ E.T
+    cos_t = axis_cos(tol)
+    ok = np.where(kc == HALF, dots >= -halfspace_eps(tol),
+                  np.where(bc, np.abs(dots) >= cos_t, dots >= cos_t) & (kc == AXIS))
+    return _pack(ok)
+
+
+def compile_component(sides: list, tol: Tolerances, *, vectorise: bool | None = None) -> Compiled:
     """Compile the cells of one component from its sides (``query.Side`` objects).
 
     Parameters
     ----------
     sides : the component's connections seen from it (``features``, ``sign``, ``screwed``)
     tol : the relation graph's tolerances
+    vectorise : numpy (True) or plain floats (False); default by size (VECTORISE_ABOVE)
     """
     original = [f for s in sides for f in s.features]
-    rays = candidate_rays(original)
     variants: list[tuple[tuple[int, bool], list[Feature], float]] = []
     for k, s in enumerate(sides):
         variants.append(((k, False), s.features, s.sign))
         if s.screwed:
             variants.append(((k, True), unscrew_features(s.features), s.sign))
     feats = [f for _, fs, _ in variants for f in fs]
+    n_cong = sum(f.ssr == "congruent" for f in original)
+    if vectorise is None:
+        vectorise = (6 + 2 * len(original) + n_cong * (n_cong - 1)) * max(1, len(feats)) > VECTORISE_ABOVE
+    if vectorise:
+        rays = candidate_rays(original)
+        ray_list = [tuple(r) for r in rays.tolist()]
+    else:
+        ray_list = candidate_rays_scalar(original)
+        rays = np.array(ray_list, dtype=np.float64)
+    full = (1 << len(ray_list)) - 1
     if not feats:
-        return Compiled(rays, [], {v[0]: () for v in variants}, {v[0]: 0 for v in variants},
-                        {v[0]: (1 << len(rays)) - 1 for v in variants}, 0, 0, 0)
-    signs = np.array([sg for _, fs, sg in variants for _ in fs], dtype=np.float64)
-    E = np.array([f.axis for f in feats], dtype=np.float64)
-    E = E / np.linalg.norm(E, axis=1)[:, None] * signs[:, None]
-    origins = np.array([f.origin for f in feats], dtype=np.float64)
+        keys = [v[0] for v in variants]
+        return Compiled(rays, [], dict.fromkeys(keys, ()), dict.fromkeys(keys, 0), dict.fromkeys(keys, full),
+                        0, 0, 0, ray_list)
+    signs = [sg for _, fs, sg in variants for _ in fs]
+    if vectorise:
+        E = np.array([f.axis for f in feats], dtype=np.float64)
+        E = E / np.linalg.norm(E, axis=1)[:, None] * np.array(signs)[:, None]
+        e_list = [tuple(r) for r in E.tolist()]
+        e_keys = (np.round(E, RAY_DECIMALS) + 0.0).tolist()
+        o_keys = (np.round(np.array([f.origin for f in feats], dtype=np.float64), RAY_DECIMALS) + 0.0).tolist()
+    else:
+        e_list = [(x * sg, y * sg, z * sg) for (x, y, z), sg in zip(map(_unit, (f.axis for f in feats)), signs)]
+        e_keys = [_key(e) for e in e_list]
+        o_keys = [_key(f.origin) for f in feats]
     kinds = [HALF if f.ssr == "congruent" else AXIS if f.ssr == "concentric" else SCREW for f in feats]
     both = [f.ssr == "concentric" and f.fg in ("line", "circle") and not f.blind for f in feats]
     # distinct cells: a half-space is its normal; an axis or screw also its line and sense
-    ek = (np.round(E, RAY_DECIMALS) + 0.0).tolist()
-    ok_ = (np.round(origins, RAY_DECIMALS) + 0.0).tolist()
     index: dict[tuple, int] = {}
     rows: list[int] = []
     feat_cell = []
     for i, kd in enumerate(kinds):
-        key = (kd, *ek[i]) if kd == HALF else (kd, both[i], *ek[i], *ok_[i])
+        key = (kd, *e_keys[i]) if kd == HALF else (kd, both[i], *e_keys[i], *o_keys[i])
         c = index.get(key)
         if c is None:
             c = index[key] = len(rows)
             rows.append(i)
         feat_cell.append(c)
-    Ec = E[rows]
-    kc = np.array([kinds[i] for i in rows])
-    bc = np.array([both[i] for i in rows])
-    dots = rays @ Ec.T
-    cos_t = axis_cos(tol)
-    ok = np.where(kc == HALF, dots >= -halfspace_eps(tol),
-                  np.where(bc, np.abs(dots) >= cos_t, dots >= cos_t) & (kc == AXIS))
-    masks = _pack(ok)
-    cells = [Cell(kinds[i], E[i], origins[i], both[i], m) for i, m in zip(rows, masks)]
-    full = (1 << len(rays)) - 1
+    ce = [e_list[i] for i in rows]
+    ck, cb = [kinds[i] for i in rows], [both[i] for i in rows]
+    Ec = np.array(ce, dtype=np.float64)
+    Oc = np.array([feats[i].origin for i in rows], dtype=np.float64)
+    masks = _masks_vector(rays, Ec, ck, cb, tol) if vectorise else _masks_scalar(ray_list, ce, ck, cb, tol)
+    ot = [tuple(float(x) for x in feats[i].origin) for i in rows]
+    cells = [Cell(k, Ec[j], Oc[j], b, m, e, ot[j]) for j, (k, b, m, e) in enumerate(zip(ck, cb, masks, ce))]
     side_cells, side_bits, side_rays = {}, {}, {}
     pos = 0
     for key, fs, _ in variants:
@@ -181,4 +261,4 @@ def compile_component(sides: list, tol: Tolerances) -> Compiled:
     kind_bits = [0, 0, 0]
     for c, cell in enumerate(cells):
         kind_bits[cell.kind] |= 1 << c
-    return Compiled(rays, cells, side_cells, side_bits, side_rays, *kind_bits)
+    return Compiled(rays, cells, side_cells, side_bits, side_rays, *kind_bits, ray_list)

@@ -38,6 +38,7 @@ from maintplan_cli.artifacts.assembly import AssemblyData, Component, Feature
 from maintplan_cli.geometry.sphere import ray_keys
 from maintplan_cli.geometry.tol import DEFAULT, Tolerances
 from maintplan_cli.mp_plan.cells import AXIS, HALF, SCREW, Compiled, compile_component
+from maintplan_cli.mp_plan.rank import classify_cells, probe_margin, probe_margin_vector
 from maintplan_cli.mp_plan.rewrite import rewrite_unscrewed, unscrew_features  # noqa: F401 - re-exported
 from maintplan_cli.relgraph import classify as cl
 from maintplan_cli.relgraph.subspace import halfspace_eps, halfspaces_mask
@@ -53,6 +54,8 @@ RANK_SAMPLES = 512
 #: back to the samples, as the relation graph does.
 SOLID_MARGIN = float(np.sin(0.1))
 _NO_NORMALS = np.zeros((0, 3))
+#: normals up to which the interior probes run on plain floats (rays: four times as many)
+SCALAR_MAX = 48
 
 
 @dataclass(slots=True)
@@ -263,26 +266,15 @@ class RelationQuery:
         no sample can be (rank of the rays); only thin cones in between take the samples.
         """
         if confined or len(normals) == 0:
+            if confined and len(ok_rays) and 2 * self.tol.angular < cl.FLATNESS / 10:
+                return 1  # rays within tol of one axis: relgraph's rank test gives 1
             return cl.dimension(ok_rays) if confined else 3
         uniq = normals if distinct else dedupe_rays(normals)
-        probes = [uniq.sum(axis=0)]
-        if len(ok_rays):
-            probes.append(ok_rays.sum(axis=0))
-        if len(uniq) >= 2:
-            cr = _cross(uniq[0], uniq[1:])
-            norms = np.linalg.norm(cr, axis=1)
-            if norms.max() > 1e-9:
-                lin = cr[int(np.argmax(norms))] / norms.max()
-                if float(np.abs(uniq @ lin).max()) < 1e-9:  # coplanar normals: a wedge or a plane
-                    edges = _cross(lin, uniq)
-                    edges = np.concatenate([edges, -edges])
-                    inside = edges[(edges @ uniq.T >= -halfspace_eps(self.tol)).all(axis=1)]
-                    if len(inside):
-                        probes.append(inside.sum(axis=0))
-        P = np.array(probes)
-        norm = np.linalg.norm(P, axis=1)
-        P = P[norm > 1e-9] / norm[norm > 1e-9, None]
-        margin = float((P @ uniq.T).min(axis=1).max()) if len(P) else 0.0
+        eps = halfspace_eps(self.tol)
+        if len(uniq) <= SCALAR_MAX and len(ok_rays) <= 4 * SCALAR_MAX:
+            margin = probe_margin(uniq.tolist(), ok_rays.tolist(), eps)
+        else:
+            margin = probe_margin_vector(uniq, ok_rays, eps)
         if margin >= SOLID_MARGIN:
             return 3
         if margin <= 1e-9:
@@ -300,7 +292,7 @@ class RelationQuery:
             self.n_cores += 1
             confined = bool(bits & (c.axis_bits | c.screw_bits))
             half = bits & c.half_bits
-            normals = np.array([c.cells[i].e for i in c.ray_indices(half)], dtype=np.float64).reshape(-1, 3)
+            normals = np.array([c.cells[i].et for i in c.ray_indices(half)], dtype=np.float64).reshape(-1, 3)
             ok_rays = c.ray_array(ray_bits)
             got = self._cores[key] = (ok_rays, normals, confined, self.dimension(normals, ok_rays, confined,
                                                                                 distinct=True))
@@ -329,9 +321,13 @@ class RelationQuery:
             ray_bits &= c.side_rays[a]
             order.update(dict.fromkeys(c.side_cells[a]))
         ok_rays, normals, confined, dim = self._core(cid, c, bits, ray_bits)
-        conc = [(c.cells[i].e, c.cells[i].o) for i in order if c.cells[i].kind == AXIS]
-        scr = [(c.cells[i].e, c.cells[i].o) for i in order if c.cells[i].kind == SCREW]
-        sdof, rax, rorg = cl.classify(dim, ok_rays, conc, scr, True, self.tol)
+        cells = [c.cells[i] for i in order]
+        first = c.ray_tuples[(ray_bits & -ray_bits).bit_length() - 1] if ray_bits else None
+        sdof, held, sign = classify_cells(dim, first, [x for x in cells if x.kind == AXIS],
+                                          [x for x in cells if x.kind == SCREW], self.tol)
+        rax = rorg = None
+        if held is not None:
+            rax, rorg = (ok_rays[0] if sign > 0 else -ok_rays[0]) if sdof == "fits" else held.e, held.o
         sides = self.sides[cid]
         ans = self._answers[key] = Answer(sdof, ok_rays, normals, confined, rax, rorg, [sides[k].partner for k, _ in act])
         return ans
