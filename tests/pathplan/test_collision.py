@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+from scipy import ndimage
 
 from maintplan_cli.pathplan.collision import CollisionChecker
 from maintplan_cli.pathplan.dh import chain_from_dh
@@ -16,7 +17,10 @@ def test_point_robot_equals_reference_rule():
     pm = build_map(occ, ORIGIN, RES)
     cc = CollisionChecker(pm, load_robot("sphere:0.03"))
     P = np.random.default_rng(0).uniform([0, 0, 0], [0.8, 0.6, 0.6], (3000, 3))
-    expect = np.array([independent_point_check(p[None], occ, ORIGIN, RES, 0.03) for p in P])
+    edt = ndimage.distance_transform_edt(occ == 0) * RES  # the README's rule, from scratch
+    i, j, k = np.floor((P - ORIGIN) / RES).astype(int).T
+    expect = edt[i, j, k] - 0.5 * RES > 0.03
+    assert independent_point_check(P[:1], occ, ORIGIN, RES, 0.03) == expect[0]
     np.testing.assert_array_equal(cc.check(P), expect)
 
 
