@@ -38,7 +38,7 @@ from maintplan_cli.artifacts.assembly import AssemblyData, Component, Feature
 from maintplan_cli.geometry.sphere import ray_keys
 from maintplan_cli.geometry.tol import DEFAULT, Tolerances
 from maintplan_cli.mp_plan.cells import AXIS, HALF, SCREW, Compiled, compile_component
-from maintplan_cli.mp_plan.rank import classify_cells, probe_margin, probe_margin_vector
+from maintplan_cli.mp_plan.rank import classify_cells, probe_margin, probe_margin_vector, rank
 from maintplan_cli.mp_plan.rewrite import rewrite_unscrewed, unscrew_features  # noqa: F401 - re-exported
 from maintplan_cli.relgraph import classify as cl
 from maintplan_cli.relgraph.subspace import halfspace_eps, halfspaces_mask
@@ -278,7 +278,8 @@ class RelationQuery:
         if margin >= SOLID_MARGIN:
             return 3
         if margin <= 1e-9:
-            return cl.dimension(ok_rays)
+            got = rank(ok_rays.tolist(), cl.FLATNESS) if len(ok_rays) <= 4 * SCALAR_MAX else None
+            return cl.dimension(ok_rays) if got is None else got
         smask = halfspaces_mask(self.samples, uniq, self.tol)  # a thin cone: do as the samples do
         if smask.any():
             return cl.dimension(np.concatenate([self.samples[smask][:RANK_SAMPLES], ok_rays]))

@@ -109,6 +109,48 @@ def probe_margin_vector(uniq: np.ndarray, ok_rays: np.ndarray, eps: float) -> fl
     return float((P @ uniq.T).min(axis=1).max()) if len(P) else 0.0
 
 
+def rank(rays: list[Vec], flatness: float) -> int | None:
+    """``relgraph.classify.dimension`` of a few unit rays, or None when too close to call.
+
+    Notes
+    -----
+    The relation graph counts an eigenvalue of ``G = A^T A / m`` when
+    ``sqrt(lambda / lambda_max) > flatness``. With ``r0`` the first ray, ``s1`` the
+    largest ``|r x r0|`` (at ray ``r1``), ``n`` the unit normal of ``r0, r1`` and ``s2``
+    the largest ``|r . n|`` (at ``r2``), and ``1/3 <= lambda_max <= 1``:
+
+    * ``lambda_2 <= s1^2`` (``lambda_2 + lambda_3 = 1 - lambda_1 <= mean |r x r0|^2``) and
+      ``lambda_2 >= (1 - |r0 . r1|) / m >= s1^2 / (2 m)`` (Courant-Fischer on span(r0, r1));
+    * ``lambda_3 <= s2^2`` and ``lambda_3 >= det Gram(r0, r1, r2) / (9 m) = (s1 s2)^2 / (9 m)``.
+
+    A ratio bounded below ``flatness / 4`` or above ``4 flatness`` is decided here; in
+    between (a genuine spread near 1e-4 rad) None sends the caller to numpy's eigvalsh.
+    """
+    m = len(rays)
+    if m == 0:
+        return 0
+    r0 = rays[0]
+    s1, r1 = 0.0, None
+    for r in rays:
+        c = _cross(r, r0)
+        s = c[0] * c[0] + c[1] * c[1] + c[2] * c[2]
+        if s > s1:
+            s1, r1 = s, c
+    s1 = math.sqrt(s1)
+    lo, hi = flatness / 4, flatness * 4
+    if math.sqrt(3.0) * s1 < lo:
+        return 1
+    if s1 / math.sqrt(2.0 * m) <= hi:
+        return None
+    n = (r1[0] / s1, r1[1] / s1, r1[2] / s1)  # r x r0 is normal to the plane of r0 and r
+    s2 = max(abs(_dot(r, n)) for r in rays)
+    if math.sqrt(3.0) * s2 < lo:
+        return 2
+    if s1 * s2 / (3.0 * math.sqrt(m)) <= hi:
+        return None
+    return 3
+
+
 def coaxial(e1: Vec, o1: Vec, e2: Vec, o2: Vec, tol: Tolerances) -> bool:
     """``relgraph.classify.coaxial`` on plain floats: the same line, either sense."""
     if abs(abs(_dot(e1, e2)) - 1.0) > 1.0 - math.cos(max(tol.angular, 1e-9)) + 1e-12:
