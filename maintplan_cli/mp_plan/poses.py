@@ -61,27 +61,24 @@ class Geometry:
         return got
 
     def _feature_box(self, cid: str, size: float) -> tuple[np.ndarray, np.ndarray]:
-        pts = []
-        for s in self.q.sides[cid]:
-            for f in s.features:
-                o = np.asarray(f.origin, dtype=float)
-                e = np.asarray(f.axis, dtype=float)
-                e = e / np.linalg.norm(e)
-                r = f.radius or 0.0
-                half = (f.extent or 0.0) / 2
-                perp = np.eye(3) - np.outer(e, e)
-                span = np.abs(perp) @ np.ones(3)
-                if f.fg == "plane":
-                    pts += [o - span * half, o + span * half]
-                else:
-                    pts += [o - span * r - np.abs(e) * half, o + span * r + np.abs(e) * half]
-        if not pts:
+        """Box of a component's features: each feature's origin widened by its radius
+        across its axis and half its extent along it (planes: half the extent across)."""
+        feats = [f for s in self.q.sides[cid] for f in s.features]
+        if not feats:
             return -np.full(3, size / 2), np.full(3, size / 2)
-        p = np.array(pts)
-        lo, hi = p.min(axis=0), p.max(axis=0)
+        o = np.array([f.origin for f in feats], dtype=float)
+        e = np.array([f.axis for f in feats], dtype=float)
+        e = e / np.linalg.norm(e, axis=1)[:, None]
+        r = np.array([f.radius or 0.0 for f in feats])[:, None]
+        half = np.array([(f.extent or 0.0) / 2 for f in feats])[:, None]
+        span = np.abs(np.eye(3)[None, :, :] - e[:, :, None] * e[:, None, :]).sum(axis=2)
+        plane = np.array([f.fg == "plane" for f in feats])[:, None]
+        low = np.where(plane, o - span * half, o - span * r - np.abs(e) * half)
+        high = np.where(plane, o + span * half, o + span * r + np.abs(e) * half)
+        lo, hi = low.min(axis=0), high.max(axis=0)
         c = (lo + hi) / 2
-        half = np.maximum((hi - lo) / 2, size / 4)
-        return c - half, c + half
+        half_box = np.maximum((hi - lo) / 2, size / 4)
+        return c - half_box, c + half_box
 
     def center(self, cid: str) -> np.ndarray:
         lo, hi = self.box(cid)
@@ -100,7 +97,7 @@ class Geometry:
         if not others:
             return 0.0
         own = np.concatenate([self._corners(c) for c in cids]) @ d
-        far = max(float((self._corners(o) @ d).max()) for o in others)
+        far = float((np.concatenate([self._corners(o) for o in others]) @ d).max())
         return max(0.0, far - float(own.min()))
 
     # ------------------------------------------------------------------ fcl
