@@ -26,6 +26,9 @@ Model tuple ``M`` (index: content)::
     14 info  (8,)      [mode, ik_iters, ik_tol, ik_lambda, orient, all A_i = I, ...]; mode 0 point robot,
                        1 arm joint space, 2 arm Cartesian (TCP planning with IK)
     15 w     (n,)      lever arm of joint j: a bound of |dp| / |dq_j| for any robot point, m
+    16 target (4, 4)   TCP orientation held in Cartesian arm planning
+    17 W     (m, n)    per-sphere lever arms: a bound of |dc_k| / |dq_j| (0 if joint j does
+                       not move sphere k)
 
 Env tuple ``E``: ``(clear (nx,ny,nz) f4, occ (nx,ny,nz) u1, origin (3,), res (1,),
 step (nx,ny,nz) f4, counters (4,) i8)`` where ``clear = edt_m - 0.5 res`` (the validity rule of
@@ -344,34 +347,75 @@ def advance_margin(q, M, E, F, P, C):
 
 
 @njit(cache=True)
+def advance_dt(q, Lk, M, E, F, P, C):
+    """Largest fraction dt of the edge that is certainly valid from q (0: none).
+
+    Sphere k keeps ``m_k = clearance - r_k - sqrt(3) res`` of free space and moves at
+    most ``Lk[k] * dt`` (its own lever-arm bound, ``M[17]``), so dt = min_k m_k / Lk[k];
+    a self-collision pair's gap g shrinks at most by (Lk[a] + Lk[b]) dt.
+    """
+    fk_frames(q, M, F, P)
+    sphere_centres(M, F, C)
+    srad = M[8]
+    res = E[3][0]
+    dt = 1e300
+    for k in range(C.shape[0]):
+        m = clearance_at(C[k, 0], C[k, 1], C[k, 2], E) - srad[k] - 1.7321 * res
+        if m <= 0.0:
+            return 0.0
+        if Lk[k] > 0.0 and m < dt * Lk[k]:
+            dt = m / Lk[k]
+    pairs = M[9]
+    for p in range(pairs.shape[0]):
+        a, b = pairs[p, 0], pairs[p, 1]
+        g = np.sqrt((C[a, 0] - C[b, 0]) ** 2 + (C[a, 1] - C[b, 1]) ** 2 + (C[a, 2] - C[b, 2]) ** 2)
+        g -= srad[a] + srad[b]
+        if g <= 0.0:
+            return 0.0
+        sl = Lk[a] + Lk[b]
+        if sl > 0.0 and g < dt * sl:
+            dt = g / sl
+    return dt
+
+
+@njit(cache=True)
 def edge_valid(qa, qb, M, E, F, P, C, spacing):
     """Straight motion qa -> qb (qa valid): conservative advancement.
 
-    From each certified configuration the motion advances by its certificate
-    (:func:`advance_margin`) without checks; where the certificate is shorter than
-    ``spacing`` it advances by ``spacing`` and checks that configuration with the full
-    two-stage test. So every configuration at most ``spacing`` apart along the motion
-    is valid, at a fraction of the checks of uniform sampling in free space.
+    From each configuration the motion advances by its certificate
+    (:func:`advance_dt`, per-sphere lever arms) without checks; where the certificate
+    is shorter than ``spacing`` of robot motion it advances by ``spacing`` and checks
+    that configuration with the full two-stage test. So every configuration at most
+    ``spacing`` apart along the motion is valid, at a fraction of the checks of uniform
+    sampling in free space.
     """
+    if M[14][0] == 0.0:
+        return _edge_point(qa, qb, E, M[8][0], spacing)
     L = motion_bound(qa, qb, M)
     if L <= 0.0:
         return True
     dof = qa.shape[0]
+    W = M[17]
+    Lk = np.zeros(W.shape[0])
+    for k in range(W.shape[0]):
+        for j in range(dof):
+            Lk[k] += W[k, j] * abs(qb[j] - qa[j])
     q = np.empty(dof)
     for r in range(dof):
         q[r] = qa[r]
     t = 0.0
+    ds = spacing / L
     while True:
         E[5][0] += 1
-        m = advance_margin(q, M, E, F, P, C)
-        if m >= (1.0 - t) * L:
+        dt = advance_dt(q, Lk, M, E, F, P, C)
+        if dt >= 1.0 - t:
             return True  # the rest of the motion, qb included, is certified
-        if m > spacing:
-            t += 0.999999 * m / L
+        if dt > ds:
+            t += 0.999999 * dt
             for r in range(dof):
                 q[r] = qa[r] + t * (qb[r] - qa[r])
             continue
-        t += spacing / L
+        t += ds
         if t >= 1.0:
             return valid_q(qb, M, E, F, P, C)
         for r in range(dof):

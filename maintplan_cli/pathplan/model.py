@@ -76,7 +76,33 @@ def robot_model(robot, mode: int = JOINT, *, target=None, orient: bool = False, 
         info,
         _f(robot.lever_arms(), (-1,)),
         _f(np.eye(4) if target is None else target, (4, 4)),
+        _f(sphere_levers(robot), (len(robot.sphere_r), max(n, 1)) if n else (len(robot.sphere_r), 1)),
     )
+
+
+def sphere_levers(robot) -> np.ndarray:
+    """(m, n) bound of how fast sphere k moves per radian (or metre) of joint j, m.
+
+    A point on frame f moves with joints 1..f only; its distance to joint j's axis is
+    at most the length of the chain of fixed offsets from joint j to frame f
+    (sum of |B_i t| for i = j..f and |A_i t| for i = j+1..f) plus its own offset.
+    """
+    n = robot.A.shape[0]
+    m = len(robot.sphere_r)
+    if n == 0:
+        return np.ones((m, 1))
+    a = np.linalg.norm(robot.A[:, :3, 3], axis=1)
+    b = np.linalg.norm(robot.B[:, :3, 3], axis=1)
+    W = np.zeros((m, n))
+    for k, (kind, f, _t, x, y, z, _l) in enumerate(robot.spheres):
+        f = int(f)
+        off = float(np.linalg.norm([x, y, z])) if kind == 0 else 0.0
+        for j in range(min(f, n)):  # 0-based joint j moves frames j+1..n
+            if robot.jtype[j] == 1:
+                W[k, j] = 1.0
+            else:
+                W[k, j] = b[j:f].sum() + a[j + 1:f].sum() + off
+    return W
 
 
 def env_tuple(pmap) -> tuple:
