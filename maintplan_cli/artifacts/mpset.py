@@ -58,6 +58,11 @@ class MPSetData(Strict):
     isolated: list[str] | None = Field(
         default=None, description="the sub-assembly C_da was taken out with, when the plan went on inside it"
     )
+    anchors: list[str] = Field(
+        default_factory=list,
+        description="components held fixed (the KB's anchor types/ids, plus --base or the inferred base of a "
+        "mesh-derived model: the largest part); the target itself may still be planned out",
+    )
 
 
 class MPSet(Envelope[MPSetData]):

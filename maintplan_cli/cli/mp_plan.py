@@ -26,6 +26,11 @@ def register(app: typer.Typer) -> None:
             Optional[Path],
             typer.Option("--assembly", help="The assembly model the relation graph must have been made from."),
         ] = None,
+        base: Annotated[
+            Optional[str],
+            typer.Option("--base", help="Component held fixed (default: the KB's anchor types; for meshes with "
+                         "none, the largest part)."),
+        ] = None,
         reassemble: Annotated[
             bool, typer.Option("--reassemble", help="Write the reverse plan: put the new part and its fasteners back.")
         ] = False,
@@ -77,14 +82,14 @@ def register(app: typer.Typer) -> None:
             if fcl and any(c.mesh for c in rg.data.assembly.components) and rg.inputs and str(relgraph) != "-":
                 from maintplan_cli.relgraph.io import component_meshes
 
-                base = resolve_input(relgraph, rg.inputs[0]).parent
+                mesh_dir = resolve_input(relgraph, rg.inputs[0]).parent
                 try:
-                    meshes = component_meshes(rg.data.assembly, base)
+                    meshes = component_meshes(rg.data.assembly, mesh_dir)
                 except InputError:
                     meshes = None  # the meshes moved: plan on bounds only (recorded in each primitive's check)
             timing["load_s"] = time.perf_counter() - t0
             t1 = time.perf_counter()
-            data = plan_primitives(rg.data, target, knowledge, meshes=meshes, reassemble=reassemble)
+            data = plan_primitives(rg.data, target, knowledge, meshes=meshes, reassemble=reassemble, base=base)
             timing["plan_s"] = time.perf_counter() - t1
             text_out = fmt == "text" or (fmt is None and output.suffix.lower() == ".txt")
             if text_out:
@@ -93,8 +98,8 @@ def register(app: typer.Typer) -> None:
             else:
                 if fmt is None and str(output) == "-":
                     fmt = "json"
-                params = {"seed": seed, "target": target, "reassemble": reassemble, "fcl": meshes is not None,
-                          "kb": knowledge.data.name}
+                params = {"seed": seed, "target": target, "base": base, "reassemble": reassemble,
+                          "fcl": meshes is not None, "kb": knowledge.data.name}
                 ins = refs(output, relgraph, kb, roles=["relgraph", "kb"] if kb else ["relgraph"])
                 write_artifact(output, MPSet(data=data, inputs=ins, params=params, timing=timing), fmt=fmt)
             info(f"[green]ok[/] {len(data.primitives)} primitives free {target}"

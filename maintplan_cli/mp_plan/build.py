@@ -21,6 +21,7 @@ import numpy as np
 from maintplan_cli.artifacts.mpset import MPSetData, Primitive, SymbolicPose
 from maintplan_cli.artifacts.relgraph import RelGraphData
 from maintplan_cli.geometry.tol import DEFAULT, Tolerances
+from maintplan_cli.mp_plan.anchor import anchors_of
 from maintplan_cli.mp_plan.blockers import side_allows
 from maintplan_cli.mp_plan.kb import KnowledgeBase, load_kb
 from maintplan_cli.mp_plan.planner import Planner, Step
@@ -128,6 +129,8 @@ def plan_primitives(
     reassemble: bool = False,
     tol: Tolerances = DEFAULT,
     directions: np.ndarray | None = None,
+    base: str | None = None,
+    query: RelationQuery | None = None,
 ) -> MPSetData:
     """The set {MP} that frees ``target`` (Eq. 2-5), concrete and with precedences.
 
@@ -139,6 +142,11 @@ def plan_primitives(
     meshes : id -> trimesh in the assembly frame, m, for the fcl sweep (optional)
     reassemble : return the reverse plan (put the new part back) instead
     directions : ``relgraph.directions`` already decoded (saves decoding it per call)
+    base : a component held fixed besides the knowledge base's anchors (``--base``);
+        default: none when some component is an anchor, else the largest meshed part
+        (``anchor.infer_base``), so plans from CAD do not lift the base plate
+    query : a :class:`RelationQuery` of this relation graph to reuse (its caches are
+        pure functions of the model, so plans for several targets can share one)
 
     Raises
     ------
@@ -146,11 +154,14 @@ def plan_primitives(
     NoSolution : nothing can free the target (the message says what blocks it)
     """
     kb = kb or load_kb()
-    dirs = relgraph.directions.to_numpy() if directions is None else directions
-    q = RelationQuery(relgraph.assembly, dirs, relgraph.n_samples, tol)
-    planner = Planner(q, kb, target)
-    steps = planner.plan()
+    if query is None:
+        dirs = relgraph.directions.to_numpy() if directions is None else directions
+        query = RelationQuery(relgraph.assembly, dirs, relgraph.n_samples, tol)
+    q = query
     geom = Geometry(q, meshes, default_size=kb.data.motion.default_size, shrink=kb.data.motion.fcl_shrink)
+    fixed, extra = anchors_of(relgraph.assembly, kb, geom.box, base=base, meshes=meshes)
+    planner = Planner(q, kb, target, anchors=frozenset([extra]) if extra else frozenset())
+    steps = planner.plan()
     poses, checks = zip(*[_pose(s, q, geom, kb) for s in steps]) if steps else ((), ())
     isolated = set(q.comps) - set(planner.isolated) if planner.isolated else set()
     reqs = _requires(steps, list(poses), q, isolated)
@@ -168,4 +179,5 @@ def plan_primitives(
     tools = {t: kb.spec(t) for t in used if kb.spec(t) is not None}
     change = {a: {b: kb.change_time(a, b) for b in used if b != a} for a in used}
     return MPSetData(target=target, mode="reassemble" if reassemble else "disassemble", primitives=prims,
-                     kb=kb.data.name, tools=tools, tool_change=change, isolated=planner.isolated)
+                     kb=kb.data.name, tools=tools, tool_change=change, isolated=planner.isolated,
+                     anchors=fixed)

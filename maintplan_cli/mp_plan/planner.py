@@ -90,7 +90,8 @@ class Planner:
     max_group : largest sub-assembly tried when no single part can move
     """
 
-    def __init__(self, query: RelationQuery, kb: KnowledgeBase, target: str, *, max_group: int = 4):
+    def __init__(self, query: RelationQuery, kb: KnowledgeBase, target: str, *, max_group: int = 4,
+                 anchors: frozenset[str] = frozenset()):
         if target not in query.comps:
             known = ", ".join(sorted(query.comps)[:8])
             raise InputError(f"--target: unknown component {target!r} (the assembly has {known}, ...)")
@@ -98,6 +99,7 @@ class Planner:
         self.kb = kb
         self.target = target
         self.max_group = max_group
+        self.anchors = frozenset(anchors)  # ids held fixed beyond the KB's anchors (--base, inferred)
         self._failed: set[tuple] = set()
         self.reasons: dict[str, str] = {}
         self.isolated: list[str] | None = None  # the sub-assembly C_da was taken out with
@@ -154,7 +156,7 @@ class Planner:
 
     # ------------------------------------------------------------------ helpers
     def _anchor(self, cid: str) -> bool:
-        return cid != self.target and self.kb.is_anchor(self.q.comps[cid])
+        return cid != self.target and (cid in self.anchors or self.kb.is_anchor(self.q.comps[cid]))
 
     def _thread(self, comp: Component) -> str | None:
         th = comp.attributes.get("thread")
@@ -324,7 +326,11 @@ class Planner:
             text += f"; freeing it needs {y} removed first, which cannot be done" + (f" ({why})" if why else "")
         elif refused:
             s, bad = refused[0]
-            kinds = ", ".join(f"{b} ({'anchor type ' + self.q.comps[b].type if self._anchor(b) else 'waits for ' + x})"
-                              for b in bad)
+            kinds = ", ".join(f"{b} ({self._why_fixed(b) if self._anchor(b) else 'waits for ' + x})" for b in bad)
             text += f"; the only ways out need {kinds} to move"
         return text
+
+    def _why_fixed(self, cid: str) -> str:
+        if self.kb.is_anchor(self.q.comps[cid]):
+            return "anchor type " + self.q.comps[cid].type
+        return "anchor: the base (--base or the largest part)"
