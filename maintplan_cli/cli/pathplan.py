@@ -13,7 +13,7 @@ from maintplan_cli.cli.common import FormatOpt, JsonOpt, OutputOpt, QuietOpt, Se
 def register(app: typer.Typer) -> None:
     @app.command("pathplan")
     def pathplan_cmd(
-        map_: Annotated[Path, typer.Argument(help="maintplan.asdmap or .voxelmap, or a reference problem .json/.npy.")],
+        map_: Annotated[Path, typer.Argument(metavar="MAP", help="maintplan.asdmap or .voxelmap, or a reference problem .json/.npy.")],
         output: OutputOpt,
         robot: Annotated[Optional[str], typer.Option("--robot", help="sphere:R | ur5 | panda | DH .yaml | .urdf (default: the scene's, else sphere:0.03).")] = None,
         start: Annotated[Optional[str], typer.Option("--start", help="TCP x,y,z (m) [+ quaternion x,y,z,w] or a joint vector (rad).")] = None,
