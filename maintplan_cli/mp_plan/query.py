@@ -169,6 +169,14 @@ class RelationQuery:
         self.n_queries = 0  # answers computed (cache misses)
         self.n_cores = 0  # ranks computed (distinct cell sets)
 
+    def fresh(self) -> RelationQuery:
+        """A query on the same compiled model (sides, cells) with empty answer caches."""
+        q = object.__new__(RelationQuery)
+        q.__dict__.update(self.__dict__)
+        q._answers, q._cores, q.blockers = {}, {}, {}
+        q.n_queries = q.n_cores = 0
+        return q
+
     # ------------------------------------------------------------------ one component
     def compiled(self, cid: str) -> Compiled:
         """The compiled cells of ``cid`` (built on first use)."""
