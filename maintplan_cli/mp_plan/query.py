@@ -92,17 +92,45 @@ class State:
         return State(set(self.removed), set(self.unscrewed))
 
 
-@dataclass
 class Answer:
-    """Eq. (1) and the sdof of one component in one state."""
+    """Eq. (1) and the sdof of one component in one state.
 
-    sdof: str
-    rays: np.ndarray  # (k, 3) allowed exact candidate rays
-    normals: np.ndarray  # (h, 3) active half-space normals (distinct)
-    confined: bool  # an axis or screwed feature holds it: no random sample is allowed
-    rotation_axis: np.ndarray | None
-    rotation_origin: np.ndarray | None
-    active: list[str]  # present neighbours
+    ``rays`` ((k, 3) allowed exact candidate rays) and ``normals`` ((h, 3) active
+    half-space normals, distinct) are numpy arrays, built on first use when the answer
+    comes from a re-query (most answers only ever need their sdof).
+    """
+
+    __slots__ = ("sdof", "_rays", "_normals", "confined", "rotation_axis", "rotation_origin", "active", "_src")
+
+    def __init__(self, sdof: str, rays, normals, confined: bool, rotation_axis, rotation_origin, active: list[str]):
+        self.sdof = sdof
+        self._rays, self._normals = rays, normals
+        self.confined = confined  # an axis or screwed feature holds it: no random sample is allowed
+        self.rotation_axis = rotation_axis
+        self.rotation_origin = rotation_origin
+        self.active = active  # present neighbours
+        self._src = None
+
+    @classmethod
+    def of_cells(cls, sdof: str, c: Compiled, ray_bits: int, half_bits: int, confined: bool, rax, rorg,
+                 active: list[str]) -> Answer:
+        ans = cls(sdof, None, None, confined, rax, rorg, active)
+        ans._src = (c, ray_bits, half_bits)
+        return ans
+
+    @property
+    def rays(self) -> np.ndarray:
+        if self._rays is None:
+            c, ray_bits, _ = self._src
+            self._rays = c.ray_array(ray_bits)
+        return self._rays
+
+    @property
+    def normals(self) -> np.ndarray:
+        if self._normals is None:
+            c, _, half = self._src
+            self._normals = np.array([c.cells[i].et for i in c.ray_indices(half)], dtype=np.float64).reshape(-1, 3)
+        return self._normals
 
 
 def unit(v) -> np.ndarray:
@@ -278,33 +306,41 @@ class RelationQuery:
                 return 1  # rays within tol of one axis: relgraph's rank test gives 1
             return cl.dimension(ok_rays) if confined else 3
         uniq = normals if distinct else dedupe_rays(normals)
+        return self._cone_rank(uniq.tolist(), ok_rays.tolist(), lambda: (uniq, ok_rays))
+
+    def _cone_rank(self, uniq: list, ok: list, arrays) -> int:
+        """Rank of a cone of distinct half-spaces ``uniq`` with allowed exact rays ``ok``
+        (plain floats; ``arrays()`` gives both as numpy arrays for the large or thin cases)."""
         eps = halfspace_eps(self.tol)
-        if len(uniq) <= SCALAR_MAX and len(ok_rays) <= 4 * SCALAR_MAX:
-            margin = probe_margin(uniq.tolist(), ok_rays.tolist(), eps)
-        else:
-            margin = probe_margin_vector(uniq, ok_rays, eps)
+        small = len(uniq) <= SCALAR_MAX and len(ok) <= 4 * SCALAR_MAX
+        margin = probe_margin(uniq, ok, eps) if small else probe_margin_vector(*arrays(), eps)
         if margin >= SOLID_MARGIN:
             return 3
         if margin <= 1e-9:
-            got = rank(ok_rays.tolist(), cl.FLATNESS) if len(ok_rays) <= 4 * SCALAR_MAX else None
-            return cl.dimension(ok_rays) if got is None else got
-        smask = halfspaces_mask(self.samples, uniq, self.tol)  # a thin cone: do as the samples do
+            got = rank(ok, cl.FLATNESS) if small else None
+            return cl.dimension(arrays()[1]) if got is None else got
+        un, ok_rays = arrays()
+        smask = halfspaces_mask(self.samples, un, self.tol)  # a thin cone: do as the samples do
         if smask.any():
             return cl.dimension(np.concatenate([self.samples[smask][:RANK_SAMPLES], ok_rays]))
         return cl.dimension(ok_rays)
 
-    def _core(self, cid: str, c: Compiled, bits: int, ray_bits: int) -> tuple[np.ndarray, np.ndarray, bool, int]:
-        """(allowed rays, distinct normals, confined, rank) of one set of cells."""
+    def _core(self, cid: str, c: Compiled, bits: int, ray_bits: int) -> tuple[list, bool, int]:
+        """(allowed rays as tuples, confined, rank) of one set of cells."""
         key = (cid, bits)
         got = self._cores.get(key)
         if got is None:
             self.n_cores += 1
             confined = bool(bits & (c.axis_bits | c.screw_bits))
-            half = bits & c.half_bits
-            normals = np.array([c.cells[i].et for i in c.ray_indices(half)], dtype=np.float64).reshape(-1, 3)
-            ok_rays = c.ray_array(ray_bits)
-            got = self._cores[key] = (ok_rays, normals, confined, self.dimension(normals, ok_rays, confined,
-                                                                                distinct=True))
+            ok = [c.ray_tuples[i] for i in c.ray_indices(ray_bits)]
+            if confined:
+                dim = 0 if not ok else (1 if 2 * self.tol.angular < cl.FLATNESS / 10 else cl.dimension(np.array(ok)))
+            else:
+                half = c.ray_indices(bits & c.half_bits)
+                uniq = [c.cells[i].et for i in half]
+                dim = 3 if not uniq else self._cone_rank(
+                    uniq, ok, lambda: (np.array(uniq, dtype=np.float64).reshape(-1, 3), c.ray_array(ray_bits)))
+            got = self._cores[key] = (ok, confined, dim)
         return got
 
     def query(self, cid: str, state: State, *, extra_removed: tuple[str, ...] = ()) -> Answer:
@@ -329,16 +365,16 @@ class RelationQuery:
             bits |= c.side_bits[a]
             ray_bits &= c.side_rays[a]
             order.update(dict.fromkeys(c.side_cells[a]))
-        ok_rays, normals, confined, dim = self._core(cid, c, bits, ray_bits)
+        ok, confined, dim = self._core(cid, c, bits, ray_bits)
         cells = [c.cells[i] for i in order]
-        first = c.ray_tuples[(ray_bits & -ray_bits).bit_length() - 1] if ray_bits else None
-        sdof, held, sign = classify_cells(dim, first, [x for x in cells if x.kind == AXIS],
+        sdof, held, sign = classify_cells(dim, ok[0] if ok else None, [x for x in cells if x.kind == AXIS],
                                           [x for x in cells if x.kind == SCREW], self.tol)
         rax = rorg = None
         if held is not None:
-            rax, rorg = (ok_rays[0] if sign > 0 else -ok_rays[0]) if sdof == "fits" else held.e, held.o
+            rax, rorg = (np.array(ok[0]) * float(sign)) if sdof == "fits" else held.e, held.o
         sides = self.sides[cid]
-        ans = self._answers[key] = Answer(sdof, ok_rays, normals, confined, rax, rorg, [sides[k].partner for k, _ in act])
+        ans = self._answers[key] = Answer.of_cells(sdof, c, ray_bits, bits & c.half_bits, confined, rax, rorg,
+                                                   [sides[k].partner for k, _ in act])
         return ans
 
     def allowed_samples(self, ans: Answer) -> np.ndarray:
