@@ -31,15 +31,24 @@ class KnowledgeBase:
         self._generic = {t.sdof: t for t in data.transitions if t.when_type is None}
         self._typed = [t for t in data.transitions if t.when_type is not None]
         self._tool_cache: dict[tuple, str | None] = {}
+        self._transition_cache: dict[tuple[str, str], Transition | None] = {}
         check_no_loops(data, source)
 
     # ------------------------------------------------------------------ rule (4)
     def transition(self, comp: Component, sdof: str) -> Transition | None:
         """Rule (4): the primitive for ``comp`` in state ``sdof`` (None if the KB has none)."""
+        key = (comp.type, sdof)
+        try:
+            return self._transition_cache[key]
+        except KeyError:
+            pass
+        found = self._generic.get(sdof)
         for t in self._typed:
             if t.sdof == sdof and comp.type in (t.when_type or ()):
-                return t
-        return self._generic.get(sdof)
+                found = t
+                break
+        self._transition_cache[key] = found
+        return found
 
     def is_blocked_state(self, sdof: str) -> bool:
         """True for sdofs without a primitive by design (``blocked``) and ``free``."""
