@@ -162,15 +162,59 @@ def _check_cost(M, E, Q) -> float:
     return _COST_CACHE[key]
 
 
-def plan_line(pmap, robot, start, goal, options: PlanOptions | None = None, name: str = "line") -> PlanResult:
+def free_along(robot, pmap, point, direction, options: PlanOptions | None = None, reach: float = 0.3):
+    """The first point p + s d (s = 0, half a voxel, ...) where the robot is free: the
+    pre-approach of a contact pose (the tool touches the part at its approach pose; a
+    primitive moves its part along d, away from the assembly, so +d is the open side).
+    Returns the point unchanged when it is free or nothing within ``reach`` is."""
+    from maintplan_cli.errors import InputError
+
+    p = np.asarray(point, float)[:3]
+    d = np.asarray(direction, float)
+    quat = []
+    if not robot.is_point:  # arms: the tool axis (TCP z) along the motion direction
+        from maintplan_cli.geometry.poses import Pose
+        from maintplan_cli.pathplan.dh import _basis
+
+        R = _basis(d)[:, [1, 2, 0]]  # columns y, z, x of a frame whose x is d -> z along d
+        T = np.eye(4)
+        T[:3, :3] = R
+        quat = Pose.from_matrix(T).quaternion
+    for s in np.arange(0.0, reach + 1e-12, 0.5 * pmap.resolution):
+        cand = np.concatenate((p + s * d, quat))
+        try:
+            resolve_state(robot, pmap, cand, "start", options=options)
+            return cand
+        except InputError:
+            continue
+    return np.concatenate((p, quat))
+
+
+def plan_line(pmap, robot, start, goal, options: PlanOptions | None = None, name: str = "line",
+              contact: bool = False) -> PlanResult:
     """A primitive's own straight Cartesian motion: IK along the line (warm-started),
-    every sample-to-sample motion checked at half-voxel spacing; no search."""
+    every sample-to-sample motion checked at half-voxel spacing; no search.
+
+    ``contact``: the tool touches the part along this motion (a primitive from its
+    pre-approach through its approach pose), so only IK is checked, as in the dry run."""
     from maintplan_cli.pathplan.collision import CollisionChecker
     from maintplan_cli.pathplan.metrics import path_metrics
 
     o = options or PlanOptions()
     t0 = time.perf_counter()
-    xs, qs = resolve_state(robot, pmap, start, "start", options=o)
+    if contact:
+        v = np.asarray(start, float)
+        xs = v[:3]
+        if robot.is_point:
+            qs = xs.copy()
+        elif v.size == 7:
+            from maintplan_cli.geometry.poses import pose_matrix
+
+            qs = robot.ik(pose_matrix(v[:3], v[3:]))
+        else:
+            qs = robot.ik(pose_at(robot, xs), orientation=False)
+    else:
+        xs, qs = resolve_state(robot, pmap, start, "start", options=o)
     xg = np.asarray(goal, float)[:3]
     k = max(int(np.ceil(np.linalg.norm(xg - xs) / (0.5 * pmap.resolution))), 1)
     X = xs + np.linspace(0, 1, k + 1)[:, None] * (xg - xs)
@@ -186,7 +230,7 @@ def plan_line(pmap, robot, start, goal, options: PlanOptions | None = None, name
             bad = X[int(np.argmin(ok))]
             raise NoSolution(f"{name}: no IK solution along the straight motion at {_fmt(bad)}")
     cc = CollisionChecker(pmap, robot, stage2=o.stage2, self_collision=o.self_collision)
-    if not cc.check_motion(Q):
+    if not contact and not cc.check_motion(Q):
         free = cc.check(Q)
         bad = X[int(np.argmin(free))] if not free.all() else X[-1]
         raise NoSolution(f"{name}: the straight motion collides near {_fmt(bad)} (closest distance reached "
@@ -195,3 +239,9 @@ def plan_line(pmap, robot, start, goal, options: PlanOptions | None = None, name
     m.update(t_p=time.perf_counter() - t0, t_c=0.0, t_smooth=0.0, t_pre=pmap.t_pre, vertices=len(X), success=True,
              checks=len(X), raw_length=m["length"])
     return PlanResult(raw=X, raw_q=Q, smoothed=X, smoothed_q=Q, metrics=m)
+
+
+def pose_at(robot, p) -> np.ndarray:
+    T = np.eye(4)
+    T[:3, 3] = p
+    return T

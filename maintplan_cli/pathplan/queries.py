@@ -23,6 +23,7 @@ class Query:
     goal: list[float]
     kind: str = "query"  # leg | primitive | query
     primitive: str | None = None
+    direction: list[float] | None = None  # primitives: the motion's unit direction (world)
 
 
 def parse_vector(text: str, where: str) -> list[float]:
@@ -61,9 +62,9 @@ def primitive_poses(mpset, placement=None) -> dict[str, tuple[np.ndarray, np.nda
 
     out = {}
     for p in mpset.data.primitives:
-        a, _ = to_world(placement, p.pose.approach)
+        a, d = to_world(placement, p.pose.approach, p.pose.direction)
         t, _ = to_world(placement, p.pose.target)
-        out[p.id] = (a, t)
+        out[p.id] = (a, t, d)
     return out
 
 
@@ -79,10 +80,10 @@ def from_sequence(sequence, mpset, placement=None) -> list[Query]:
     cur_name = "start"
     out = []
     for pid in order:
-        a, t = poses[pid]
+        a, t, d = poses[pid]
         if np.linalg.norm(a - cur) > 1e-9:
-            out.append(Query(f"leg:{cur_name}->{pid}", cur.tolist(), a.tolist(), "leg", pid))
-        out.append(Query(f"{pid}", a.tolist(), t.tolist(), "primitive", pid))
+            out.append(Query(f"leg:{cur_name}->{pid}", cur.tolist(), a.tolist(), "leg", pid, d.tolist()))
+        out.append(Query(f"{pid}", a.tolist(), t.tolist(), "primitive", pid, d.tolist()))
         cur, cur_name = t, pid
     return out
 

@@ -128,15 +128,30 @@ def run_pathplan(req: PathplanRequest, progress: Callable[[str], None] = lambda 
                          params, timing, progress)
 
     from maintplan_cli.artifacts.paths import Paths
+    from maintplan_cli.pathplan.planner import free_along
     from maintplan_cli.pathplan.trajectory import trajectory_for
 
     out_paths = []
+    pre = {}  # primitive -> its pre-approach: approach poses touch the part, so legs end before them
+    last_end = None  # where the previous primitive's motion ended (retreated until free)
     for q in qs:
         progress(f"planning {q.name}")
+        d = None if q.direction is None else np.asarray(q.direction, float)
         if q.kind == "primitive":
-            res = plan_line(pm, robot, q.start, q.goal, opts, name=q.name)
+            # pre-approach (on the open side +d) -> approach, then approach -> target -> retreat
+            s0 = pre.get(q.primitive, np.asarray(q.start, float))
+            end = free_along(robot, pm, q.goal, d, opts) if d is not None else np.asarray(q.goal, float)
+            res = plan_line(pm, robot, q.start, end[:3], opts, name=q.name, contact=True)
+            if np.linalg.norm(np.asarray(s0[:3]) - q.start) > 1e-9:
+                res = _join(plan_line(pm, robot, s0, q.start, opts, name=q.name, contact=True), res, q)
+            last_end = end
         else:
-            res = plan_path(pm, robot, q.start, q.goal, opts, rng)
+            start = np.asarray(q.start, float) if last_end is None else last_end
+            goal = np.asarray(q.goal, float)
+            if q.kind == "leg" and d is not None:
+                goal = free_along(robot, pm, goal, d, opts)
+                pre[q.primitive] = goal
+            res = plan_path(pm, robot, start, goal, opts, rng)
         m = res.metrics
         for k in ("t_p", "t_c", "t_smooth"):
             timing[f"{q.name}.{k}"] = float(m[k])
@@ -158,6 +173,18 @@ def run_pathplan(req: PathplanRequest, progress: Callable[[str], None] = lambda 
     write_artifact(req.output, art, fmt=req.fmt)
     return {"output": str(req.output), "paths": len(out_paths),
             "length": round(sum(p["metrics"]["length"] for p in out_paths), 6)}
+
+
+def _join(a, b, q):
+    """Two straight contact motions a then b as one path (b starts where a ends)."""
+    from maintplan_cli.pathplan.metrics import path_metrics
+    from maintplan_cli.pathplan.planner import PlanResult
+
+    raw, raw_q = np.concatenate((a.raw, b.raw[1:])), np.concatenate((a.raw_q, b.raw_q[1:]))
+    m = path_metrics(raw, raw[0], raw[-1])
+    m.update({k: a.metrics[k] + b.metrics[k] for k in ("t_p", "t_c", "t_smooth", "vertices", "checks")})
+    m.update(t_pre=a.metrics["t_pre"], success=True, raw_length=m["length"])
+    return PlanResult(raw=raw, raw_q=raw_q, smoothed=raw, smoothed_q=raw_q, metrics=m)
 
 
 def _is_reference(path) -> bool:
