@@ -152,7 +152,20 @@ def candidate_rays_scalar(features: list[Feature]) -> list[tuple[float, float, f
             if norm > 1e-9:
                 cr.append((c[0] / norm, c[1] / norm, c[2] / norm))
     rays += cr + [(-x, -y, -z) for x, y, z in cr]
-    return [rays[i] for i in first_rows([_key(r) for r in rays])]
+    # first occurrences by rounded key; an exact repeat (the common case: a feature axis
+    # that is a coordinate axis) is never a first occurrence, so it skips the rounding
+    raw: set = set()
+    keys: set = set()
+    out = []
+    for r in rays:
+        if r in raw:
+            continue
+        raw.add(r)
+        k = _key(r)
+        if k not in keys:
+            keys.add(k)
+            out.append(r)
+    return out
 
 
 def _pack(ok: np.ndarray) -> list[int]:
@@ -187,7 +200,8 @@ def _masks_vector(rays: np.ndarray, E: np.ndarray, kinds, both, tol: Tolerances)
     return _pack(ok)
 
 
-def compile_component(sides: list, tol: Tolerances, *, vectorise: bool | None = None) -> Compiled:
+def compile_component(sides: list, tol: Tolerances, *, vectorise: bool | None = None,
+                      unscrewed: dict | None = None) -> Compiled:
     """Compile the cells of one component from its sides (``query.Side`` objects).
 
     Parameters
@@ -195,13 +209,20 @@ def compile_component(sides: list, tol: Tolerances, *, vectorise: bool | None = 
     sides : the component's connections seen from it (``features``, ``sign``, ``screwed``)
     tol : the relation graph's tolerances
     vectorise : numpy (True) or plain floats (False); default by size (VECTORISE_ABOVE)
+    unscrewed : connection index -> its features twisted out (shared by both ends; filled here)
     """
     original = [f for s in sides for f in s.features]
     variants: list[tuple[tuple[int, bool], list[Feature], float]] = []
     for k, s in enumerate(sides):
         variants.append(((k, False), s.features, s.sign))
         if s.screwed:
-            variants.append(((k, True), unscrew_features(s.features), s.sign))
+            if unscrewed is None:
+                twisted = unscrew_features(s.features)
+            else:
+                twisted = unscrewed.get(s.conn)
+                if twisted is None:
+                    twisted = unscrewed[s.conn] = unscrew_features(s.features)
+            variants.append(((k, True), twisted, s.sign))
     feats = [f for _, fs, _ in variants for f in fs]
     n_cong = sum(f.ssr == "congruent" for f in original)
     if vectorise is None:
@@ -226,8 +247,9 @@ def compile_component(sides: list, tol: Tolerances, *, vectorise: bool | None = 
         o_keys = (np.round(np.array([f.origin for f in feats], dtype=np.float64), RAY_DECIMALS) + 0.0).tolist()
     else:
         e_list = [(x * sg, y * sg, z * sg) for (x, y, z), sg in zip(map(_unit, (f.axis for f in feats)), signs)]
-        e_keys = [_key(e) for e in e_list]
-        o_keys = [_key(f.origin) for f in feats]
+        memo: dict[tuple, tuple] = {}
+        e_keys = [memo[e] if e in memo else memo.setdefault(e, _key(e)) for e in e_list]
+        o_keys = [memo[o] if o in memo else memo.setdefault(o, _key(o)) for o in (tuple(f.origin) for f in feats)]
     kinds = [HALF if f.ssr == "congruent" else AXIS if f.ssr == "concentric" else SCREW for f in feats]
     both = [f.ssr == "concentric" and f.fg in ("line", "circle") and not f.blind for f in feats]
     # distinct cells: a half-space is its normal; an axis or screw also its line and sense

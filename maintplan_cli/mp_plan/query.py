@@ -190,6 +190,7 @@ class RelationQuery:
         self.neighbours = {cid: sorted(nb) for cid, nb in self._nb.items()}
         self._screw_nb = {cid: frozenset(s.partner for s in ss if s.screwed) for cid, ss in sides.items()}
         self._compiled: dict[str, Compiled] = {}
+        self._unscrewed: dict[int, list[Feature]] = {}  # connection -> its features twisted out
         self._geom: dict[tuple[str, int, bool], SideGeom] = {}
         self._answers: dict[tuple, Answer] = {}
         self._cores: dict[tuple[str, int], tuple[np.ndarray, np.ndarray, bool, int]] = {}
@@ -210,7 +211,7 @@ class RelationQuery:
         """The compiled cells of ``cid`` (built on first use)."""
         got = self._compiled.get(cid)
         if got is None:
-            got = self._compiled[cid] = compile_component(self.sides[cid], self.tol)
+            got = self._compiled[cid] = compile_component(self.sides[cid], self.tol, unscrewed=self._unscrewed)
         return got
 
     def candidate_rays(self, cid: str) -> np.ndarray:
@@ -219,8 +220,13 @@ class RelationQuery:
         return self.compiled(cid).rays
 
     def side_features(self, cid: str, k: int, unscrewed: bool) -> list[Feature]:
-        feats = self.sides[cid][k].features
-        return unscrew_features(feats) if unscrewed else feats
+        s = self.sides[cid][k]
+        if not unscrewed:
+            return s.features
+        got = self._unscrewed.get(s.conn)
+        if got is None:
+            got = self._unscrewed[s.conn] = unscrew_features(s.features)
+        return got
 
     def side_geom(self, cid: str, k: int, unscrewed: bool) -> SideGeom:
         """getSubSpace of side ``k`` of ``cid`` (``unscrewed``: its screw twisted out)."""
