@@ -3,7 +3,12 @@
 Entry points
 ------------
 * :func:`maintplan_cli.mp_plan.build.plan_primitives` ``(relgraph, target, kb=None, *,
-  meshes=None, reassemble=False) -> MPSetData``: the primitives that free ``target``.
+  meshes=None, reassemble=False, base=None, query=None) -> MPSetData``: the primitives
+  that free ``target``. ``base`` holds one more component fixed (``--base``); without it a
+  mesh-derived model with no KB anchor gets its largest part as base (``anchor.py``).
+  ``data.anchors`` lists every component held fixed. ``query``: a
+  ``query.RelationQuery`` of the same relation graph to reuse when planning several
+  targets (its caches depend on the model only).
 * :func:`maintplan_cli.mp_plan.kb.load_kb` ``(path=None) -> KnowledgeBase``: a
   ``maintplan.kb`` file (default: ``default_kb.yaml`` next to this file).
 
@@ -21,7 +26,10 @@ and fuse can work from the mpset alone.
 
 Modules
 -------
-kb (rules 4-5, tables, loop check), query (the re-query of the relation analysis), blockers
+kb (rules 4-5, tables, loop check), cells (each component's getSubSpace cells compiled
+once, as int bitsets over its candidate rays), rank (Eq. 1's rank and the sdof rule on
+plain floats), query (the re-query of the relation analysis: bitset ANDs keyed by the
+component's removed neighbours), anchor (the base), blockers
 (minimal blocker sets, sub-assembly spaces, explanations),
 rewrite (effects of pull/twist on the model), planner (search, sub-assemblies,
 explanations), poses (directions, distances, fcl sweep), build (precedences,
