@@ -78,3 +78,34 @@ def test_requery_matches_relgraph_on_generated_stack():
         ref = analyze_components(rebuilt(rg.assembly, st), index)
         got = {c: q.query(c, st).sdof for c in ids if c not in st.removed}
         assert got == {c: ref[c].sdof for c in got}
+
+
+def test_allowed_exact_rays_and_axes_match_relgraph_on_random_stacks():
+    """The bitset re-query keeps relgraph's exact allowed rays and rotation axes, state by state."""
+    from maintplan_cli.geometry.sphere import ray_keys
+    from maintplan_cli.relgraph.generator import generate_assembly
+    from maintplan_cli.relgraph.sda import build_relation_graph
+
+    for seed in (3, 8):
+        asm = generate_assembly(45, np.random.default_rng(seed))
+        rg = build_relation_graph(asm, n_samples=1500, rng=np.random.default_rng(seed))
+        dirs = rg.directions.to_numpy()
+        q = RelationQuery(rg.assembly, dirs, rg.n_samples)
+        index = directions_of(rg)
+        ids = [c.id for c in asm.components]
+        rng = np.random.default_rng(seed + 10)
+        for _ in range(4):
+            st = State({i for i in ids if rng.random() < 0.3},
+                       {i for i in ids if i.startswith("screw") and rng.random() < 0.6})
+            ref = analyze_components(rebuilt(rg.assembly, st), index)
+            for cid in ids:
+                if cid in st.removed:
+                    continue
+                ans, want = q.query(cid, st), ref[cid]
+                assert ans.sdof == want.sdof, (cid, st)
+                idx = want.space.indices.to_numpy()
+                theirs = {tuple(k) for k in ray_keys(dirs[idx[idx >= rg.n_samples]]).tolist()}
+                ours = {tuple(k) for k in ray_keys(ans.rays).tolist()}
+                assert theirs <= ours, cid  # ours may add cross products of dropped thread flanks
+                if want.rotation_axis is not None:
+                    assert np.allclose(ans.rotation_axis, want.rotation_axis), cid
