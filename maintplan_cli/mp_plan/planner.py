@@ -121,11 +121,17 @@ class Planner:
         st = State()
         todo = [s for s in steps if s.component not in drop]
         out: list[Step] = []
+        waiting: dict[int, tuple] = {}  # id(step) -> state key it was not ready in
+        q = self.q
         while todo:
             for i, s in enumerate(todo):
-                ans = self.q.query(s.component, st)
-                t = self.kb.transition(self.q.comps[s.component], ans.sdof)
+                key = q.state_key(s.component, st)
+                if waiting.get(id(s)) == key:
+                    continue  # nothing around it changed since: still not ready
+                ans = q.query(s.component, st)
+                t = self.kb.transition(q.comps[s.component], ans.sdof)
                 if t is None or t.op != s.op or t.effect != s.effect:
+                    waiting[id(s)] = key
                     continue
                 new = Step(s.op, s.component, s.tool, ans.sdof, "free", s.effect, s.thread, ans,
                            frozenset(st.removed), frozenset(st.unscrewed))
