@@ -29,6 +29,9 @@ def _client(address: str, workers: int):
             '--scheduler needs Dask distributed: pip install "dask[distributed]" (or maintplan[dask])'
         ) from None
     if address == "local":
+        from maintplan_cli.pipeline.pool import single_threaded_children
+
+        single_threaded_children()
         cluster = LocalCluster(n_workers=max(1, workers), threads_per_worker=1, processes=True, host="127.0.0.1",
                                dashboard_address=None, silence_logs=50)
         return Client(cluster), cluster

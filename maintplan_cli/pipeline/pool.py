@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import importlib
 import multiprocessing as mp
+import os
 import time
 from collections.abc import Callable, Iterable
 from multiprocessing.connection import wait
@@ -21,6 +22,17 @@ from typing import Any
 
 PRELOAD = ["numpy", "maintplan_cli.cli.main", "maintplan_cli.pipeline.batch", "maintplan_cli.artifacts.relgraph",
            "maintplan_cli.artifacts.mpset"]
+
+
+# One thread per worker process: the batch is parallel across processes, and BLAS/OpenMP/numba
+# thread pools in every worker oversubscribe the cores (measured: a job 3x slower on 2 workers).
+SINGLE_THREAD = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMBA_NUM_THREADS")
+
+
+def single_threaded_children() -> None:
+    """Make worker processes started from now on single-threaded (unless the user set these)."""
+    for var in SINGLE_THREAD:
+        os.environ.setdefault(var, "1")
 
 
 def _context() -> Any:
@@ -80,6 +92,7 @@ def run_pool(
     the function's return value, or ``result=None`` and a one-line failure reason
     ("timeout after 5 s", "worker died (exit -11)", "ValueError: ...").
     """
+    single_threaded_children()
     ctx = _context()
     pending = list(tasks)
     pending.reverse()  # pop() from the end keeps the given order
