@@ -36,17 +36,33 @@ from maintplan_cli.relgraph.subspace import axis_cos, halfspace_eps
 HALF, AXIS, SCREW = 0, 1, 2
 
 
-@dataclass(slots=True)
 class Cell:
-    """One getSubSpace cell of a component (``e`` unit, signed for it; ``o`` in m)."""
+    """One getSubSpace cell of a component (``e`` unit, signed for it; ``o`` in m).
 
-    kind: int  # HALF, AXIS or SCREW
-    e: np.ndarray
-    o: np.ndarray
-    both: bool  # AXIS: -e allowed too
-    rays: int  # bitset of the candidate rays it allows
-    et: tuple[float, float, float]  # e as plain floats (scalar tests)
-    ot: tuple[float, float, float]  # o as plain floats
+    ``e`` and ``o`` are numpy vectors made on first use from the plain floats ``et``,
+    ``ot`` (most cells are only ever tested through their bitsets).
+    """
+
+    __slots__ = ("kind", "_e", "_o", "both", "rays", "et", "ot")
+
+    def __init__(self, kind: int, e, o, both: bool, rays: int, et: tuple, ot: tuple):
+        self.kind = kind  # HALF, AXIS or SCREW
+        self._e, self._o = e, o
+        self.both = both  # AXIS: -e allowed too
+        self.rays = rays  # bitset of the candidate rays it allows
+        self.et, self.ot = et, ot
+
+    @property
+    def e(self) -> np.ndarray:
+        if self._e is None:
+            self._e = np.array(self.et, dtype=np.float64)
+        return self._e
+
+    @property
+    def o(self) -> np.ndarray:
+        if self._o is None:
+            self._o = np.array(self.ot, dtype=np.float64)
+        return self._o
 
 
 @dataclass(slots=True)
@@ -265,11 +281,10 @@ def compile_component(sides: list, tol: Tolerances, *, vectorise: bool | None = 
         feat_cell.append(c)
     ce = [e_list[i] for i in rows]
     ck, cb = [kinds[i] for i in rows], [both[i] for i in rows]
-    Ec = np.array(ce, dtype=np.float64)
-    Oc = np.array([feats[i].origin for i in rows], dtype=np.float64)
-    masks = _masks_vector(rays, Ec, ck, cb, tol) if vectorise else _masks_scalar(ray_list, ce, ck, cb, tol)
+    masks = (_masks_vector(rays, np.array(ce, dtype=np.float64), ck, cb, tol) if vectorise
+             else _masks_scalar(ray_list, ce, ck, cb, tol))
     ot = [tuple(float(x) for x in feats[i].origin) for i in rows]
-    cells = [Cell(k, Ec[j], Oc[j], b, m, e, ot[j]) for j, (k, b, m, e) in enumerate(zip(ck, cb, masks, ce))]
+    cells = [Cell(k, None, None, b, m, e, ot[j]) for j, (k, b, m, e) in enumerate(zip(ck, cb, masks, ce))]
     side_cells, side_bits, side_rays = {}, {}, {}
     pos = 0
     for key, fs, _ in variants:
