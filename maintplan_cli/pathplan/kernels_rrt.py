@@ -15,7 +15,7 @@ import numpy as np
 from numba import njit
 
 from maintplan_cli.pathplan.kernels_ik import realize, tcp_of
-from maintplan_cli.pathplan.kernels_robot import edge_ok, motion_bound, step_at
+from maintplan_cli.pathplan.kernels_robot import edge_ok, fk_frames, step_at
 
 TRAPPED, ADVANCED, REACHED = 0, 1, 2
 
@@ -37,6 +37,27 @@ def _nearest(X, n, xt, wx):
 
 
 @njit(cache=True)
+def _jumped(qa, qb, ta, xb, M, F, P, res):
+    """Did Cartesian IK jump to another branch between a parent (qa, TCP ta) and its
+    child (qb, TCP xb)? The joint-space midpoint's TCP must lie near the chord's
+    midpoint (within a quarter of the chord plus a voxel). A bound on joint motion
+    (sum of lever arms x |dq|) is no test: it exceeds the TCP's motion many times over
+    for ordinary wrist and elbow motions, so it trapped whole trees near the part."""
+    dof = qa.shape[0]
+    qm = np.empty(dof)
+    for r in range(dof):
+        qm[r] = 0.5 * (qa[r] + qb[r])
+    fk_frames(qm, M, F, P)
+    n = M[0].shape[0]
+    dev = 0.0
+    seg = 0.0
+    for r in range(3):
+        dev += (F[n + 1, r, 3] - 0.5 * (ta[r] + xb[r])) ** 2
+        seg += (xb[r] - ta[r]) ** 2
+    return np.sqrt(dev) > 0.25 * np.sqrt(seg) + res
+
+
+@njit(cache=True)
 def _extend(X, Q, T, Par, n, xt, wx, fixed_step, M, E, spacing, F, P, C, xn, qn, tn):
     """One RRT extension of a tree of n nodes toward xt; returns (status, new index)."""
     i, d = _nearest(X, n, xt, wx)
@@ -55,7 +76,7 @@ def _extend(X, Q, T, Par, n, xt, wx, fixed_step, M, E, spacing, F, P, C, xn, qn,
         return REACHED, i
     if not realize(xn, Q[i], qn, M, E, F, P, C):
         return TRAPPED, -1
-    if M[14][0] == 2.0 and motion_bound(Q[i], qn, M) > 4.0 * min(d, step) + 1e-3:
+    if M[14][0] == 2.0 and _jumped(Q[i], qn, T[i], xn, M, F, P, E[3][0]):
         return TRAPPED, -1  # IK jumped to another branch: not a short motion
     if not edge_ok(Q[i], qn, M, E, F, P, C, spacing):
         return TRAPPED, -1
@@ -118,6 +139,15 @@ def birrt_chunk(XA, QA, TA, PA, XB, QB, TB, PB, cnt, U, lo, hi, wx, fixed_step, 
                         cnt[1] += 1
                 if s2 != ADVANCED:
                     break
+            if s2 == REACHED and ib >= 0 and M[14][0] == 2.0:
+                # Cartesian: the trees meet at one TCP position, but position-only IK may
+                # reach it with another configuration than the other tree's node there
+                if a_goal:
+                    ok = edge_ok(QA[ib], QB[ia], M, E, F, P, C, spacing)
+                else:
+                    ok = edge_ok(QA[ia], QB[ib], M, E, F, P, C, spacing)
+                if not ok:
+                    ib = -1
             if s2 == REACHED and ib >= 0:
                 if a_goal:
                     cnt[3], cnt[4] = ib, ia

@@ -57,8 +57,26 @@ def robot_model(robot, mode: int = JOINT, *, target=None, orient: bool = False, 
     info[:5] = [mode, ik_iters, ik_tol, ik_lambda, 1.0 if orient else 0.0]
     n_ = robot.A.shape[0]
     info[5] = 1.0 if n_ and np.allclose(robot.A, np.eye(4)) else 0.0  # standard DH: skip A_i
+    S = _static_arrays(robot, stage2)
+    return (*S[:9], np.ascontiguousarray(pairs, dtype=np.int64).reshape(-1, 2), *S[9:13], info, S[13],
+            _f(np.eye(4) if target is None else target, (4, 4)), S[14])
+
+
+def _static_arrays(robot, stage2: bool) -> tuple:
+    """The arrays of ``M`` that depend on the robot only, memoised on the robot.
+
+    Planning calls ``robot_model`` for every IK and validity query (hundreds per
+    sequence); rebuilding the lever arms each time cost seconds. The memo is keyed on
+    the identity of the robot's arrays, so ``attach`` (a new robot) or replacing an
+    array invalidates it."""
+    fields = (robot.A, robot.B, robot.axis, robot.jtype, robot.base, robot.tool, robot.limits, robot.spheres,
+              robot.sphere_r, robot.box_pose, robot.box_half, robot.box_frame, robot.box_link)
+    key = (bool(stage2), *(id(a) for a in fields))
+    memo = robot.__dict__.setdefault("_static_memo", {})
+    if key in memo:
+        return memo[key]
     n = robot.A.shape[0]
-    return (
+    S = (
         _f(robot.A, (n, 4, 4)),
         _f(robot.B, (n, 4, 4)),
         _f(robot.axis, (n, 3)),
@@ -68,16 +86,16 @@ def robot_model(robot, mode: int = JOINT, *, target=None, orient: bool = False, 
         _f(robot.limits, (n, 2)),
         _f(robot.spheres, (-1, 7)),
         _f(robot.sphere_r, (-1,)),
-        np.ascontiguousarray(pairs, dtype=np.int64).reshape(-1, 2),
         _f(robot.box_pose, (-1, 4, 4)),
         _f(robot.box_half, (-1, 3)),
         np.ascontiguousarray(robot.box_frame, dtype=np.int64).reshape(-1),
         np.ascontiguousarray(robot.link_box if stage2 else -np.ones(n + 2), dtype=np.int64),
-        info,
         _f(robot.lever_arms(), (-1,)),
-        _f(np.eye(4) if target is None else target, (4, 4)),
         _f(sphere_levers(robot), (len(robot.sphere_r), max(n, 1)) if n else (len(robot.sphere_r), 1)),
     )
+    memo.clear()  # stale keys (replaced arrays) go; both stage2 variants are rebuilt on demand
+    memo[key] = S
+    return S
 
 
 def sphere_levers(robot) -> np.ndarray:

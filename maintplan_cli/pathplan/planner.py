@@ -172,11 +172,11 @@ def free_along(robot, pmap, point, direction, options: PlanOptions | None = None
     p = np.asarray(point, float)[:3]
     d = np.asarray(direction, float)
     quat = []
-    if not robot.is_point:  # arms: the tool axis (TCP z) along the motion direction
+    if not robot.is_point:  # arms: the tool axis (TCP z) along -d, into the part; the arm on the open side
         from maintplan_cli.geometry.poses import Pose
         from maintplan_cli.pathplan.dh import _basis
 
-        R = _basis(d)[:, [1, 2, 0]]  # columns y, z, x of a frame whose x is d -> z along d
+        R = _basis(-d)[:, [1, 2, 0]]  # columns y, z, x of a frame whose x is -d -> z along -d
         T = np.eye(4)
         T[:3, :3] = R
         quat = Pose.from_matrix(T).quaternion

@@ -94,8 +94,11 @@ def search(pm, M, E, mode, robot, xs, qs, xg, qg, *, bidirectional: bool, time_l
     if bidirectional:
         xa, qa = _branch(A, int(cnt[3]))
         xb, qb = _branch(B, int(cnt[4]))
-        X = np.concatenate((xa, xb[::-1][1:]))
-        Q = np.concatenate((qa, qb[::-1][1:]))
+        # the trees meet at one planning state; in Cartesian space the two nodes there may
+        # hold different configurations (the kernel checked the motion between them): keep both
+        cut = 1 if np.allclose(qa[-1], qb[-1], atol=1e-9) else 0
+        X = np.concatenate((xa, xb[::-1][cut:]))
+        Q = np.concatenate((qa, qb[::-1][cut:]))
     else:
         X, Q = _branch(A, int(cnt[1]))
     return X, Q, {"vertices": verts, "closest": 0.0}

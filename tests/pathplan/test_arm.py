@@ -52,3 +52,40 @@ def test_time_parameterisation_respects_limits():
     qd = np.diff(Q, axis=0) / np.where(dt > 0, dt, 1)[:, None]
     assert np.all(np.abs(qd) <= vmax * (1 + 1e-6))
     np.testing.assert_allclose(v[[0, -1]], 0)
+
+
+def test_cartesian_birrt_short_leg_with_wrist_motion():
+    """Regression (valve demo): a 3 cm Cartesian leg between two poses whose joint
+    motion is large for its TCP motion (sum of lever arms x |dq| ~ 7x the TCP's).
+    A joint-motion bound as the IK-branch test trapped every extension of the start
+    tree; the test is now the TCP deviation at the joint-space midpoint."""
+    occ = np.zeros((30, 30, 30), bool)
+    occ[:, :, :3] = True  # a table below z = 0
+    pm, r = build_map(occ, [0.0, -0.6, -0.12], 0.04), load_robot("ur5")
+    up = [0.0, 0.0, -0.7071068, 0.7071068]  # the valve leg's tool orientation
+    a, b = [0.428, -0.012, 0.2004], [0.45, 0.009012, 0.2]
+    res = plan_path(pm, r, a + up, b + up, PlanOptions(planner="birrt", space="cartesian", time_limit=2.0),
+                    np.random.default_rng(0))
+    assert np.linalg.norm(res.raw[0] - a) <= 0.02 and np.linalg.norm(res.raw[-1] - b) <= 0.02
+    cc = CollisionChecker(pm, r)
+    assert cc.check_motion(res.raw_q) and cc.check_motion(res.smoothed_q)
+    assert res.metrics["length"] < 0.1  # no detour for a 3 cm leg
+
+
+def test_pre_approach_tool_points_into_the_part():
+    """Regression (valve demo): the pre-approach of a contact pose holds the tool axis
+    along -d (into the part, the arm on the open side +d). With the axis along +d the
+    wrist sat under the TCP, inside the part's neighbourhood, and the legs between
+    pre-approaches were boxed in (bi-RRT failed on a 3 cm leg, detours doubled the length)."""
+    from maintplan_cli.geometry.poses import pose_matrix
+    from maintplan_cli.pathplan.planner import free_along
+
+    occ = np.zeros((30, 30, 30), bool)
+    occ[:, :, :3] = True
+    pm, r = build_map(occ, [0.0, -0.6, -0.12], 0.04), load_robot("ur5").attach(length=0.1)
+    d = np.array([0.0, 0.0, 1.0])
+    cand = free_along(r, pm, [0.45, 0.0, 0.3], d)
+    q = r.ik(pose_matrix(cand[:3], cand[3:]))
+    F = r.frames(q)[0]
+    assert F[-1, :3, 2] @ d < -0.99  # TCP z along -d
+    assert F[-2, 2, 3] > F[-1, 2, 3] + 0.05  # the flange lies above the TCP, on the open side
