@@ -17,8 +17,4 @@ data:
       options: {frames: 10}
     sequence:
       options: {solver: auto}
-    # pathplan stops at the first approach pose (it lies on the part it grasps, inside the voxel
-    # map's occupied voxels); until it plans from contact poses the program keeps its motions
-    # symbolic and the report shows them. Set enabled: true (or delete these lines) to try it.
-    pathplan:
-      enabled: false
+    pathplan: {}
