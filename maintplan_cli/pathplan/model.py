@@ -55,9 +55,8 @@ def robot_model(robot, mode: int = JOINT, *, target=None, orient: bool = False, 
         pairs = self_collision_pairs(robot) if self_collision else np.zeros((0, 2), np.int64)
     info = np.zeros(8)
     info[:5] = [mode, ik_iters, ik_tol, ik_lambda, 1.0 if orient else 0.0]
-    n_ = robot.A.shape[0]
-    info[5] = 1.0 if n_ and np.allclose(robot.A, np.eye(4)) else 0.0  # standard DH: skip A_i
     S = _static_arrays(robot, stage2)
+    info[5] = S[15]  # standard DH: skip A_i
     return (*S[:9], np.ascontiguousarray(pairs, dtype=np.int64).reshape(-1, 2), *S[9:13], info, S[13],
             _f(np.eye(4) if target is None else target, (4, 4)), S[14])
 
@@ -92,6 +91,7 @@ def _static_arrays(robot, stage2: bool) -> tuple:
         np.ascontiguousarray(robot.link_box if stage2 else -np.ones(n + 2), dtype=np.int64),
         _f(robot.lever_arms(), (-1,)),
         _f(sphere_levers(robot), (len(robot.sphere_r), max(n, 1)) if n else (len(robot.sphere_r), 1)),
+        1.0 if n and np.allclose(robot.A, np.eye(4)) else 0.0,
     )
     memo.clear()  # stale keys (replaced arrays) go; both stage2 variants are rebuilt on demand
     memo[key] = S

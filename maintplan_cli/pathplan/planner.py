@@ -49,11 +49,12 @@ def _fmt(p) -> str:
     return "(" + ", ".join(f"{v:.4g}" for v in np.asarray(p, float)) + ")"
 
 
-def resolve_state(robot, pmap, value, which: str, *, q_hint=None, options: PlanOptions | None = None):
+def resolve_state(robot, pmap, value, which: str, *, q_hint=None, options: PlanOptions | None = None, checker=None):
     """A query end (TCP position, or a joint vector for an arm) -> (tcp (3,), q (dof,)).
 
     Raises InputError naming ``which`` (start/goal) when it is outside the map, in
-    collision (with its clearance) or out of IK reach.
+    collision (with its clearance) or out of IK reach. ``checker``: a CollisionChecker
+    of this map and robot to reuse (callers testing many candidates).
     """
     v = np.asarray(value, dtype=float).reshape(-1)
     if robot.is_point:
@@ -79,8 +80,8 @@ def resolve_state(robot, pmap, value, which: str, *, q_hint=None, options: PlanO
         raise InputError(f"--{which} {_fmt(tcp)} lies outside the map {_fmt(lo)}..{_fmt(hi)}")
     from maintplan_cli.pathplan.collision import CollisionChecker
 
-    cc = CollisionChecker(pmap, robot, stage2=options.stage2 if options else True,
-                          self_collision=options.self_collision if options else True)
+    cc = checker or CollisionChecker(pmap, robot, stage2=options.stage2 if options else True,
+                                     self_collision=options.self_collision if options else True)
     if not cc.check(q[None])[0]:
         clear = cc.clearance(q[None])[0]
         raise InputError(f"--{which} {_fmt(tcp)} is in collision: clearance {clear:.4f} m "
@@ -180,10 +181,14 @@ def free_along(robot, pmap, point, direction, options: PlanOptions | None = None
         T = np.eye(4)
         T[:3, :3] = R
         quat = Pose.from_matrix(T).quaternion
+    from maintplan_cli.pathplan.collision import CollisionChecker
+
+    cc = CollisionChecker(pmap, robot, stage2=options.stage2 if options else True,
+                          self_collision=options.self_collision if options else True)
     for s in np.arange(0.0, reach + 1e-12, 0.5 * pmap.resolution):
         cand = np.concatenate((p + s * d, quat))
         try:
-            resolve_state(robot, pmap, cand, "start", options=options)
+            resolve_state(robot, pmap, cand, "start", options=options, checker=cc)
             return cand
         except InputError:
             continue
