@@ -89,3 +89,32 @@ def test_pre_approach_tool_points_into_the_part():
     F = r.frames(q)[0]
     assert F[-1, :3, 2] @ d < -0.99  # TCP z along -d
     assert F[-2, 2, 3] > F[-1, 2, 3] + 0.05  # the flange lies above the TCP, on the open side
+
+
+def test_ik_branch_test_accepts_wrist_motion_rejects_flips():
+    """The Cartesian RRT's IK-branch test (kernels_rrt._jumped): a 1 cm TCP step whose
+    lever-arm motion bound is several times 4 cm (the old rule) is a short motion; the
+    same TCP reached with the elbow flipped is a jump."""
+    from maintplan_cli.pathplan.kernels_robot import motion_bound
+    from maintplan_cli.pathplan.kernels_rrt import _jumped
+    from maintplan_cli.pathplan.model import CARTESIAN, robot_model
+
+    r = load_robot("ur5")
+    T = np.eye(4)
+    T[:3, :3] = np.diag([1.0, -1.0, -1.0])  # tool down
+    T[:3, 3] = [0.428, -0.012, 0.25]
+    qa = r.ik(T)
+    M = robot_model(r, CARTESIAN, target=T)
+    n = M[0].shape[0]
+    F, P = np.empty((n + 2, 4, 4)), np.empty((n + 2, 4, 4))
+    Tb = T.copy()
+    Tb[0, 3] += 0.01
+    qb = r.ik(Tb, qa, orientation=False)
+    xa, xb = T[:3, 3].copy(), Tb[:3, 3].copy()
+    assert not _jumped(qa, qb, xa, xb, M, F, P, 0.01)
+    assert motion_bound(qa, qb, M) > 0.041  # the old bound, 4 x 1 cm + 1 mm, rejected it
+    seed = qa.copy()
+    seed[1:3] = [-0.5, -1.8]  # another elbow branch
+    qf = r.ik(T, seed)
+    assert np.abs(qf - qa).max() > 0.5 and np.allclose(r.fk(qf)[0, :3, 3], xa, atol=1e-3)
+    assert _jumped(qa, qf, xa, xa, M, F, P, 0.01)
