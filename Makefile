@@ -53,7 +53,7 @@ lint: $(STAMP)
 	$(BIN)/ruff check maintplan_cli tests
 
 test: $(STAMP) lint
-	$(BIN)/python -m pytest -n auto
+	$(BIN)/python -m pytest -n auto --durations=15
 
 bench: $(STAMP)
 	$(BIN)/python -m tests.bench.run

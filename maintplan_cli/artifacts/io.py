@@ -91,8 +91,13 @@ def check_inputs(artifact_path: str | Path, inputs: list[InputRef], *, roles: se
 
 
 # --------------------------------------------------------------------------- loading
-class _SafeLoader(yaml.SafeLoader):
-    """SafeLoader that refuses duplicate keys (a silent overwrite hides typos)."""
+# libyaml's C parser when PyYAML was built with it (about 10x faster on scenes and models);
+# still a safe loader: only plain YAML types are constructed.
+_BaseSafeLoader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+class _SafeLoader(_BaseSafeLoader):
+    """Safe loader that refuses duplicate keys (a silent overwrite hides typos)."""
 
 
 def _construct_mapping(loader: _SafeLoader, node: yaml.MappingNode, deep: bool = False) -> dict:
@@ -273,6 +278,16 @@ def dump_text(artifact: BaseModel, fmt: str) -> str:
     return json.dumps(doc, indent=2, ensure_ascii=False, allow_nan=False) + "\n"
 
 
+def _umask_mode() -> int:
+    """0o666 less the process umask: what open() would have given (mkstemp gives 0o600)."""
+    mask = os.umask(0)
+    os.umask(mask)
+    return 0o666 & ~mask
+
+
+_FILE_MODE = _umask_mode()
+
+
 def atomic_write_text(path: str | Path, text: str, *, forbid: list[Path] | None = None) -> None:
     """Write ``text`` to ``path`` via a temporary file beside it and a rename.
 
@@ -319,6 +334,7 @@ def atomic_write_bytes(path: str | Path, payload: bytes, *, forbid: list[Path] |
     try:
         with os.fdopen(fd, "wb") as fh:
             fh.write(payload)
+        os.chmod(tmp, _FILE_MODE)
         os.replace(tmp, resolved)
     except BaseException:
         try:
