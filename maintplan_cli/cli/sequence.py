@@ -82,7 +82,7 @@ def register(app: typer.Typer) -> None:
             params = {"solver": solver, "time_limit": time_limit, "seed": seed}
             from maintplan_cli.sequence.solve import warm_up
 
-            load_s = warm_up()  # machine code loaded before the clock starts
+            load_s = warm_up(solver)  # machine code loaded before the clock starts
             t0 = time.perf_counter()
             if tsplib is not None:
                 if beliefs or costs or start or kb or scene:

@@ -164,14 +164,14 @@ def _fallback(problem: Problem, solver: str, reason: str, expanded: int, generat
                     note=f"{solver} stopped ({reason}); nearest-neighbour order returned")
 
 
-def warm_up() -> float:
-    """Load (or, on a fresh checkout, compile) every numba kernel; returns the seconds it took.
+def warm_up(solver: str = "auto") -> float:
+    """Load (or, on a fresh checkout, compile) the numba kernels ``solver`` uses; returns the seconds.
 
     Called before a timed solve so that ``time_limit`` measures the search, not the one-off
-    loading of machine code (about 1 s, 30-60 s when compiling from scratch).
+    loading of machine code (about 1 s, 30-60 s when compiling from scratch). Only the kernels
+    of the chosen solver are loaded: ``auto`` never runs the A* family, whose compilation alone
+    costs a fresh checkout tens of seconds.
     """
-    from maintplan_cli.sequence.astar import solve_sequence_astar
-    from maintplan_cli.sequence.dp import solve_sequence_dp
     from maintplan_cli.sequence.local_search import solve_sequence_ls, solve_sequence_nn
     from maintplan_cli.sequence.problem import open_path_problem
 
@@ -179,9 +179,15 @@ def warm_up() -> float:
     rng = np.random.default_rng(0)
     p = open_path_problem(rng.uniform(1, 2, (6, 6)), np.zeros((6, 6), bool), [str(k) for k in range(6)])
     path, _ = solve_sequence_nn(p)
-    solve_sequence_ls(p, time_limit=0.01, max_kicks=2, initial=path)
-    solve_sequence_dp(p, incumbent=path, time_limit=1.0, max_states=10)  # overflows: loads layer_bound too
-    solve_sequence_dp(p, incumbent=path)
-    for h in ("zero", "nn", "mst"):
-        solve_sequence_astar(p, heuristic=h)
+    if solver in ("auto", "ls"):
+        solve_sequence_ls(p, time_limit=0.01, max_kicks=2, initial=path)
+    if solver in ("auto", "dp"):
+        from maintplan_cli.sequence.dp import solve_sequence_dp
+
+        solve_sequence_dp(p, incumbent=path, time_limit=1.0, max_states=10)  # overflows: loads layer_bound too
+        solve_sequence_dp(p, incumbent=path)
+    if solver in _ASTAR:
+        from maintplan_cli.sequence.astar import solve_sequence_astar
+
+        solve_sequence_astar(p, heuristic=_ASTAR[solver])
     return time.perf_counter() - t
