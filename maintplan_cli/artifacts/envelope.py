@@ -19,7 +19,9 @@ D = TypeVar("D", bound=BaseModel)
 class Strict(BaseModel):
     """Base for every model in an artifact: unknown keys and NaN/inf are errors."""
 
-    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, populate_by_name=True)
+    # ser_json_inf_nan="constants": a NaN that slipped past validation is written as the bare token
+    # NaN (not silently as null), so the writer's check in io.dump_text refuses the artifact
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, populate_by_name=True, ser_json_inf_nan="constants")
 
 
 class Producer(Strict):

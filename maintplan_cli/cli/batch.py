@@ -75,8 +75,8 @@ def register(app: typer.Typer) -> None:
             from maintplan_cli.errors import UsageError
             from maintplan_cli.pipeline import batch as engine
             from maintplan_cli.pipeline.batch_results import summary_table, write_results
-            from maintplan_cli.pipeline.dataset import discover
             from maintplan_cli.pipeline.dataset import generate as gen
+            from maintplan_cli.pipeline.dataset import scan
 
             chosen = _stages(stages)
             if generate is not None:
@@ -87,14 +87,28 @@ def register(app: typer.Typer) -> None:
                     return
             if output is None:
                 raise UsageError("-o/--output: give the results folder")
-            entries, skipped = discover(dataset, config, seed=seed, max_targets=max_targets)
-            if job:
-                unknown = sorted(set(job) - {e.name for e in entries})
-                if unknown:
-                    raise UsageError(f"--job {unknown[0]}: no such assembly in {dataset}")
-                entries = [e for e in entries if e.name in set(job)]
+            if not scheduler and not print_commands:
+                from maintplan_cli.pipeline.pool import prestart
+
+                prestart()  # the workers' imports run while the dataset is scanned
+            skipped: list[tuple[str, str]] = []
+            found = scan(dataset, config, seed=seed, max_targets=max_targets, skipped=skipped)
             output.mkdir(parents=True, exist_ok=True)
-            tasks = engine.make_tasks(entries, chosen, seed, output.resolve())
+            out_root = output.resolve()
+            # The local pool reads the dataset while the first jobs run (the scan was the batch's largest
+            # serial part); --job, --print-commands and Dask need the whole list first.
+            stream = not (job or print_commands or scheduler)
+            results: dict[str, dict] = {}
+            tasks: list[dict] = []
+            resumed: list[str] = []
+            if not stream:
+                entries = list(found)
+                if job:
+                    unknown = sorted(set(job) - {e.name for e in entries})
+                    if unknown:
+                        raise UsageError(f"--job {unknown[0]}: no such assembly in {dataset}")
+                    entries = [e for e in entries if e.name in set(job)]
+                tasks = engine.make_tasks(entries, chosen, seed, out_root)
             if print_commands:
                 base = ["maintplan", "batch", str(dataset), "-o", str(output), "--stages", ",".join(chosen),
                         "--seed", str(seed), "--resume", "--quiet"]
@@ -108,23 +122,24 @@ def register(app: typer.Typer) -> None:
                     sys.stdout.write(" ".join(shlex.quote(x) for x in [*base, "--workers", "1", "--job", t["name"]])
                                      + "\n")
                 return
-            results: dict[str, dict] = {}
-            todo = []
-            for t in tasks:
-                prev = engine.previous_result(t) if resume else None
-                if prev is not None:
-                    results[t["name"]] = prev
-                else:
-                    todo.append(t)
-            if skipped:
-                info(f"skipped {len(skipped)} folders: " + ", ".join(f"{n} ({why})" for n, why in skipped[:5]))
-            info(f"{len(tasks)} jobs ({len(tasks) - len(todo)} already done), "
-                 f"{sum(len(t['targets']) for t in tasks)} rows, stages {','.join(chosen)}")
             t0 = time.perf_counter()
             from maintplan_cli.cli.common import progress
+            from maintplan_cli.pipeline.cache import Hasher
 
             with progress(quiet) as bar:
-                task_id = bar.add_task("batch", total=len(todo))
+                task_id = bar.add_task("batch", total=found.folders if stream else len(tasks))
+
+                def todo_of(ts):
+                    for t in ts:
+                        if stream:
+                            tasks.append(t)
+                        prev = engine.previous_result(t) if resume else None
+                        if prev is not None:
+                            results[t["name"]] = prev
+                            resumed.append(t["name"])
+                            bar.advance(task_id)
+                        else:
+                            yield t
 
                 def on_result(task, result, failure):
                     if result is None:
@@ -132,17 +147,27 @@ def register(app: typer.Typer) -> None:
                     results[task["name"]] = result
                     bar.advance(task_id)
 
-                if not todo:
-                    pass
-                elif scheduler:
+                if scheduler:
                     from maintplan_cli.pipeline.dask_engine import run_dask
 
-                    run_dask(todo, scheduler, workers=workers, timeout=job_timeout, on_result=on_result)
+                    todo = list(todo_of(tasks))
+                    info(f"{len(tasks)} jobs ({len(resumed)} already done), "
+                         f"{sum(len(t['targets']) for t in tasks)} rows, stages {','.join(chosen)}")
+                    if todo:
+                        run_dask(todo, scheduler, workers=workers, timeout=job_timeout, on_result=on_result)
                 else:
                     from maintplan_cli.pipeline.pool import run_pool
 
-                    run_pool(todo, "maintplan_cli.pipeline.batch:run_task", workers=workers, timeout=job_timeout,
-                             on_result=on_result)
+                    hasher = Hasher()
+                    source = (engine.make_task(e, chosen, seed, out_root, hasher) for e in found) if stream else tasks
+                    run_pool(todo_of(source), "maintplan_cli.pipeline.batch:run_task", workers=workers,
+                             timeout=job_timeout, on_result=on_result)
+                bar.update(task_id, total=len(tasks), completed=len(results))
+            if skipped:
+                info(f"skipped {len(skipped)} folders: " + ", ".join(f"{n} ({why})" for n, why in skipped[:5]))
+            if not scheduler:
+                info(f"{len(tasks)} jobs ({len(resumed)} already done), "
+                     f"{sum(len(t['targets']) for t in tasks)} rows, stages {','.join(chosen)}")
             wall = time.perf_counter() - t0
             ordered = [results[t["name"]] for t in tasks if t["name"] in results]
             if job:

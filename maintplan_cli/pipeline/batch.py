@@ -49,22 +49,25 @@ class _JobContext(RunContext):
 def make_tasks(entries: list[Any], stages: list[str], seed: int, results: Path) -> list[dict[str, Any]]:
     """One plain-dict task per assembly (picklable for process pools and Dask)."""
     hasher = Hasher()
-    tasks = []
-    for e in entries:
-        folder = e.path if e.kind == "meshes" else e.path.parent
-        content = hasher.path(folder) + ("" if e.kind == "meshes" else hasher.path(e.path))
-        scene = str(e.scene) if e.scene else None
-        scene_hash = hasher.path(Path(scene).parent) if scene else None
-        task = {
-            "name": e.name, "assembly": str(e.path), "kind": e.kind, "unit": e.unit, "targets": list(e.targets),
-            "stages": list(stages), "options": e.options, "scene": scene, "seed": job_seed(seed, e.name),
-            "workdir": str(results / "jobs" / safe_name(e.name)),
-        }
-        ident = {k: v for k, v in task.items() if k not in ("workdir", "assembly")}
-        ident.update(content=content, scene_hash=scene_hash, version=__version__)
-        task["key"] = hashlib.sha256(json.dumps(ident, sort_keys=True, default=str).encode()).hexdigest()
-        tasks.append(task)
-    return tasks
+    return [make_task(e, stages, seed, results, hasher) for e in entries]
+
+
+def make_task(e: Any, stages: list[str], seed: int, results: Path, hasher: Hasher | None = None) -> dict[str, Any]:
+    """The task of one dataset entry; ``key`` hashes its inputs, parameters and maintplan's version."""
+    hasher = hasher or Hasher()
+    folder = e.path if e.kind == "meshes" else e.path.parent
+    content = hasher.path(folder) + ("" if e.kind == "meshes" else hasher.path(e.path))
+    scene = str(e.scene) if e.scene else None
+    scene_hash = hasher.path(Path(scene).parent) if scene else None
+    task = {
+        "name": e.name, "assembly": str(e.path), "kind": e.kind, "unit": e.unit, "targets": list(e.targets),
+        "stages": list(stages), "options": e.options, "scene": scene, "seed": job_seed(seed, e.name),
+        "workdir": str(results / "jobs" / safe_name(e.name)),
+    }
+    ident = {k: v for k, v in task.items() if k not in ("workdir", "assembly")}
+    ident.update(content=content, scene_hash=scene_hash, version=__version__)
+    task["key"] = hashlib.sha256(json.dumps(ident, sort_keys=True, default=str).encode()).hexdigest()
+    return task
 
 
 def _data(task: dict[str, Any], target: str):

@@ -23,13 +23,16 @@ def available_commands(app: Any) -> set[str]:
     return set(click_group(app).commands)
 
 
-def component_ids(assembly: Path) -> list[str]:
-    """Component ids of an assembly model, or the mesh stems of a mesh folder."""
+def component_ids(assembly: Path, text: str | None = None) -> list[str]:
+    """Component ids of an assembly model (``text``: its content, when already read), or a mesh folder's stems."""
     if assembly.is_dir():
         return sorted(p.stem for p in assembly.iterdir() if p.is_file() and p.suffix.lower() in MESH_SUFFIXES)
-    from maintplan_cli.artifacts.io import load_document
+    from maintplan_cli.artifacts.io import display, format_of, load_document, parse_text
 
-    doc = load_document(assembly)
+    if text is not None and "\ufffd" not in text and text.strip():
+        doc = parse_text(text, format_of(assembly, None), display(assembly))
+    else:
+        doc = load_document(assembly)  # reads again for its own errors (empty, not UTF-8)
     comps = (doc.get("data") or {}).get("components") if isinstance(doc, dict) else None
     if not isinstance(comps, list):
         raise InputError(f"{assembly}: data.components: missing (is this a maintplan.assembly model?)")

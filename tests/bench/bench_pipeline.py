@@ -4,7 +4,7 @@
   changed (target <= 1 s), medians, each a new process as a user would run it;
 - ``maintplan batch`` relgraph + mp-plan over N generated assemblies (N = 1,000; one
   target per assembly) on 1 and 2 local workers: wall time (target <= 60 s on 2 cores)
-  and the speed-up 1 -> 2 (target >= 1.7x), plus a check that both give the same rows.
+  and the speed-up 1 -> 2 (target >= 1.7x), medians of 3 alternating runs, plus a check that both give the same rows.
 """
 
 from __future__ import annotations
@@ -26,6 +26,20 @@ def _timed(argv: list[str]) -> tuple[float, subprocess.CompletedProcess]:
     t0 = time.perf_counter()
     res = subprocess.run(argv, capture_output=True, text=True, cwd=REPO)
     return time.perf_counter() - t0, res
+
+
+def _cpu_jiffies() -> tuple[int, int] | None:
+    """(user+system, steal) of the whole machine in 1/100 s, from /proc/stat (None elsewhere).
+
+    On a virtual machine the hypervisor may not give both vCPUs at once ("steal"): that
+    time is lost to a 2-worker run but not to a 1-worker run, so the bench reports it.
+    """
+    try:
+        with open("/proc/stat") as fh:
+            f = fh.readline().split()
+        return int(f[1]) + int(f[3]), int(f[8])
+    except (OSError, IndexError, ValueError):
+        return None
 
 
 def demo_figures(runs: int) -> dict:
@@ -65,7 +79,7 @@ def _strip(rows: list[dict]) -> list[dict]:
     return go(rows)
 
 
-def batch_figures(n: int) -> dict:
+def batch_figures(n: int, repeats: int = 3) -> dict:
     from maintplan_cli.pipeline.batch_results import load_rows
 
     with tempfile.TemporaryDirectory() as tmp:
@@ -74,21 +88,37 @@ def batch_figures(n: int) -> dict:
                              capture_output=True, text=True)
         if res.returncode != 0:
             return {"error": f"--generate failed: {res.stderr.strip()[-300:]}"}
-        out = {}
+        out: dict = {}
         rows = {}
+        walls: dict[int, list[float]] = {1: [], 2: []}
+        cpu: dict[int, list[float]] = {}
+        steal: dict[int, list[float]] = {}
+        for rep in range(repeats):  # 1, 2, 1, 2, ...: both see the same drift of a shared machine
+            for w in (1, 2):
+                r = Path(tmp) / f"r{w}_{rep}"
+                j0 = _cpu_jiffies()
+                t, res = _timed([*MAINTPLAN, "batch", str(ds), "-o", str(r), "--workers", str(w), "--max-targets",
+                                 "1", "--seed", "1", "--quiet", "--json", "--no-html"])
+                if res.returncode != 0:
+                    return {"error": f"batch failed (exit {res.returncode}): {res.stderr.strip()[-300:]}"}
+                j1 = _cpu_jiffies()
+                if j0 and j1:
+                    cpu.setdefault(w, []).append((j1[0] - j0[0]) / 100)
+                    steal.setdefault(w, []).append((j1[1] - j0[1]) / 100)
+                s = json.loads(res.stdout)
+                walls[w].append(t)
+                out[f"ok_{w}w"] = s["ok"]
+                out["rows"] = s["rows"]
+                rows.setdefault(w, _strip(load_rows(r / "results.jsonl")))
         for w in (1, 2):
-            r = Path(tmp) / f"r{w}"
-            t, res = _timed([*MAINTPLAN, "batch", str(ds), "-o", str(r), "--workers", str(w), "--max-targets", "1",
-                             "--seed", "1", "--quiet", "--json", "--no-html"])
-            if res.returncode != 0:
-                return {"error": f"batch failed (exit {res.returncode}): {res.stderr.strip()[-300:]}"}
-            s = json.loads(res.stdout)
-            out[f"wall_{w}w_s"] = t
-            out[f"ok_{w}w"] = s["ok"]
-            out["rows"] = s["rows"]
-            rows[w] = _strip(load_rows(r / "results.jsonl"))
+            out[f"wall_{w}w_s"] = statistics.median(walls[w])
+            out[f"walls_{w}w_s"] = walls[w]
         out["speedup"] = out["wall_1w_s"] / out["wall_2w_s"]
+        out["speedups"] = [a / b for a, b in zip(walls[1], walls[2])]
         out["same_rows"] = rows[1] == rows[2]
+        for w in cpu:
+            out[f"cpu_{w}w_s"] = statistics.median(cpu[w])
+            out[f"steal_{w}w_s"] = statistics.median(steal[w])
         return out
 
 
@@ -98,7 +128,7 @@ def run(quick: bool = False, parts: tuple[str, ...] = ("demo", "batch")) -> dict
     load = [round(x, 1) for x in os.getloadavg()]
     demo = demo_figures(1 if quick else 3) if "demo" in parts else {"error": "not run"}
     n = 100 if quick else 1000
-    batch = batch_figures(n) if "batch" in parts else {"error": "not run"}
+    batch = batch_figures(n, 1 if quick else 3) if "batch" in parts else {"error": "not run"}
     load_after = [round(x, 1) for x in os.getloadavg()]
     print(f"(load average before {load}, after {load_after} on {os.cpu_count()} cores: wall times on a shared "
           "machine are upper bounds)")
@@ -116,7 +146,13 @@ def run(quick: bool = False, parts: tuple[str, ...] = ("demo", "batch")) -> dict
         print(f"{f'batch relgraph+mp-plan, {n} assemblies, 1 worker (s)':44s} {batch['wall_1w_s']:12.1f}")
         print(f"{f'batch relgraph+mp-plan, {n} assemblies, 2 workers (s)':44s} {batch['wall_2w_s']:12.1f} "
               f"{'<= 60' if n == 1000 else '':>10s}")
-        print(f"{'speed-up 1 -> 2 workers':44s} {batch['speedup']:12.2f} {'>= 1.7':>10s}")
+        print(f"{'speed-up 1 -> 2 workers (ratio of medians)':44s} {batch['speedup']:12.2f} {'>= 1.7':>10s}")
+        print("  runs (s), 1 worker: " + ", ".join(f"{x:.1f}" for x in batch["walls_1w_s"]) + "; 2 workers: "
+              + ", ".join(f"{x:.1f}" for x in batch["walls_2w_s"]) + "; paired speed-ups: "
+              + ", ".join(f"{x:.2f}" for x in batch["speedups"]))
+        if "cpu_2w_s" in batch:
+            print(f"  machine CPU time (s), 1 / 2 workers: {batch['cpu_1w_s']:.1f} / {batch['cpu_2w_s']:.1f}; "
+                  f"CPU stolen by the hypervisor: {batch['steal_1w_s']:.1f} / {batch['steal_2w_s']:.1f}")
         print(f"{'rows ok (1 / 2 workers), identical rows':44s} {batch['ok_1w']:>5d} / {batch['ok_2w']:<5d} "
               f"{str(batch['same_rows']):>5s}")
     return {"demo": demo, "batch": batch, "n": n, "load": [load, load_after]}
