@@ -126,3 +126,17 @@ def test_corrupt_array_payload(tmp_path):
     art = read_artifact(p)
     with pytest.raises(ValueError, match="bytes"):
         art.data.log_odds.to_numpy()
+
+
+def test_writer_matches_json_module_and_refuses_a_nan(tmp_path):
+    """pydantic-core's JSON is the text json.dumps(indent=2) gives; a NaN set after validation is not written."""
+    art = EXAMPLES["maintplan.mpset"]()
+    out = tmp_path / "a.json"
+    write_artifact(out, art)
+    text = out.read_text()
+    assert text == json.dumps(json.loads(text), indent=2, ensure_ascii=False) + "\n"
+    art.data.primitives[0].force = float("nan")  # assignment skips validation
+    bad = tmp_path / "b.json"
+    with pytest.raises(ValueError, match="non-finite"):
+        write_artifact(bad, art)
+    assert not bad.exists()

@@ -156,3 +156,19 @@ def test_generated_dataset_is_seeded_and_runs(tmp_path):
     assert res.exit_code == 0, res.stderr
     summary = json.loads(res.stdout)
     assert summary["rows"] == 3 and summary["ok"] == 3, summary
+
+
+def test_bad_folder_config_met_mid_scan_exits_1_naming_it(tmp_path):
+    """The pool reads the dataset while jobs run: a bad batch.yaml found on the way still stops with exit 1."""
+    root = tmp_path / "ds"
+    root.mkdir()
+    for name in ("a_block", "b_block"):
+        os.symlink(SAMPLES / "block", root / name)
+    bad = root / "c_bad"
+    bad.mkdir()
+    (bad / "assembly.yaml").write_text((SAMPLES / "block" / "assembly.yaml").read_text())
+    (bad / "batch.yaml").write_text("targetz: [a]\n")
+    res = batch(str(root), "-o", str(tmp_path / "out"), "--stages", "relgraph", "--workers", "2")
+    assert res.exit_code == 1
+    assert "c_bad/batch.yaml: targetz" in res.stderr and "Traceback" not in res.stderr
+    assert not (tmp_path / "out" / "results.jsonl").exists()

@@ -44,3 +44,24 @@ def test_dask_workers_with_another_version_are_refused():
         check_versions(FakeClient({"tcp://a:1": __version__, "tcp://b:1": "0.0.1"}))
     with pytest.raises(InputError, match="no workers"):
         check_versions(FakeClient({}))
+
+
+def test_pool_takes_a_lazy_feed_and_reraises_its_error():
+    """Tasks from a generator run as they come; an error in the generator stops the pool and is raised."""
+    import pytest
+
+    def feed(n, fail_at=None):
+        for i in range(n):
+            if i == fail_at:
+                raise RuntimeError("bad folder")
+            yield {"name": f"j{i}", "what": "ok"}
+
+    seen: list[str] = []
+    run_pool(feed(5), "tests.pipeline.helpers:job", workers=2, timeout=None,
+             on_result=lambda t, r, f: seen.append(r["name"]))
+    assert sorted(seen) == [f"j{i}" for i in range(5)]
+    seen.clear()
+    with pytest.raises(RuntimeError, match="bad folder"):
+        run_pool(feed(5, fail_at=3), "tests.pipeline.helpers:job", workers=2, timeout=None,
+                 on_result=lambda t, r, f: seen.append(r["name"]))
+    assert sorted(seen) == ["j0", "j1", "j2"]
