@@ -19,11 +19,12 @@ import numpy as np
 from numba import njit
 
 from maintplan_cli.pathplan.kernels_ik import realize
-from maintplan_cli.pathplan.kernels_robot import clearance_at, edge_ok, step_at
+from maintplan_cli.pathplan.kernels_robot import _edge_point, clearance_at, edge_ok, step_at
 
 _OFF = 1 << 20
 _EMPTY = -1
 _BAD = -2  # a lattice point whose state is invalid
+_DENSE_MAX = 1 << 22  # lattice points for the dense index (16 MB of int32)
 
 
 @njit(cache=True)
@@ -122,9 +123,33 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, s
     G = np.empty(cap)
     par = np.empty(cap, np.int64)
     closed = np.zeros(cap, np.bool_)
+    # point robot: each node's clearance, read once when it is generated. A neighbour is
+    # valid iff its clearance exceeds the radius (the rule of valid_q), and the edge to it
+    # needs no sampling when the two safe balls (clearance - radius - sqrt(3) voxels, the
+    # bound edge_valid uses for one ball) of its ends overlap along it: every point of the
+    # edge then lies in one of them. 0.4 -> 0.1 us per neighbour on the reference problems.
+    point = M[14][0] == 0.0
+    rad = M[8][0]
+    marg = 1.7321 * E[3][0]
+    CL = np.empty(cap)
+    offlen = np.empty(27)
+    for c in range(27):
+        offlen[c] = np.sqrt(float((c // 9 - 1) ** 2 + ((c // 3) % 3 - 1) ** 2 + (c % 3 - 1) ** 2))
     keys = np.full(1 << 14, _EMPTY, np.int64)
     vals = np.zeros(1 << 14, np.int64)
     n_keys = 0
+    # lattice point -> node id: a dense array over the map when the finest lattice has at most
+    # _DENSE_MAX points (direct indexing, neighbours in z adjacent in memory: 2x faster than the
+    # hash table, whose probes miss the cache), else the open-addressing hash table
+    shp = E[0].shape
+    n0 = int(np.floor(shp[0] * E[3][0] / unit + 1e-9)) + 1
+    n1 = int(np.floor(shp[1] * E[3][0] / unit + 1e-9)) + 1
+    n2 = int(np.floor(shp[2] * E[3][0] / unit + 1e-9)) + 1
+    dense = n0 * n1 * n2 <= _DENSE_MAX
+    grid = np.full(n0 * n1 * n2 if dense else 1, _EMPTY, np.int32)
+    gi = 0
+    h = 0
+    key = 0
     hcap = 1 << 14
     hf = np.empty(hcap)
     hn = np.empty(hcap, np.int64)
@@ -141,6 +166,8 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, s
     G[1] = 1e300
     par[0] = -1
     par[1] = -1
+    CL[0] = clearance_at(xs[0], xs[1], xs[2], E)
+    CL[1] = clearance_at(xg[0], xg[1], xg[2], E)
     nn = 2
     d0 = np.sqrt(np.sum((xs - xg) ** 2))
     hsize = _push(hf, hn, hsize, d0, 0)
@@ -187,8 +214,8 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, s
         m = 1 << lvl
         # point robot: neighbours inside the node's safe ball need no check at all
         safe = -1.0
-        if M[14][0] == 0.0:
-            safe = clearance_at(xi[0], xi[1], xi[2], E) - M[8][0] - 1.7321 * E[3][0]
+        if point:
+            safe = CL[i] - rad - marg
         if i == 0:  # the start is off the lattice: its successors are its cell's corners
             nb = 8
         else:
@@ -204,9 +231,15 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, s
                 u[0] = U[i, 0] + (c // 9 - 1) * m
                 u[1] = U[i, 1] + ((c // 3) % 3 - 1) * m
                 u[2] = U[i, 2] + (c % 3 - 1) * m
-            key = _key(u[0], u[1], u[2])
-            h = _ht_find(keys, key)
-            j = vals[h] if keys[h] == key else _EMPTY
+            if dense:
+                if u[0] < 0 or u[1] < 0 or u[2] < 0 or u[0] >= n0 or u[1] >= n1 or u[2] >= n2:
+                    continue  # off the map: no valid state
+                gi = (u[0] * n1 + u[1]) * n2 + u[2]
+                j = grid[gi]
+            else:
+                key = _key(u[0], u[1], u[2])
+                h = _ht_find(keys, key)
+                j = vals[h] if keys[h] == key else _EMPTY
             if j == _BAD:
                 continue
             if j >= 0 and closed[j]:
@@ -214,19 +247,46 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, s
             x0 = anchor[0] + u[0] * unit
             x1 = anchor[1] + u[1] * unit
             x2 = anchor[2] + u[2] * unit
-            ec = np.sqrt((x0 - xi[0]) ** 2 + (x1 - xi[1]) ** 2 + (x2 - xi[2]) ** 2)
+            if i == 0:
+                ec = np.sqrt((x0 - xi[0]) ** 2 + (x1 - xi[1]) ** 2 + (x2 - xi[2]) ** 2)
+            else:
+                ec = offlen[c] * st
             gn = G[i] + ec
             if j >= 0 and gn >= G[j]:
                 continue
             generated += 1
             xt[0], xt[1], xt[2] = x0, x1, x2
-            if ec < safe:
+            ct = 0.0
+            if point:
+                if j >= 0:
+                    ct = CL[j]
+                else:
+                    E[5][0] += 1
+                    ct = clearance_at(x0, x1, x2, E)
+                if ct <= rad:
+                    if j < 0:
+                        if dense:
+                            grid[gi] = _BAD
+                        else:
+                            keys[h] = key
+                            vals[h] = _BAD
+                            n_keys += 1
+                            if 2 * n_keys > keys.shape[0]:
+                                keys, vals = _ht_grow(keys, vals)
+                    continue
+                if ec >= safe + (ct - rad - marg) and not _edge_point(xi, xt, E, rad, spacing):
+                    continue
                 qn[0], qn[1], qn[2] = x0, x1, x2
             elif not realize(xt, Q[i], qn, M, E, F, P, C):
                 if j < 0 and M[14][0] != 2.0:  # state invalid for every parent (no IK branch)
-                    keys[h] = key
-                    vals[h] = _BAD
-                    n_keys += 1
+                    if dense:
+                        grid[gi] = _BAD
+                    else:
+                        keys[h] = key
+                        vals[h] = _BAD
+                        n_keys += 1
+                        if 2 * n_keys > keys.shape[0]:
+                            keys, vals = _ht_grow(keys, vals)
                 continue
             elif not edge_ok(Q[i], qn, M, E, F, P, C, spacing):
                 continue
@@ -239,13 +299,18 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, s
                     G = np.concatenate((G, np.empty(cap - G.shape[0])))
                     par = np.concatenate((par, np.empty(cap - par.shape[0], np.int64)))
                     closed = np.concatenate((closed, np.zeros(cap - closed.shape[0], np.bool_)))
+                    CL = np.concatenate((CL, np.empty(cap - CL.shape[0])))
                 j = nn
                 nn += 1
                 X[j] = xt
                 U[j] = u
-                keys[h] = key
-                vals[h] = j
-                n_keys += 1
+                CL[j] = ct
+                if dense:
+                    grid[gi] = j
+                else:
+                    keys[h] = key
+                    vals[h] = j
+                    n_keys += 1
             Q[j] = qn
             G[j] = gn
             par[j] = i
@@ -255,7 +320,7 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, s
                 hn = np.concatenate((hn, np.empty(hcap - hn.shape[0], np.int64)))
             hg = np.sqrt((x0 - xg[0]) ** 2 + (x1 - xg[1]) ** 2 + (x2 - xg[2]) ** 2)
             hsize = _push(hf, hn, hsize, w_g * gn + hg, j)
-            if 2 * n_keys > keys.shape[0]:
+            if not dense and 2 * n_keys > keys.shape[0]:
                 keys, vals = _ht_grow(keys, vals)
     out_stats[0] = expanded
     out_stats[1] = generated

@@ -426,19 +426,70 @@ def edge_valid(qa, qb, M, E, F, P, C, spacing):
 
 @njit(cache=True)
 def _edge_point(qa, qb, E, rad, spacing):
-    """edge_valid for the point robot, inlined into the planners (no calls, no tuples)."""
+    """edge_valid for the point robot (qa valid), inlined into the planners.
+
+    Exact, not sampled: validity is per voxel (``clear[voxel(p)] > rad``), so the edge is
+    valid iff every voxel it passes through is. A voxel of clearance c certifies every
+    point within c - rad - sqrt(3) voxels of any of its points (the distance field is
+    1-Lipschitz between voxel centres), so the walk jumps by that radius through free
+    space (sphere tracing) and, where the radius is below ``spacing``, visits the voxels
+    the segment crosses one by one (3D DDA). Any sampling of the edge, e.g. the
+    independent half-voxel check, then finds only valid voxels, with far fewer reads
+    than uniform samples on long coarse-lattice and RRT edges.
+    """
+    clear, origin, res = E[0], E[2], E[3][0]
     dx, dy, dz = qb[0] - qa[0], qb[1] - qa[1], qb[2] - qa[2]
     L = np.sqrt(dx * dx + dy * dy + dz * dz)
-    E[5][0] += 1
-    if L < clearance_at(qa[0], qa[1], qa[2], E) - rad - 1.7321 * E[3][0]:
-        return True  # safe ball (see edge_valid)
-    nseg = max(int(np.ceil(L / spacing)), 1)
-    for i in range(nseg, 0, -1):
-        t = i / nseg
-        E[5][0] += 1
-        if clearance_at(qa[0] + t * dx, qa[1] + t * dy, qa[2] + t * dz, E) <= rad:
-            return False
-    return True
+    if L <= 0.0:
+        return True
+    u = (dx / L, dy / L, dz / L)
+    marg = 1.7321 * res
+    n0, n1, n2 = clear.shape[0], clear.shape[1], clear.shape[2]
+    t = 0.0
+    first = True
+    while True:
+        # (re)start the voxel walk at distance t along the edge
+        p0, p1, p2 = qa[0] + t * u[0], qa[1] + t * u[1], qa[2] + t * u[2]
+        i = int(np.floor((p0 - origin[0]) / res))
+        j = int(np.floor((p1 - origin[1]) / res))
+        k = int(np.floor((p2 - origin[2]) / res))
+        tm0, td0, s0 = _dda_axis(p0, u[0], origin[0], res, i, t)
+        tm1, td1, s1 = _dda_axis(p1, u[1], origin[1], res, j, t)
+        tm2, td2, s2 = _dda_axis(p2, u[2], origin[2], res, k, t)
+        while True:
+            E[5][0] += 1
+            if i < 0 or j < 0 or k < 0 or i >= n0 or j >= n1 or k >= n2:
+                c = -1.0
+            else:
+                c = clear[i, j, k]
+            if c <= rad and not first:
+                return False
+            first = False
+            adv = c - rad - marg
+            if t + adv >= L:
+                return True  # the rest of the edge, qb included, is certified
+            if adv > spacing:
+                t += 0.999999 * adv
+                break
+            # next voxel along the segment
+            if tm0 <= tm1 and tm0 <= tm2:
+                t, i, tm0 = tm0, i + s0, tm0 + td0
+            elif tm1 <= tm2:
+                t, j, tm1 = tm1, j + s1, tm1 + td1
+            else:
+                t, k, tm2 = tm2, k + s2, tm2 + td2
+            if t > L:
+                return True  # qb's voxel was the last one visited
+
+
+@njit(cache=True)
+def _dda_axis(p, ur, o, res, idx, t):
+    """(distance along the edge to the next voxel border on this axis, distance between borders, index step)."""
+    if ur > 0.0:
+        return t + (o + (idx + 1) * res - p) / ur, res / ur, 1
+    if ur < 0.0:
+        return t + (o + idx * res - p) / ur, -res / ur, -1
+    return 1e300, 1e300, 0
 
 
 @njit(cache=True)
