@@ -15,7 +15,7 @@ import numpy as np
 from numba import njit
 
 from maintplan_cli.pathplan.kernels_ik import realize, tcp_of
-from maintplan_cli.pathplan.kernels_robot import edge_ok, fk_frames, step_at
+from maintplan_cli.pathplan.kernels_robot import _edge_point, clearance_at, edge_ok, fk_frames, step_at
 
 TRAPPED, ADVANCED, REACHED = 0, 1, 2
 
@@ -24,6 +24,17 @@ TRAPPED, ADVANCED, REACHED = 0, 1, 2
 def _nearest(X, n, xt, wx):
     best, bi = 1e300, 0
     D = X.shape[1]
+    if D == 3:  # Cartesian: a branch-free body (the early exit below costs 2.6x on 3 coordinates)
+        a0, a1, a2 = xt[0], xt[1], xt[2]
+        w0, w1, w2 = wx[0], wx[1], wx[2]
+        for i in range(n):
+            d0 = (X[i, 0] - a0) * w0
+            d1 = (X[i, 1] - a1) * w1
+            d2 = (X[i, 2] - a2) * w2
+            s = d0 * d0 + d1 * d1 + d2 * d2
+            if s < best:
+                best, bi = s, i
+        return bi, np.sqrt(best)
     for i in range(n):
         s = 0.0
         for r in range(D):
@@ -89,6 +100,46 @@ def _extend(X, Q, T, Par, n, xt, wx, fixed_step, M, E, spacing, F, P, C, xn, qn,
 
 
 @njit(cache=True)
+def _dist(X, i, xt, wx):
+    s = 0.0
+    for r in range(X.shape[1]):
+        d = (X[i, r] - xt[r]) * wx[r]
+        s += d * d
+    return np.sqrt(s)
+
+
+@njit(cache=True)
+def _extend_point(X, Q, T, Par, n, i, d, xt, fixed_step, E, rad, spacing, xn):
+    """:func:`_extend` from node i (at distance d of xt) for the point robot (state = centre = TCP).
+
+    One distance-field read and the exact edge walk, without the calls that take the
+    robot tuple: each such call costs ~0.6 us of reference counting on its 18 arrays,
+    more than the checks themselves (clutter bi-RRT 7 -> 3 ms).
+    """
+    step = fixed_step if fixed_step > 0.0 else step_at(X[i, 0], X[i, 1], X[i, 2], E)
+    if d <= step:
+        xn[0], xn[1], xn[2] = xt[0], xt[1], xt[2]
+        status = REACHED
+    else:
+        f = step / d
+        for r in range(3):
+            xn[r] = X[i, r] + f * (xt[r] - X[i, r])
+        status = ADVANCED
+    if d < 1e-12:
+        return REACHED, i
+    E[5][0] += 1
+    if clearance_at(xn[0], xn[1], xn[2], E) <= rad:
+        return TRAPPED, -1
+    if not _edge_point(X[i], xn, E, rad, spacing):
+        return TRAPPED, -1
+    X[n, :] = xn
+    Q[n, :] = xn
+    T[n, :] = xn
+    Par[n] = i
+    return status, n
+
+
+@njit(cache=True)
 def birrt_chunk(XA, QA, TA, PA, XB, QB, TB, PB, cnt, U, lo, hi, wx, fixed_step, M, E, spacing):
     """RRT-Connect (Kuffner & LaValle): extend one tree, connect the other, swap.
 
@@ -106,13 +157,22 @@ def birrt_chunk(XA, QA, TA, PA, XB, QB, TB, PB, cnt, U, lo, hi, wx, fixed_step, 
     qn = np.empty(dof)
     tn = np.empty(3)
     cap = XA.shape[0]
+    point = M[14][0] == 0.0
+    rad = M[8][0]
     for it in range(U.shape[0]):
         if cnt[0] >= cap - 2 or cnt[1] >= cap - 2:
             return 2
         for r in range(D):
             xr[r] = lo[r] + U[it, r] * (hi[r] - lo[r])
         a_goal = cnt[2] == 1
-        if a_goal:
+        if point:  # the point robot's own extension (no calls taking the robot tuple)
+            if a_goal:
+                i0, d0 = _nearest(XB, cnt[1], xr, wx)
+                st, ia = _extend_point(XB, QB, TB, PB, cnt[1], i0, d0, xr, fixed_step, E, rad, spacing, xn)
+            else:
+                i0, d0 = _nearest(XA, cnt[0], xr, wx)
+                st, ia = _extend_point(XA, QA, TA, PA, cnt[0], i0, d0, xr, fixed_step, E, rad, spacing, xn)
+        elif a_goal:
             st, ia = _extend(XB, QB, TB, PB, cnt[1], xr, wx, fixed_step, M, E, spacing, F, P, C, xn, qn, tn)
         else:
             st, ia = _extend(XA, QA, TA, PA, cnt[0], xr, wx, fixed_step, M, E, spacing, F, P, C, xn, qn, tn)
@@ -125,11 +185,32 @@ def birrt_chunk(XA, QA, TA, PA, XB, QB, TB, PB, cnt, U, lo, hi, wx, fixed_step, 
                 if ia == cnt[0]:
                     cnt[0] += 1
                 xt = XA[ia].copy()
-            # connect the other tree toward xt
+            # connect the other tree toward xt. After an advance the new node is the tree's
+            # nearest to xt (it lies on the segment from the previous nearest toward xt,
+            # strictly closer than every other node), so the point robot's connect searches
+            # only at its first step (arms keep the plain call: one copy of their IK/FK code)
+            ib = -1
             while True:
                 if cnt[0] >= cap - 2 or cnt[1] >= cap - 2:
                     return 2
-                if a_goal:
+                if point:
+                    if a_goal:
+                        if ib < 0:
+                            ib, dd = _nearest(XA, cnt[0], xt, wx)
+                        else:
+                            dd = _dist(XA, ib, xt, wx)
+                        s2, ib = _extend_point(XA, QA, TA, PA, cnt[0], ib, dd, xt, fixed_step, E, rad, spacing, xn)
+                        if ib == cnt[0]:
+                            cnt[0] += 1
+                    else:
+                        if ib < 0:
+                            ib, dd = _nearest(XB, cnt[1], xt, wx)
+                        else:
+                            dd = _dist(XB, ib, xt, wx)
+                        s2, ib = _extend_point(XB, QB, TB, PB, cnt[1], ib, dd, xt, fixed_step, E, rad, spacing, xn)
+                        if ib == cnt[1]:
+                            cnt[1] += 1
+                elif a_goal:
                     s2, ib = _extend(XA, QA, TA, PA, cnt[0], xt, wx, fixed_step, M, E, spacing, F, P, C, xn, qn, tn)
                     if ib == cnt[0]:
                         cnt[0] += 1
@@ -177,6 +258,8 @@ def rrt_chunk(X, Q, T, Par, cnt, U, lo, hi, wx, fixed_step, goal, goal_bias, M, 
     qn = np.empty(dof)
     tn = np.empty(3)
     cap = X.shape[0]
+    point = M[14][0] == 0.0
+    rad = M[8][0]
     for it in range(U.shape[0]):
         if cnt[0] >= cap - 2:
             return 2
@@ -186,7 +269,11 @@ def rrt_chunk(X, Q, T, Par, cnt, U, lo, hi, wx, fixed_step, goal, goal_bias, M, 
         else:
             for r in range(D):
                 xr[r] = lo[r] + U[it, r] * (hi[r] - lo[r])
-        st, i = _extend(X, Q, T, Par, cnt[0], xr, wx, fixed_step, M, E, spacing, F, P, C, xn, qn, tn)
+        if point:
+            i0, d0 = _nearest(X, cnt[0], xr, wx)
+            st, i = _extend_point(X, Q, T, Par, cnt[0], i0, d0, xr, fixed_step, E, rad, spacing, xn)
+        else:
+            st, i = _extend(X, Q, T, Par, cnt[0], xr, wx, fixed_step, M, E, spacing, F, P, C, xn, qn, tn)
         if st == TRAPPED or i < 0:
             continue
         if i == cnt[0]:
