@@ -22,13 +22,21 @@ _DTYPES = {"bool", "uint8", "int8", "uint16", "int16", "uint32", "int32", "int64
 _LEVEL = 1
 
 
-class EncodedArray(Strict):
-    """A numpy array stored as base64(zlib(C-order bytes))."""
+# an array whose first _PROBE bytes do not shrink below _WORTH of their size is stored
+# uncompressed: zlib runs at ~35 MB/s on incompressible float data (a relation graph's
+# 10,000 unit directions: 7 ms to encode, 2.4 ms to decode, for 4 % smaller)
+_PROBE = 1 << 14
+_WORTH = 0.9
 
-    encoding: Literal["zlib+base64"] = "zlib+base64"
+
+class EncodedArray(Strict):
+    """A numpy array stored as base64(zlib(C-order bytes)), or base64(bytes) when zlib does not pay."""
+
+    encoding: Literal["zlib+base64", "base64"] = Field(
+        default="zlib+base64", description="zlib+base64, or base64 for incompressible data (e.g. random floats)")
     dtype: str = Field(description="numpy dtype name, little-endian")
     shape: list[int] = Field(description="array shape")
-    data: str = Field(description="base64 of the zlib-compressed C-order bytes")
+    data: str = Field(description="base64 of the (zlib-compressed) C-order bytes")
 
     @field_validator("dtype")
     @classmethod
@@ -47,7 +55,9 @@ class EncodedArray(Strict):
     def to_numpy(self) -> np.ndarray:
         """Decode; raises ValueError when the payload does not match dtype and shape."""
         try:
-            raw = zlib.decompress(base64.b64decode(self.data.encode("ascii"), validate=True))
+            raw = base64.b64decode(self.data.encode("ascii"), validate=True)
+            if self.encoding == "zlib+base64":
+                raw = zlib.decompress(raw)
         except Exception as exc:  # binascii.Error, zlib.error
             raise ValueError(f"array payload is corrupt ({exc})") from None
         dt = np.dtype(self.dtype).newbyteorder("<")
@@ -67,6 +77,10 @@ def encode_array(arr: np.ndarray) -> EncodedArray:
     else:
         name = a.dtype.name
         payload = a.astype(a.dtype.newbyteorder("<"), copy=False).tobytes()
+    head = payload[:_PROBE]
+    if len(payload) > _PROBE and len(zlib.compress(head, _LEVEL)) > _WORTH * len(head):
+        return EncodedArray(encoding="base64", dtype=name, shape=list(a.shape),
+                            data=base64.b64encode(payload).decode("ascii"))
     comp = zlib.compress(payload, _LEVEL)
     return EncodedArray(dtype=name, shape=list(a.shape), data=base64.b64encode(comp).decode("ascii"))
 

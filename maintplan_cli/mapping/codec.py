@@ -57,7 +57,9 @@ def encode_arrays(*arrays: np.ndarray) -> list[EncodedArray]:
 def decode_fast(enc: EncodedArray) -> np.ndarray:
     """Decode without extra copies; the result is read-only (copy before writing)."""
     try:
-        raw = zlib.decompress(base64.b64decode(enc.data.encode("ascii"), validate=True))
+        raw = base64.b64decode(enc.data.encode("ascii"), validate=True)
+        if enc.encoding == "zlib+base64":
+            raw = zlib.decompress(raw)
     except Exception as exc:  # binascii.Error, zlib.error
         raise ValueError(f"array payload is corrupt ({exc})") from None
     dt = np.dtype(np.uint8 if enc.dtype == "bool" else enc.dtype).newbyteorder("<")

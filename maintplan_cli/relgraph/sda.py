@@ -18,7 +18,6 @@ neighbours; a twisted-out screw is modelled by turning its ``screwed`` feature i
 from __future__ import annotations
 
 import base64
-import zlib
 
 import numpy as np
 
@@ -237,15 +236,14 @@ def build_relation_graph(
 
 
 def _encode_stored(arr: np.ndarray) -> EncodedArray:
-    """EncodedArray with zlib level 0 (stored blocks).
+    """EncodedArray without compression (encoding ``base64``).
 
-    Random unit vectors in float64 do not compress (level 1 saves ~7 % and costs
-    ~5 ms per 10,000 directions, most of Algorithm 1's time on a small assembly);
-    the stream is still plain zlib, so ``to_numpy`` reads it like any other.
+    Random unit vectors in float64 do not compress (zlib level 1 saves ~7 % and costs
+    ~5 ms per 10,000 directions, most of Algorithm 1's time on a small assembly).
     """
     a = np.ascontiguousarray(arr, dtype="<f8")
-    payload = base64.b64encode(zlib.compress(a.tobytes(), 0)).decode("ascii")
-    return EncodedArray(dtype="float64", shape=list(a.shape), data=payload)
+    return EncodedArray(encoding="base64", dtype="float64", shape=list(a.shape),
+                        data=base64.b64encode(a.tobytes()).decode("ascii"))
 
 
 def directions_of(data: RelGraphData) -> DirectionIndex:

@@ -119,6 +119,24 @@ def test_encoded_arrays_exact(dtype):
     assert b.dtype == a.dtype and b.shape == a.shape and np.array_equal(a, b)
 
 
+def test_incompressible_arrays_are_stored_plain_and_read_back_exactly():
+    """Random floats skip zlib (it would cost ~10x the encode time for ~4 %); a grid still compresses."""
+    from maintplan_cli.mapping.codec import decode_fast
+
+    noise = np.random.default_rng(1).normal(size=(4000, 3))
+    enc = encode_array(noise)
+    assert enc.encoding == "base64" and np.array_equal(decode_array(enc), noise)
+    assert np.array_equal(decode_fast(enc), noise)
+    grid = np.zeros((64, 64, 64), np.uint8)
+    grid[10:20] = 1
+    enc = encode_array(grid)
+    assert enc.encoding == "zlib+base64" and len(enc.data) < grid.size // 10
+    assert np.array_equal(decode_array(enc), grid)
+    bad = enc.model_copy(update={"encoding": "base64"})  # a compressed payload read as plain
+    with pytest.raises(ValueError, match="bytes"):
+        bad.to_numpy()
+
+
 def test_corrupt_array_payload(tmp_path):
     d = _doc("maintplan.voxelmap")
     d["data"]["log_odds"]["shape"] = [4, 4, 5]
