@@ -318,6 +318,7 @@ def atomic_write_text(path: str | Path, text: str, *, forbid: list[Path] | None 
         raise InputError(f"{target}: folder {parent} does not exist (create it first)")
     fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=parent)
     try:
+        os.fchmod(fd, _FILE_MODE)  # the mode open() would give, not mkstemp's 0600
         with open(fd, "w", encoding="utf-8", newline="\n") as fh:
             fh.write(text)
         os.replace(tmp, resolved)

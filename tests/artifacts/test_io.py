@@ -158,3 +158,18 @@ def test_writer_matches_json_module_and_refuses_a_nan(tmp_path):
     with pytest.raises(ValueError, match="non-finite"):
         write_artifact(bad, art)
     assert not bad.exists()
+
+
+def test_written_files_get_the_umask_mode(tmp_path):
+    """Text and binary outputs are readable like any file the user creates (not mkstemp's 0600)."""
+    import os
+
+    from maintplan_cli.artifacts import io
+
+    mask = os.umask(0)
+    os.umask(mask)
+    assert io._FILE_MODE == 0o666 & ~mask
+    io.atomic_write_text(tmp_path / "a.json", "{}\n")
+    io.atomic_write_bytes(tmp_path / "b.png", b"\x89PNG")
+    for name in ("a.json", "b.png"):
+        assert (tmp_path / name).stat().st_mode & 0o777 == 0o666 & ~mask
