@@ -68,6 +68,30 @@ def demo_figures(runs: int) -> dict:
             "rerun_s": statistics.median(again) if again else float("nan"), "stage_s": stages}
 
 
+_CHURN = """
+import json, time
+rows = [{"a": i, "b": [i, i + 1, {"c": str(i)}]} for i in range(20000)]
+t = time.perf_counter()
+for _ in range(REPS):
+    rows2 = [dict(e) for e in json.loads(json.dumps(rows))]
+print(time.perf_counter() - t)
+"""
+
+
+def machine_ceiling(reps: int = 15) -> dict:
+    """The speed-up this machine gives a Python workload like a batch job's (JSON and dicts, no I/O).
+
+    One process alone, then two at once: ceiling = 2 x t_alone / t_together. On a shared
+    virtual machine the second core does not come free (cache and memory bandwidth shared
+    with the first, and with other tenants), so this is the peer for the batch speed-up.
+    """
+    code = _CHURN.replace("REPS", str(reps))
+    alone = float(subprocess.run([sys.executable, "-c", code], capture_output=True, text=True).stdout)
+    procs = [subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True) for _ in range(2)]
+    together = max(float(p.communicate()[0]) for p in procs)
+    return {"alone_s": alone, "together_s": together, "ceiling": 2 * alone / together}
+
+
 def _strip(rows: list[dict]) -> list[dict]:
     def go(o):
         if isinstance(o, dict):
@@ -116,6 +140,9 @@ def batch_figures(n: int, repeats: int = 3) -> dict:
         out["speedup"] = out["wall_1w_s"] / out["wall_2w_s"]
         out["speedups"] = [a / b for a, b in zip(walls[1], walls[2])]
         out["same_rows"] = rows[1] == rows[2]
+        ceil = [machine_ceiling() for _ in range(repeats)]
+        out["ceiling"] = statistics.median(c["ceiling"] for c in ceil)
+        out["ceilings"] = [c["ceiling"] for c in ceil]
         for w in cpu:
             out[f"cpu_{w}w_s"] = statistics.median(cpu[w])
             out[f"steal_{w}w_s"] = statistics.median(steal[w])
@@ -150,6 +177,9 @@ def run(quick: bool = False, parts: tuple[str, ...] = ("demo", "batch")) -> dict
         print("  runs (s), 1 worker: " + ", ".join(f"{x:.1f}" for x in batch["walls_1w_s"]) + "; 2 workers: "
               + ", ".join(f"{x:.1f}" for x in batch["walls_2w_s"]) + "; paired speed-ups: "
               + ", ".join(f"{x:.2f}" for x in batch["speedups"]))
+        print(f"{'  peer: this machine, 1 -> 2 processes':44s} {batch['ceiling']:12.2f}   (runs: "
+              + ", ".join(f"{x:.2f}" for x in batch["ceilings"]) + "; a JSON/dict workload alone vs two at once)")
+        print(f"{'  batch speed-up / ceiling':44s} {batch['speedup'] / batch['ceiling']:12.2f}")
         if "cpu_2w_s" in batch:
             print(f"  machine CPU time (s), 1 / 2 workers: {batch['cpu_1w_s']:.1f} / {batch['cpu_2w_s']:.1f}; "
                   f"CPU stolen by the hypervisor: {batch['steal_1w_s']:.1f} / {batch['steal_2w_s']:.1f}")
