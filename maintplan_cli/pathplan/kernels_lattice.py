@@ -201,7 +201,13 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, s
         if dg <= st * 1.7320509 + 1e-9 and not closed[1]:
             gn = G[i] + dg
             if gn < G[1]:
-                ok = realize(xg, Q[i], qn, M, E, F, P, C) and edge_ok(Q[i], qn, M, E, F, P, C, spacing)
+                ok = False
+                if M[14][0] == 2.0:  # arms end in the goal's own (oriented) IK solution where they can
+                    for r in range(dof):
+                        qn[r] = qg[r]
+                    ok = edge_ok(Q[i], qn, M, E, F, P, C, spacing)
+                if not ok:  # else in the position-only solution warm-started from the node
+                    ok = realize(xg, Q[i], qn, M, E, F, P, C) and edge_ok(Q[i], qn, M, E, F, P, C, spacing)
                 if ok:
                     G[1] = gn
                     par[1] = i

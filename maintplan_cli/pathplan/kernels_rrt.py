@@ -244,7 +244,7 @@ def rrt_chunk(X, Q, T, Par, cnt, U, lo, hi, wx, fixed_step, goal, goal_bias, M, 
     """RRT with goal bias; solved when a new node connects to the goal state.
 
     cnt : int64 [n_nodes, goal_parent]; U : (k, D + 1) uniforms (the last one decides
-    the goal bias). ``qgoal`` is the goal configuration (joint space) or ignored.
+    the goal bias). ``qgoal`` is the goal configuration (arms: the last motion ends there) or ignored.
     Returns 1 solved (the goal is appended as node cnt[0]-1), 0 not yet, 2 full.
     """
     D = X.shape[1]
@@ -284,14 +284,23 @@ def rrt_chunk(X, Q, T, Par, cnt, U, lo, hi, wx, fixed_step, goal, goal_bias, M, 
             d += ((X[i, r] - goal[r]) * wx[r]) ** 2
         d = np.sqrt(d)
         if d <= step:
-            if d < 1e-12:
+            if d < 1e-12 and M[14][0] != 2.0:
                 cnt[1] = i
                 return 1
-            if M[14][0] == 1.0:
+            if d < 1e-12:  # a Cartesian node at the goal position: only the oriented goal can follow it
+                for r in range(dof):
+                    qn[r] = qgoal[r]
+                if not edge_ok(Q[i], qn, M, E, F, P, C, spacing):
+                    cnt[1] = i
+                    return 1
+            ok = False
+            if M[14][0] != 0.0:
+                # arms end in the goal configuration itself where they can: in Cartesian space a
+                # node's IK is position-only, so the last motion goes to the goal's oriented solution
                 for r in range(dof):
                     qn[r] = qgoal[r]
                 ok = edge_ok(Q[i], qn, M, E, F, P, C, spacing)
-            else:
+            if not ok and M[14][0] != 1.0:  # else (Cartesian) the position-only solution at the goal
                 ok = realize(goal, Q[i], qn, M, E, F, P, C) and edge_ok(Q[i], qn, M, E, F, P, C, spacing)
             if ok:
                 j = cnt[0]

@@ -20,7 +20,7 @@ def scene():
     return build_map(occ, [-0.8, -0.8, -0.2], 0.04), load_robot("ur5").attach(length=0.1)
 
 
-@pytest.mark.parametrize("planner", ["astar", "birrt"])
+@pytest.mark.parametrize("planner", ["astar", "rrt", "birrt"])
 def test_cartesian_arm_nodes_are_ik_solutions(scene, planner):
     pm, r = scene
     down = [1.0, 0.0, 0.0, 0.0]  # quaternion x, y, z, w: the tool points down
@@ -29,6 +29,10 @@ def test_cartesian_arm_nodes_are_ik_solutions(scene, planner):
                     np.random.default_rng(1))
     np.testing.assert_allclose(r.fk(res.raw_q)[:, :3, 3], res.raw, atol=2e-4)  # every node reached by IK
     assert np.linalg.norm(res.raw[0] - a) <= 0.02 and np.linalg.norm(res.raw[-1] - b) <= 0.02
+    # A* and bi-RRT end in the goal's oriented IK solution; the plain RRT does where the joint motion
+    # from its last node to that solution is free, else (as here) in a position-only solution
+    for q in (res.raw_q[-1], res.smoothed_q[-1]) if planner != "rrt" else ():
+        np.testing.assert_allclose(r.fk(q[None])[0, :3, :3], np.diag([1.0, -1.0, -1.0]), atol=1e-3)
     cc = CollisionChecker(pm, r)
     assert cc.check_motion(res.raw_q) and cc.check_motion(res.smoothed_q)
 
@@ -67,6 +71,10 @@ def test_cartesian_birrt_short_leg_with_wrist_motion():
     res = plan_path(pm, r, a + up, b + up, PlanOptions(planner="birrt", space="cartesian", time_limit=2.0),
                     np.random.default_rng(0))
     assert np.linalg.norm(res.raw[0] - a) <= 0.02 and np.linalg.norm(res.raw[-1] - b) <= 0.02
+    from scipy.spatial.transform import Rotation
+
+    for q in (res.raw_q[-1], res.smoothed_q[-1]):  # the leg ends with the goal's orientation
+        np.testing.assert_allclose(r.fk(q[None])[0, :3, :3], Rotation.from_quat(up).as_matrix(), atol=1e-3)
     cc = CollisionChecker(pm, r)
     assert cc.check_motion(res.raw_q) and cc.check_motion(res.smoothed_q)
     assert res.metrics["length"] < 0.1  # no detour for a 3 cm leg
