@@ -13,6 +13,7 @@ import hashlib
 import json
 import math
 import os
+import re
 import sys
 import tempfile
 from pathlib import Path
@@ -121,8 +122,27 @@ def _reject_constant(name: str) -> float:
     raise ValueError(f"{name} is not a number (write a finite value)")
 
 
+# JSON text can only hold an infinity as an overflowing literal (NaN/Infinity tokens are
+# refused by the parser): a 3-digit exponent or a 300-digit number. Text without one needs
+# no walk of the parsed document, which costs more than parsing it (1-3 ms per artifact).
+_JSON_OVERFLOW = re.compile(r"[eE]\+?0*[1-9]\d{2}|\d{300}")
+
+
+def _check_finite(doc: Any, where: str) -> None:
+    bad = _nonfinite_path(doc)
+    if bad:
+        raise ArtifactError(f"{where}: {bad}: NaN or infinity is not allowed (write a finite number)")
+
+
 def parse_text(text: str, fmt: str, where: str) -> Any:
-    """Parse JSON or YAML text; errors name ``where`` and line:column."""
+    """Parse JSON or YAML text; errors name ``where`` and line:column; NaN/inf anywhere is an error."""
+    doc = _parse(text, fmt, where)
+    if fmt == "yaml" or _JSON_OVERFLOW.search(text):
+        _check_finite(doc, where)
+    return doc
+
+
+def _parse(text: str, fmt: str, where: str) -> Any:
     if fmt == "yaml":
         try:
             return yaml.load(text, Loader=_SafeLoader)  # noqa: S506 - a SafeLoader subclass
@@ -216,11 +236,13 @@ def describe_validation(where: str, exc: ValidationError) -> str:
     return (text + more).replace("\n", " ")
 
 
-def validate_document(doc: Any, model: type[M], where: str) -> M:
-    """Validate a parsed document against ``model``, errors as one line."""
-    bad = _nonfinite_path(doc)
-    if bad:
-        raise ArtifactError(f"{where}: {bad}: NaN or infinity is not allowed (write a finite number)")
+def validate_document(doc: Any, model: type[M], where: str, *, parsed: bool = False) -> M:
+    """Validate a document against ``model``, errors as one line.
+
+    ``parsed``: the document came from :func:`parse_text`, which already refused NaN/inf.
+    """
+    if not parsed:
+        _check_finite(doc, where)
     try:
         return model.model_validate(doc)
     except ValidationError as exc:
@@ -266,7 +288,7 @@ def read_artifact(path: str | Path, model: type[M] | None = None, *, fmt: str | 
         expected = model.model_fields["kind"].default
     kind, _ = _check_envelope(doc, where, expected)
     target = model or registry.model_for(kind)
-    return validate_document(doc, target, where)
+    return validate_document(doc, target, where, parsed=True)  # load_document refused NaN/inf
 
 
 # --------------------------------------------------------------------------- writing

@@ -53,6 +53,9 @@ def test_nan_rejected_in_json_and_yaml(tmp_path):
     p.write_text(json.dumps(_doc()).replace('"force": 10.0', '"force": NaN'))
     with pytest.raises(ArtifactError, match="NaN"):
         read_artifact(p)
+    p.write_text(json.dumps(_doc()).replace('"force": 10.0', '"force": 1e400'))  # overflows to inf
+    with pytest.raises(ArtifactError, match=r"force: NaN or infinity"):
+        read_artifact(p)
     y = tmp_path / "a.yaml"
     import yaml
 
