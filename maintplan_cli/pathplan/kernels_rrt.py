@@ -74,6 +74,12 @@ def _extend(X, Q, T, Par, n, xt, wx, fixed_step, M, E, spacing, F, P, C, xn, qn,
     i, d = _nearest(X, n, xt, wx)
     step = fixed_step if fixed_step > 0.0 else step_at(T[i, 0], T[i, 1], T[i, 2], E)
     D = X.shape[1]
+    if fixed_step <= 0.0 and d > step and M[14][0] == 2.0:  # Cartesian: the step at both ends (_extend_point)
+        f = step / d
+        s_end = step_at(X[i, 0] + f * (xt[0] - X[i, 0]), X[i, 1] + f * (xt[1] - X[i, 1]),
+                        X[i, 2] + f * (xt[2] - X[i, 2]), E)
+        if s_end < step:
+            step = s_end
     if d <= step:
         for r in range(D):
             xn[r] = xt[r]
@@ -117,6 +123,14 @@ def _extend_point(X, Q, T, Par, n, i, d, xt, fixed_step, E, rad, spacing, xn):
     more than the checks themselves (clutter bi-RRT 7 -> 3 ms).
     """
     step = fixed_step if fixed_step > 0.0 else step_at(X[i, 0], X[i, 1], X[i, 2], E)
+    if fixed_step <= 0.0 and d > step:
+        # the range is the local stepsize at both ends: a step out of a coarse region that
+        # would land in a finer one is cut to the finer region's step
+        f = step / d
+        s_end = step_at(X[i, 0] + f * (xt[0] - X[i, 0]), X[i, 1] + f * (xt[1] - X[i, 1]),
+                        X[i, 2] + f * (xt[2] - X[i, 2]), E)
+        if s_end < step:
+            step = s_end
     if d <= step:
         xn[0], xn[1], xn[2] = xt[0], xt[1], xt[2]
         status = REACHED
