@@ -13,7 +13,6 @@ import hashlib
 import json
 import math
 import os
-import re
 import sys
 import tempfile
 from pathlib import Path
@@ -122,10 +121,15 @@ def _reject_constant(name: str) -> float:
     raise ValueError(f"{name} is not a number (write a finite value)")
 
 
-# JSON text can only hold an infinity as an overflowing literal (NaN/Infinity tokens are
-# refused by the parser): a 3-digit exponent or a 300-digit number. Text without one needs
-# no walk of the parsed document, which costs more than parsing it (1-3 ms per artifact).
-_JSON_OVERFLOW = re.compile(r"[eE]\+?0*[1-9]\d{2}|\d{300}")
+class _Overflow(Exception):
+    """A JSON number literal that overflows to infinity (e.g. 1e400)."""
+
+
+def _finite_float(literal: str) -> float:
+    v = float(literal)
+    if v - v != 0.0:  # inf; NaN has no literal form and the Infinity/NaN tokens are refused
+        raise _Overflow
+    return v
 
 
 def _check_finite(doc: Any, where: str) -> None:
@@ -136,10 +140,17 @@ def _check_finite(doc: Any, where: str) -> None:
 
 def parse_text(text: str, fmt: str, where: str) -> Any:
     """Parse JSON or YAML text; errors name ``where`` and line:column; NaN/inf anywhere is an error."""
-    doc = _parse(text, fmt, where)
-    if fmt == "yaml" or _JSON_OVERFLOW.search(text):
+    if fmt == "yaml":
+        doc = _parse(text, fmt, where)
         _check_finite(doc, where)
-    return doc
+        return doc
+    # JSON: the parser itself refuses NaN/Infinity tokens and overflowing literals, a call per
+    # float; a walk of the parsed document (1-3 ms per artifact) runs only to name the field
+    try:
+        return _parse(text, fmt, where)
+    except _Overflow:
+        _check_finite(json.loads(text), where)
+        raise ArtifactError(f"{where}: a number overflows to infinity (write a finite number)") from None
 
 
 def _parse(text: str, fmt: str, where: str) -> Any:
@@ -152,7 +163,7 @@ def _parse(text: str, fmt: str, where: str) -> Any:
             problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
             raise ArtifactError(f"{where}{loc}: invalid YAML: {problem} (fix the syntax there)") from None
     try:
-        return json.loads(text, parse_constant=_reject_constant)
+        return json.loads(text, parse_constant=_reject_constant, parse_float=_finite_float)
     except json.JSONDecodeError as exc:
         raise ArtifactError(
             f"{where}:{exc.lineno}:{exc.colno}: invalid JSON: {exc.msg} (the file may be truncated or hand-edited)"
