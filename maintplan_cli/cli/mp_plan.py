@@ -105,4 +105,5 @@ def register(app: typer.Typer) -> None:
             info(f"[green]ok[/] {len(data.primitives)} primitives free {target}"
                  + (" (reassembly)" if reassemble else ""))
             emit_summary(json_, {"output": str(output), "target": target,
-                                 "primitives": [p.id for p in data.primitives]}, output)
+                                 "primitives": [p.id for p in data.primitives],
+                                 "moved": sorted({p.component for p in data.primitives})}, output)

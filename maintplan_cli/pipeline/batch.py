@@ -91,18 +91,32 @@ def _read_json(path: Path) -> Any:
         return None
 
 
-def _counts(ctx: _JobContext, target: str) -> dict[str, Any]:
-    """Counts of a row: components, connections, primitives and blocked parts (removed besides the target)."""
+def _counts(ctx: _JobContext, target: str, summaries: dict[str, dict[str, Any]]) -> dict[str, Any]:
+    """Counts of a row: components, connections, primitives and blocked parts (removed besides the target).
+
+    From the stages' --json summaries when they have them (re-reading a 350 kB relation
+    graph only to count it was a tenth of a small job), else from the artifacts.
+    """
     out: dict[str, Any] = {}
-    rg = _read_json(ctx.out("relgraph")) if "relgraph" in ctx.enabled else None
-    if isinstance(rg, dict):
-        out["components"] = len(rg["data"]["components"])
-        out["connections"] = len(rg["data"]["connections"])
-    mp = _read_json(ctx.out("mp-plan")) if "mp-plan" in ctx.enabled else None
-    if isinstance(mp, dict):
-        prims = mp["data"]["primitives"]
-        out["primitives"] = len(prims)
-        out["blocked"] = len({p["component"] for p in prims} - {target})
+    s = summaries.get("relgraph", {})
+    if isinstance(s.get("components"), dict) and isinstance(s.get("connections"), int):
+        out["components"] = len(s["components"])
+        out["connections"] = s["connections"]
+    else:
+        rg = _read_json(ctx.out("relgraph")) if "relgraph" in ctx.enabled else None
+        if isinstance(rg, dict):
+            out["components"] = len(rg["data"]["components"])
+            out["connections"] = len(rg["data"]["connections"])
+    s = summaries.get("mp-plan", {})
+    if isinstance(s.get("primitives"), list) and isinstance(s.get("moved"), list):
+        out["primitives"] = len(s["primitives"])
+        out["blocked"] = len(set(s["moved"]) - {target})
+    else:
+        mp = _read_json(ctx.out("mp-plan")) if "mp-plan" in ctx.enabled else None
+        if isinstance(mp, dict):
+            prims = mp["data"]["primitives"]
+            out["primitives"] = len(prims)
+            out["blocked"] = len({p["component"] for p in prims} - {target})
     seq = _read_json(ctx.out("sequence")) if "sequence" in ctx.enabled else None
     if isinstance(seq, dict):
         out["cost"] = seq["data"]["cost"]
@@ -136,7 +150,19 @@ def _run_stage(ctx: _JobContext, name: str, app: Any) -> dict[str, Any]:
         (out.parent / f"{name}.log").write_text("$ maintplan " + " ".join(argv) + "\n" + stderr, encoding="utf-8")
     else:
         res["counts"] = {k: v for k, v in summary_counts(stdout).items() if k != "output"}
+        res["_summary"] = _last_json(stdout)
     return res
+
+
+def _last_json(stdout: str) -> dict[str, Any]:
+    for line in reversed(stdout.strip().splitlines()):
+        try:
+            doc = json.loads(line)
+        except ValueError:
+            continue
+        if isinstance(doc, dict):
+            return doc
+    return {}
 
 
 def run_task(task: dict[str, Any]) -> dict[str, Any]:
@@ -158,6 +184,7 @@ def run_task(task: dict[str, Any]) -> dict[str, Any]:
         ctx.enabled = enabled_stages(data, available) & set(task["stages"])
         row: dict[str, Any] = {"job": task["name"], "assembly": task["name"], "target": target, "seed": task["seed"],
                                "status": "ok", "failed_stage": None, "exit_code": 0, "reason": "", "stages": {}}
+        summaries: dict[str, dict[str, Any]] = {}
         for st in CHAIN:
             if st.name not in task["stages"]:
                 continue
@@ -175,10 +202,11 @@ def run_task(task: dict[str, Any]) -> dict[str, Any]:
                 res = {"status": "failed", "exit_code": 1, "time": 0.0, "reason": "no components to target"}
             else:
                 res = _run_stage(ctx, st.name, app)
-            row["stages"][st.name] = {k: v for k, v in res.items() if k != "reason"}
+            row["stages"][st.name] = {k: v for k, v in res.items() if k not in ("reason", "_summary")}
+            summaries[st.name] = res.get("_summary") or {}
             if res["status"] != "ok":
                 row.update(status="failed", failed_stage=st.name, exit_code=res["exit_code"], reason=res["reason"])
-        row["counts"] = _counts(ctx, target)
+        row["counts"] = _counts(ctx, target, summaries)
         row["time"] = sum(st.get("time") or 0.0 for st in row["stages"].values())
         rows.append(row)
     result = {"name": task["name"], "key": task["key"], "rows": rows}
