@@ -146,6 +146,8 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, s
     n1 = int(np.floor(shp[1] * E[3][0] / unit + 1e-9)) + 1
     n2 = int(np.floor(shp[2] * E[3][0] / unit + 1e-9)) + 1
     dense = n0 * n1 * n2 <= _DENSE_MAX
+    # (the three places that record a point below repeat their dense/hash branches inline: a
+    # helper taking the index arrays costs 25 % of the search in numba's reference counting)
     grid = np.full(n0 * n1 * n2 if dense else 1, _EMPTY, np.int32)
     gi = 0
     h = 0

@@ -125,7 +125,7 @@ def _counts(ctx: _JobContext, target: str, summaries: dict[str, dict[str, Any]])
 
 def _run_stage(ctx: _JobContext, name: str, app: Any) -> dict[str, Any]:
     from maintplan_cli.pipeline.run import _counts as summary_counts
-    from maintplan_cli.pipeline.run import _message, invoke, stage_argv
+    from maintplan_cli.pipeline.run import _message, invoke, last_summary, stage_argv
     from maintplan_cli.pipeline.stages import command_params
 
     out = ctx.out(name)
@@ -150,19 +150,9 @@ def _run_stage(ctx: _JobContext, name: str, app: Any) -> dict[str, Any]:
         (out.parent / f"{name}.log").write_text("$ maintplan " + " ".join(argv) + "\n" + stderr, encoding="utf-8")
     else:
         res["counts"] = {k: v for k, v in summary_counts(stdout).items() if k != "output"}
-        res["_summary"] = _last_json(stdout)
+        res["_summary"] = last_summary(stdout)
     return res
 
-
-def _last_json(stdout: str) -> dict[str, Any]:
-    for line in reversed(stdout.strip().splitlines()):
-        try:
-            doc = json.loads(line)
-        except ValueError:
-            continue
-        if isinstance(doc, dict):
-            return doc
-    return {}
 
 
 def run_task(task: dict[str, Any]) -> dict[str, Any]:

@@ -92,18 +92,23 @@ def _message(stderr: str) -> str:
     return lines[-1] if lines else ""
 
 
-def _counts(stdout: str) -> dict[str, Any]:
-    """Scalar fields of the stage's --json summary (its key counts)."""
+def last_summary(stdout: str) -> dict[str, Any]:
+    """The stage's --json summary: the last line of its stdout that is a JSON object."""
     for line in reversed(stdout.strip().splitlines()):
         try:
             doc = json.loads(line)
         except ValueError:
             continue
         if isinstance(doc, dict):
-            # paths of the outputs are dropped: they are not counts, and they would tie a summary to a folder
-            return {k: v for k, v in doc.items()
-                    if (isinstance(v, (int, float, str, bool)) or v is None) and k not in ("output", "program")}
+            return doc
     return {}
+
+
+def _counts(stdout: str) -> dict[str, Any]:
+    """Scalar fields of the stage's --json summary (its key counts)."""
+    # paths of the outputs are dropped: they are not counts, and they would tie a summary to a folder
+    return {k: v for k, v in last_summary(stdout).items()
+            if (isinstance(v, (int, float, str, bool)) or v is None) and k not in ("output", "program")}
 
 
 # --------------------------------------------------------------------------- the chain
