@@ -18,7 +18,8 @@ def search(pm, M, E, xs, qs, xg, qg, *, greedy: bool, max_expansions: int):
     unit = fixed if fixed > 0 else pm.s_min
     lmax = 0 if fixed > 0 else int(round(np.log2(pm.s_max / pm.s_min)))
     stats = np.zeros(4)
-    X, Q = lattice_search(np.asarray(xs, float), np.asarray(qs, float), np.asarray(xg, float),
-                          np.asarray(qg, float), M, E, float(unit), np.asarray(pm.origin, float), lmax,
+    # C-contiguous float64: a strided view would be a second numba signature (a second compile)
+    xs, qs, xg, qg = (np.ascontiguousarray(a, float) for a in (xs, qs, xg, qg))
+    X, Q = lattice_search(xs, qs, xg, qg, M, E, float(unit), np.asarray(pm.origin, float), lmax,
                           0.0 if greedy else 1.0, int(max_expansions), 0.5 * pm.resolution, stats)
     return X, Q, {"vertices": int(stats[0]), "generated": int(stats[1]), "closest": float(stats[2])}

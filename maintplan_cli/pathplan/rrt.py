@@ -1,8 +1,10 @@
 """RRT and RRT-Connect drivers: time limit, seeded random numbers, growing trees.
 
-The iterations run in the compiled :mod:`kernels_rrt` in chunks (64 iterations first,
-doubling), so the time limit is checked a few times per millisecond at most and the
-uniform samples come from the one ``numpy.random.Generator`` of ``--seed``.
+The iterations run in the compiled :mod:`kernels_rrt` in chunks (256 iterations first,
+doubling to 4096), so the time limit is checked a few times per millisecond at most and
+the uniform samples come from the one ``numpy.random.Generator`` of ``--seed``. A chunk
+during which numba compiled the kernel for new argument types restarts the clock: the
+time limit is for planning, not for a first run's compilation.
 """
 
 from __future__ import annotations
@@ -12,8 +14,6 @@ import time
 import numpy as np
 
 from maintplan_cli.pathplan.model import JOINT
-
-_WARM: set = set()
 
 
 def _trees(cap, D, dof):
@@ -41,11 +41,15 @@ def search(pm, M, E, mode, robot, xs, qs, xg, qg, *, bidirectional: bool, time_l
     if mode == JOINT:
         lo, hi = robot.limits[:, 0].copy(), robot.limits[:, 1].copy()
         wx = robot.lever_arms()
-        x_s, x_g = np.asarray(qs, float), np.asarray(qg, float)
+        x_s, x_g = qs, qg
     else:
         lo, hi = pm.bounds
         wx = np.ones(3)
-        x_s, x_g = np.asarray(xs, float), np.asarray(xg, float)
+        x_s, x_g = xs, xg
+    # C-contiguous float64 everywhere: a strided view (a pose's translation column) is a
+    # different numba signature and would compile the kernel a second time
+    x_s, x_g, qs, qg = (np.ascontiguousarray(a, float) for a in (x_s, x_g, qs, qg))
+    xs, xg = (np.ascontiguousarray(a, float) for a in (xs, xg))
     D = len(x_s)
     fixed = float(pm.fixed_step)
     spacing = 0.5 * pm.resolution
@@ -58,23 +62,19 @@ def search(pm, M, E, mode, robot, xs, qs, xg, qg, *, bidirectional: bool, time_l
         cnt = np.array([1, 1, 0, -1, -1], np.int64)
     else:
         cnt = np.array([1, -1], np.int64)
-    # a zero-iteration call compiles (or loads) the kernel before the clock starts, once
-    if bidirectional not in _WARM:
-        if bidirectional:
-            birrt_chunk(*A, *B, cnt, np.empty((0, D)), lo, hi, wx, fixed, M, E, spacing)
-        else:
-            rrt_chunk(*A, cnt, np.empty((0, D + 1)), lo, hi, wx, fixed, x_g, goal_bias, M, E, spacing,
-                      np.asarray(qg, float))
-        _WARM.add(bidirectional)
     # each kernel call costs tens of us of argument checking: start with 256 iterations
+    kernel = birrt_chunk if bidirectional else rrt_chunk
     chunk, t0 = 256, time.perf_counter()
     status = 0
     while True:
         U = rng.random((chunk, D + (0 if bidirectional else 1)))
+        n_sig = len(kernel.signatures)
         if bidirectional:
             status = birrt_chunk(*A, *B, cnt, U, lo, hi, wx, fixed, M, E, spacing)
         else:
-            status = rrt_chunk(*A, cnt, U, lo, hi, wx, fixed, x_g, goal_bias, M, E, spacing, np.asarray(qg, float))
+            status = rrt_chunk(*A, cnt, U, lo, hi, wx, fixed, x_g, goal_bias, M, E, spacing, qg)
+        if len(kernel.signatures) != n_sig:
+            t0 = time.perf_counter()
         if status == 1:
             break
         if status == 2:

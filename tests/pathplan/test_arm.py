@@ -126,3 +126,18 @@ def test_ik_branch_test_accepts_wrist_motion_rejects_flips():
     qf = r.ik(T, seed)
     assert np.abs(qf - qa).max() > 0.5 and np.allclose(r.fk(qf)[0, :3, 3], xa, atol=1e-3)
     assert _jumped(qa, qf, xa, xa, M, F, P, 0.01)
+
+
+def test_arm_and_point_robot_share_one_compiled_rrt(scene):
+    """A pose's translation is a strided view; passed as it is, it made numba compile the
+    RRT kernel a second time, inside the next query's time limit (a cold-cache flake)."""
+    from maintplan_cli.pathplan import kernels_rrt
+    from tests.pathplan.helpers import GOAL, START, wall_map
+
+    pm, r = scene
+    down = [1.0, 0.0, 0.0, 0.0]
+    plan_path(pm, r, [0.35, -0.3, 0.3] + down, [0.35, 0.3, 0.3] + down, PlanOptions(planner="rrt", time_limit=5.0),
+              np.random.default_rng(1))
+    n = len(kernels_rrt.rrt_chunk.signatures)
+    plan_path(wall_map(), load_robot("sphere:0.03"), START, GOAL, PlanOptions(planner="rrt"), np.random.default_rng(3))
+    assert len(kernels_rrt.rrt_chunk.signatures) == n
