@@ -16,6 +16,12 @@ $(STAMP): pyproject.toml
 
 install: $(STAMP)
 
+# the benchmarks' peers (OMPL, OR-Tools, elkai/LKH): only `make bench` needs them
+BENCH_STAMP := $(VENV)/.bench-installed
+$(BENCH_STAMP): $(STAMP)
+	$(BIN)/python -m pip install -q -e '.[dev,urdf,dask,bench]'
+	@touch $(BENCH_STAMP)
+
 demo: $(STAMP)
 	$(BIN)/maintplan --version
 	$(BIN)/python -m maintplan_cli.pipeline.demo $(OUT)
@@ -55,7 +61,7 @@ lint: $(STAMP)
 test: $(STAMP) lint
 	$(BIN)/python -m pytest -n auto --durations=15
 
-bench: $(STAMP)
+bench: $(BENCH_STAMP)
 	$(BIN)/python -m tests.bench.run
 
 schemas: $(STAMP)
