@@ -109,6 +109,7 @@ def _auto(problem: Problem, time_limit: float, rng, max_states, t0: float) -> So
         r = solve_sequence_dp(problem, incumbent=path, time_limit=budget)
         if r.optimal:
             return _from_exact(problem, r, "dp", path)
+    t0 += _load_local_search()  # the local search's first use in this process: not search time
     lb = None
     use_dp = problem.n <= min(MAX_NODES, DP_MAX_AUTO)
     if not use_dp:  # no DP: the AP bound is the bound to report (and to stop at)
@@ -164,23 +165,47 @@ def _fallback(problem: Problem, solver: str, reason: str, expanded: int, generat
                     note=f"{solver} stopped ({reason}); nearest-neighbour order returned")
 
 
-def warm_up(solver: str = "auto") -> float:
-    """Load (or, on a fresh checkout, compile) the numba kernels ``solver`` uses; returns the seconds.
+_LS_LOADED = False
 
-    Called before a timed solve so that ``time_limit`` measures the search, not the one-off
-    loading of machine code (about 1 s, 30-60 s when compiling from scratch). Only the kernels
-    of the chosen solver are loaded: ``auto`` never runs the A* family, whose compilation alone
-    costs a fresh checkout tens of seconds.
+
+def _load_local_search() -> float:
+    """Load (or compile) the local-search kernels once per process; returns the seconds spent.
+
+    ``auto`` solves a small instance with NN + DP alone, so a first run on a maintenance job
+    (10-20 primitives) no longer compiles the iterated local search (9 s of a 15 s cold run).
     """
+    global _LS_LOADED
+    if _LS_LOADED:
+        return 0.0
     from maintplan_cli.sequence.local_search import solve_sequence_ls, solve_sequence_nn
     from maintplan_cli.sequence.problem import open_path_problem
 
     t = time.perf_counter()
     rng = np.random.default_rng(0)
     p = open_path_problem(rng.uniform(1, 2, (6, 6)), np.zeros((6, 6), bool), [str(k) for k in range(6)])
+    solve_sequence_ls(p, time_limit=0.01, max_kicks=2, initial=solve_sequence_nn(p)[0])
+    _LS_LOADED = True
+    return time.perf_counter() - t
+
+
+def warm_up(solver: str = "auto") -> float:
+    """Load (or, on a fresh checkout, compile) the numba kernels ``solver`` uses; returns the seconds.
+
+    Called before a timed solve so that ``time_limit`` measures the search, not the one-off
+    loading of machine code (about 1 s, 30-60 s when compiling from scratch). Only the kernels
+    of the chosen solver are loaded: ``auto`` never runs the A* family, whose compilation alone
+    costs a fresh checkout tens of seconds, and loads its local search only when an instance
+    is too large for the DP alone (:func:`_load_local_search`, outside its time limit).
+    """
+    from maintplan_cli.sequence.local_search import solve_sequence_nn
+    from maintplan_cli.sequence.problem import open_path_problem
+
+    t = time.perf_counter()
+    rng = np.random.default_rng(0)
+    p = open_path_problem(rng.uniform(1, 2, (6, 6)), np.zeros((6, 6), bool), [str(k) for k in range(6)])
     path, _ = solve_sequence_nn(p)
-    if solver in ("auto", "ls"):
-        solve_sequence_ls(p, time_limit=0.01, max_kicks=2, initial=path)
+    if solver == "ls":
+        _load_local_search()
     if solver in ("auto", "dp"):
         from maintplan_cli.sequence.dp import solve_sequence_dp
 

@@ -243,7 +243,7 @@ def _warm_up() -> None:
     """Load (or compile, on a fresh checkout) every kernel and scipy before anything is timed."""
     from maintplan_cli.sequence.solve import warm_up
 
-    seconds = sum(warm_up(s) for s in ("auto", "dijkstra", "astar-nn", "astar-mst"))
+    seconds = sum(warm_up(s) for s in ("auto", "ls", "dijkstra", "astar-nn", "astar-mst"))
     print(f"kernels loaded in {seconds:.2f} s (not part of any timing below)")
 
 

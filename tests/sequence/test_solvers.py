@@ -91,3 +91,23 @@ def test_auto_keeps_time_limit_on_a_large_instance():
     took = time.perf_counter() - t
     assert respects(before, sol.path)
     assert took < 0.6 * 1.5  # generous: the machine is shared; the bench measures the 10 % rule
+
+
+def test_auto_on_a_small_job_loads_no_local_search():
+    """A maintenance job's 10-20 primitives are solved by NN + DP: a fresh process must not
+    load (or, on a cold checkout, compile) the iterated local search for it."""
+    import subprocess
+    import sys
+
+    code = (
+        "import numpy as np\n"
+        "from maintplan_cli.sequence import kernels_ls\n"
+        "from maintplan_cli.sequence.problem import open_path_problem\n"
+        "from maintplan_cli.sequence.solve import solve_sequence, warm_up\n"
+        "warm_up('auto')\n"
+        "c = np.random.default_rng(0).uniform(1, 9, (11, 11))\n"
+        "s = solve_sequence(open_path_problem(c, np.zeros((11, 11), bool), [str(k) for k in range(11)]), 'auto')\n"
+        "print(s.optimal, len(kernels_ls.iterated_local_search.signatures))\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split()
+    assert out == ["True", "0"]
