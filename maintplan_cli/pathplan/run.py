@@ -123,6 +123,7 @@ def run_pathplan(req: PathplanRequest, progress: Callable[[str], None] = lambda 
         raise InputError("no query: give --start/--goal, --queries, --sequence or a --scene with queries")
 
     timing = {"t_pre": pm.t_pre}
+    _compile_notice(req.planner, progress)
     if req.pairwise:
         return _pairwise(req, pm, robot, mp, placement, seq if req.sequence else None, opts, rng, inputs, roles,
                          params, timing, progress)
@@ -173,6 +174,17 @@ def run_pathplan(req: PathplanRequest, progress: Callable[[str], None] = lambda 
     write_artifact(req.output, art, fmt=req.fmt)
     return {"output": str(req.output), "paths": len(out_paths),
             "length": round(sum(p["metrics"]["length"] for p in out_paths), 6)}
+
+
+def _compile_notice(planner: str, progress) -> None:
+    """Say so when this run compiles the planner's kernels (a fresh install: once per machine)."""
+    from maintplan_cli.jit import uncached
+    from maintplan_cli.pathplan import kernels_lattice, kernels_robot, kernels_rrt
+
+    main = {"greedy": kernels_lattice.lattice_search, "astar": kernels_lattice.lattice_search,
+            "rrt": kernels_rrt.rrt_chunk, "birrt": kernels_rrt.birrt_chunk}.get(planner)
+    if uncached(kernels_robot.valid_batch, *([main] if main is not None else [])):
+        progress("first run on this machine: compiling the planning kernels (once, 20-40 s; cached afterwards)")
 
 
 def _join(a, b, q):

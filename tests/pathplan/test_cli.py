@@ -131,3 +131,20 @@ def test_reference_ur5_joint_space(shared_data):
     cc = CollisionChecker(pm, r, stage2=False, self_collision=False)
     assert cc.check_motion(res.raw_q) and cc.check_motion(res.smoothed_q)
     assert np.linalg.norm(res.smoothed[-1] - r.fk(np.array(pr["q_goal"]))[0, :3, 3]) <= 0.005
+
+
+
+def test_uncached_is_true_until_the_first_compile(tmp_path, monkeypatch):
+    """The first-run notice rests on numba's cache index: missing before the first call of a
+    cache=True kernel, written by it."""
+    import importlib
+
+    from maintplan_cli.jit import uncached
+
+    (tmp_path / "mp_jit_probe.py").write_text(
+        "from numba import njit\n\n\n@njit(cache=True)\ndef add1(x):\n    return x + 1\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    mod = importlib.import_module("mp_jit_probe")
+    assert uncached(mod.add1)
+    assert mod.add1(1) == 2
+    assert not uncached(mod.add1)
