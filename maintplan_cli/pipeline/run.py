@@ -173,116 +173,54 @@ def run_pipeline(
     hasher = Hasher()
     outputs = {str(ctx.out(s.name)) for s in CHAIN}
     selected = [s.name for s in CHAIN if only is None or s.name in only]
-    warmer = _start_warm_up(ctx, app, selected)
-    try:
-        for name in selected:
-            if name == "pathplan":
-                _wait(warmer)
-            if name not in ctx.enabled:
-                summary.stages.append(StageResult(name, "disabled"))
-                continue
-            argv = stage_argv(ctx, name, app)
-            _check_upstream(ctx, name)
-            out = ctx.out(name)
-            key = stage_key(relative_argv(argv, ctx.outdir), _input_hashes(argv, outputs | {str(out)}, hasher),
-                            code_fingerprint())
-            if not force and manifest.is_current(name, key, out, hasher):
-                entry = manifest.stages[name]
-                res = StageResult(name, "cached", out.name, counts=entry.get("summary", {}))
-                summary.stages.append(res)
-                if on_done:
-                    on_done(res)
-                continue
-            if on_start:
-                on_start(name)
-            manifest.forget(name)
-            ts, cs = time.perf_counter(), time.process_time()
-            params = command_params(app, STAGE_BY_NAME[name].cmd)
-            extra = [f for f in ("--json", "--quiet") if f in params]
-            code, stdout, stderr = invoke(argv + extra)
-            res = StageResult(name, "ok", out.name, time=time.perf_counter() - ts, cpu=time.process_time() - cs,
-                              exit_code=code)
-            _write_log(ctx.outdir, name, argv, stdout, stderr)
-            if code == 0 and not out.exists():
-                code, res.exit_code = 1, 1
-                stderr += f"error: {name} exited 0 but wrote no {out.name}\n"
-            if code != 0:
-                res.status = "crashed" if code < 0 else "failed"
-                res.exit_code = 1 if code < 0 else code
-                res.message = _message(stderr) if code > 0 else stderr.strip().splitlines()[-1]
-                summary.stages.append(res)
-                summary.status, summary.exit_code = "failed", res.exit_code
-                if on_done:
-                    on_done(res)
-                summary.time, summary.cpu = time.perf_counter() - t0, time.process_time() - c0
-                return summary
-            res.counts = _counts(stdout)
-            manifest.record(name, key, out, hasher, res.counts)
+    for name in selected:
+        if name not in ctx.enabled:
+            summary.stages.append(StageResult(name, "disabled"))
+            continue
+        argv = stage_argv(ctx, name, app)
+        _check_upstream(ctx, name)
+        out = ctx.out(name)
+        key = stage_key(relative_argv(argv, ctx.outdir), _input_hashes(argv, outputs | {str(out)}, hasher),
+                        code_fingerprint())
+        if not force and manifest.is_current(name, key, out, hasher):
+            entry = manifest.stages[name]
+            res = StageResult(name, "cached", out.name, counts=entry.get("summary", {}))
             summary.stages.append(res)
             if on_done:
                 on_done(res)
-        if only is None or "report" in only:
-            _report(ctx, manifest, hasher, summary, force, on_start, on_done)
-        summary.time, summary.cpu = time.perf_counter() - t0, time.process_time() - c0
-        return summary
-    finally:
-        _stop(warmer)  # a run that stopped before pathplan leaves no compiler behind
-
-
-def _start_warm_up(ctx: RunContext, app: Any, selected: list[str]):
-    """On a fresh install, compile the pathplan kernels in a second process while the stages
-    before pathplan run (one core each); None when there is nothing to overlap or to compile.
-
-    Only the numba disk cache is written; pathplan waits for it (:func:`_wait`) and loads the
-    machine code from there. A failed warm-up changes nothing: pathplan compiles what is missing.
-    """
-    import subprocess
-    import sys
-
-    if "pathplan" not in selected or "pathplan" not in ctx.enabled or selected[0] == "pathplan":
-        return None
-    argv = stage_argv(ctx, "pathplan", app)
-
-    def opt(flag: str, default: str | None) -> str | None:
-        return argv[argv.index(flag) + 1] if flag in argv[:-1] else default
-
-    planner, space, robot = opt("--planner", "birrt"), opt("--space", "cartesian"), opt("--robot", None)
-    try:
-        from maintplan_cli.jit import uncached
-        from maintplan_cli.pathplan import kernels_lattice, kernels_robot, kernels_rrt
-
-        main = {"greedy": kernels_lattice.lattice_search, "astar": kernels_lattice.lattice_search,
-                "rrt": kernels_rrt.rrt_chunk}.get(planner, kernels_rrt.birrt_chunk)
-        if not uncached(kernels_robot.valid_batch, main):
-            return None
-        if robot is None and opt("--scene", None):
-            from maintplan_cli.artifacts.io import read_artifact
-            from maintplan_cli.artifacts.scene import Scene
-
-            robot = read_artifact(opt("--scene", None), Scene).data.robot
-        cmd = [sys.executable, "-m", "maintplan_cli.pathplan.warm", "--robot", robot or "sphere:0.03",
-               "--planner", planner, "--space", space]
-        return subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, stdin=subprocess.DEVNULL)
-    except Exception:  # a bad scene or option: the pathplan stage reports it in its own words
-        return None
-
-
-def _stop(proc) -> None:
-    if proc is not None and proc.poll() is None:
-        proc.kill()
-        proc.wait()
-
-
-def _wait(proc, timeout: float = 300.0) -> None:
-    if proc is None:
-        return
-    import subprocess
-
-    try:
-        proc.wait(timeout=timeout)
-    except subprocess.TimeoutExpired:
-        proc.kill()
-        proc.wait()
+            continue
+        if on_start:
+            on_start(name)
+        manifest.forget(name)
+        ts, cs = time.perf_counter(), time.process_time()
+        params = command_params(app, STAGE_BY_NAME[name].cmd)
+        extra = [f for f in ("--json", "--quiet") if f in params]
+        code, stdout, stderr = invoke(argv + extra)
+        res = StageResult(name, "ok", out.name, time=time.perf_counter() - ts, cpu=time.process_time() - cs,
+                          exit_code=code)
+        _write_log(ctx.outdir, name, argv, stdout, stderr)
+        if code == 0 and not out.exists():
+            code, res.exit_code = 1, 1
+            stderr += f"error: {name} exited 0 but wrote no {out.name}\n"
+        if code != 0:
+            res.status = "crashed" if code < 0 else "failed"
+            res.exit_code = 1 if code < 0 else code
+            res.message = _message(stderr) if code > 0 else stderr.strip().splitlines()[-1]
+            summary.stages.append(res)
+            summary.status, summary.exit_code = "failed", res.exit_code
+            if on_done:
+                on_done(res)
+            summary.time, summary.cpu = time.perf_counter() - t0, time.process_time() - c0
+            return summary
+        res.counts = _counts(stdout)
+        manifest.record(name, key, out, hasher, res.counts)
+        summary.stages.append(res)
+        if on_done:
+            on_done(res)
+    if only is None or "report" in only:
+        _report(ctx, manifest, hasher, summary, force, on_start, on_done)
+    summary.time, summary.cpu = time.perf_counter() - t0, time.process_time() - c0
+    return summary
 
 
 def _write_log(outdir: Path, name: str, argv: list[str], stdout: str, stderr: str) -> None:

@@ -147,31 +147,3 @@ def test_makefile_chain_has_a_file_target_per_stage():
     text = (REPO / "Makefile").read_text()
     rules = dict(re.findall(r"^\$\(OUT\)/(\S+):.*\n\t\$\(STAGE\) (\S+)", text, re.M))
     assert rules == {**{s.output: s.name for s in CHAIN}, "report.html": "report"}
-
-
-def test_warm_up_starts_only_where_it_can_overlap(tmp_path):
-    """No second process when pathplan runs first (nothing to overlap) or is not selected."""
-    from maintplan_cli.cli.main import app
-    from maintplan_cli.pipeline.config import prepare
-    from maintplan_cli.pipeline.run import _start_warm_up
-
-    ctx = prepare(SAMPLES / "valve" / "run.yaml", tmp_path, app)
-    assert _start_warm_up(ctx, app, ["pathplan", "compile-dsl"]) is None
-    assert _start_warm_up(ctx, app, ["relgraph", "mp-plan"]) is None
-
-
-def test_warm_up_on_a_cold_cache_runs_the_stage_robot_and_planner(tmp_path, monkeypatch):
-    import maintplan_cli.jit
-    from maintplan_cli.pipeline.config import prepare
-    from maintplan_cli.pipeline.run import CHAIN, _start_warm_up, _stop, stage_argv
-
-    monkeypatch.setattr(maintplan_cli.jit, "uncached", lambda *d: True)
-    ctx = prepare(SAMPLES / "valve" / "run.yaml", tmp_path, app)
-    argv = stage_argv(ctx, "pathplan", app)
-    proc = _start_warm_up(ctx, app, [s.name for s in CHAIN])
-    try:
-        assert proc is not None and proc.args[1:3] == ["-m", "maintplan_cli.pathplan.warm"]
-        assert proc.args[proc.args.index("--robot") + 1] == argv[argv.index("--robot") + 1]  # ur5
-    finally:
-        _stop(proc)
-    assert proc.poll() is not None  # stopped: a run that ends early leaves no compiler behind
