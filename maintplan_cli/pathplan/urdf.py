@@ -4,9 +4,10 @@ Each movable joint becomes ``T_i = A_i J(q_i)`` with ``A_i`` the fixed transform
 since the previous joint (its own origin included); fixed joints after the last one
 become the flange (``tool``). Collision geometry: each moving link's collision
 elements (box, cylinder, sphere or mesh, loaded with trimesh; ``package://`` paths are
-looked up beside the URDF's folders) give an oriented box in the link frame and the
-spheres that cover it; a link with no loadable geometry gets spheres of 5 cm along
-its segment. Joint limits from ``<limit>``; continuous joints get +-2 pi.
+looked up beside the URDF's folders) give, for their convex hull, a minimum-volume
+oriented box (stage 2) and a row of spheres along its long axis (stage 1), each just
+large enough for the hull inside its slab (:func:`_fit`); a link with no loadable
+geometry gets spheres of 5 cm along its segment. Joint limits from ``<limit>``; continuous joints get +-2 pi.
 """
 
 from __future__ import annotations
@@ -36,40 +37,90 @@ def _resolve(filename: str, urdf_dir: Path) -> Path | None:
     return p if p.exists() else None
 
 
-def _link_bounds(link, urdf_dir: Path):
-    """Axis-aligned bounds (lo, hi) of a link's collision geometry in the link frame, or None."""
+def _primitive(g):
+    """A URDF box/cylinder/sphere as a polyhedron that contains it (its faces touch it from outside)."""
+    import trimesh
+
+    if g.box is not None:
+        return trimesh.creation.box(extents=np.asarray(g.box.size, float))
+    if g.cylinder is not None:
+        n = 32  # a 32-gon circumscribing the circle: radius / cos(pi / n)
+        return trimesh.creation.cylinder(radius=g.cylinder.radius / np.cos(np.pi / n), height=g.cylinder.length,
+                                         sections=n)
+    if g.sphere is not None:
+        m = trimesh.creation.icosphere(subdivisions=2)
+        inner = float(np.min(np.abs(np.einsum("ij,ij->i", m.face_normals, m.triangles[:, 0]))))
+        return m.apply_scale(g.sphere.radius / inner)  # the face planes' nearest distance = the radius
+    return None
+
+
+def _link_points(link, urdf_dir: Path) -> np.ndarray | None:
+    """Vertices (n, 3) in the link frame of a polyhedron per collision element that contains it, or None."""
     import trimesh
 
     pts = []
     for col in link.collisions or []:
         g, T = col.geometry, np.eye(4) if col.origin is None else np.asarray(col.origin)
-        if g.box is not None:
-            h = 0.5 * np.asarray(g.box.size, float)
-            local = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]) * h
-        elif g.cylinder is not None:
-            r, L = g.cylinder.radius, g.cylinder.length
-            local = np.array([[sx * r, sy * r, sz * L / 2] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
-        elif g.sphere is not None:
-            r = g.sphere.radius
-            local = np.array([[sx * r, sy * r, sz * r] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
+        m = _primitive(g)
+        if m is not None:
+            local = m.vertices
         elif g.mesh is not None:
             path = _resolve(g.mesh.filename, urdf_dir)
             if path is None:
                 continue
             try:
-                m = trimesh.load(path, force="mesh")
+                local = trimesh.load(path, force="mesh").vertices
             except Exception:  # an unreadable mesh: fall back to segment spheres
                 continue
-            scale = np.asarray(g.mesh.scale if g.mesh.scale is not None else [1, 1, 1], float)
-            local = np.asarray(m.bounds, float)
-            local = np.array([[x, y, z] for x in local[:, 0] for y in local[:, 1] for z in local[:, 2]]) * scale
+            local = np.asarray(local, float) * np.asarray(g.mesh.scale if g.mesh.scale is not None else [1, 1, 1])
         else:
             continue
-        pts.append(local @ T[:3, :3].T + T[:3, 3])
-    if not pts:
-        return None
-    P = np.vstack(pts)
-    return P.min(axis=0), P.max(axis=0)
+        pts.append(np.asarray(local, float) @ T[:3, :3].T + T[:3, 3])
+    return np.vstack(pts) if pts else None
+
+
+def _fit(points: np.ndarray):
+    """Stage-1 spheres and the stage-2 box of one link, both containing the points' convex hull.
+
+    The box is trimesh's minimum-volume oriented box. The spheres sit on its long axis, one
+    per slab as long as the box is thick; each one's radius reaches the farthest point of
+    the hull inside its slab: a hull vertex there, or where a hull edge crosses a slab face.
+    Returns (centres (k, 3), radii (k,), box pose (4, 4), half extents (3,)), link frame.
+    """
+    import trimesh
+
+    to_origin, ext = trimesh.bounds.oriented_bounds(points)
+    pose = np.linalg.inv(to_origin)
+    hull = trimesh.convex.convex_hull(points)
+    V = trimesh.transform_points(hull.vertices, to_origin)
+    E = hull.edges_unique
+    h = 0.5 * np.asarray(ext, float)
+    ax = int(np.argmax(h))
+    oth = [a for a in range(3) if a != ax]
+    k = max(int(np.ceil(2 * h[ax] / max(2 * h[oth[0]], 2 * h[oth[1]], 1e-3))), 1)
+    cuts = np.linspace(-h[ax], h[ax], k + 1)
+    a, b = V[E[:, 0]], V[E[:, 1]]
+    cross = []  # where the hull's edges meet the slab faces
+    for t in cuts[1:-1]:
+        da, db = a[:, ax] - t, b[:, ax] - t
+        hit = da * db < 0
+        w = (da[hit] / (da[hit] - db[hit]))[:, None]
+        cross.append(a[hit] + w * (b[hit] - a[hit]))
+    X = np.vstack([V, *cross])
+    centres, radii = [], []
+    for lo, hi in zip(cuts[:-1], cuts[1:]):
+        inside = X[(X[:, ax] >= lo - 1e-9) & (X[:, ax] <= hi + 1e-9)]
+        c = np.zeros(3)
+        c[ax] = 0.5 * (lo + hi)
+        if len(inside):
+            c[oth] = 0.5 * (inside[:, oth].min(axis=0) + inside[:, oth].max(axis=0))
+            r = float(np.max(np.linalg.norm(inside - c, axis=1)))
+        else:
+            r = 0.5 * (hi - lo)
+        centres.append(c)
+        radii.append(r + 1e-4)
+    C = trimesh.transform_points(np.array(centres), pose)
+    return C, np.array(radii), pose, h
 
 
 def load_urdf(path: str | Path, tip: str | None = None) -> Robot:
@@ -147,29 +198,18 @@ def _geometry(r: Robot, links, urdf_dir: Path) -> None:
     F = r.frames(np.clip(np.zeros(n), r.limits[:, 0], r.limits[:, 1]))[0]
     rows, rad, bpose, bhalf, bframe, blink = [], [], [], [], [], []
     for i, link in enumerate(links, start=1):
-        b = _link_bounds(link, urdf_dir)
-        if b is None:  # spheres of 5 cm along the segment to the next joint
+        P = _link_points(link, urdf_dir)
+        if P is None:  # spheres of 5 cm along the segment to the next joint
             L = float(np.linalg.norm(F[i][:3, 3] - F[i - 1][:3, 3]))
             k = max(int(np.ceil(L / 0.05)), 1)
             for t in np.linspace(1.0 / k, 1.0, k):
                 rows.append([1, i, t, 0, 0, 0, i])
                 rad.append(0.05)
             continue
-        lo, hi = b
-        c, h = 0.5 * (lo + hi), 0.5 * (hi - lo)
-        ax = int(np.argmax(h))
-        other = [a for a in range(3) if a != ax]
-        dmax = max(h[other[0]], h[other[1]], 1e-3)
-        k = max(int(np.ceil(2 * h[ax] / dmax)), 1)
-        delta = 2 * h[ax] / k
-        radius = float(np.sqrt(h[other[0]] ** 2 + h[other[1]] ** 2 + (0.5 * delta) ** 2))
-        for s in np.linspace(-h[ax] + 0.5 * delta, h[ax] - 0.5 * delta, k):
-            pnt = c.copy()
-            pnt[ax] += s
+        C, R, T, h = _fit(P)
+        for pnt, radius in zip(C, R):
             rows.append([0, i, 0, *pnt, i])
-            rad.append(radius)
-        T = np.eye(4)
-        T[:3, 3] = c
+            rad.append(float(radius))
         bpose.append(T)
         bhalf.append(h)
         bframe.append(i)

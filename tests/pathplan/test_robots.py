@@ -86,3 +86,51 @@ def test_bad_urdf_is_an_input_error(tmp_path: Path):
     p.write_text("<robot name='x'><link name='a'/><joint name='j' type='revolute'>\n<parent link='a'/>")
     with pytest.raises(InputError, match="broken.urdf"):
         load_robot(str(p))
+
+
+
+@pytest.mark.parametrize("name", ["ur_description/urdf/ur5_robot.urdf", "panda_description/urdf/panda.urdf"])
+def test_urdf_link_spheres_and_box_contain_its_collision_geometry(name):
+    """Stage 1 clears a link whose spheres are free, so they must cover it: sampled surface
+    points of every moving link's collision geometry lie in its spheres and in its box."""
+    import trimesh
+    import yourdfpy
+
+    from maintplan_cli.pathplan.urdf import _fit, _link_points
+
+    path = _erd_urdf(name)
+    urdf = yourdfpy.URDF.load(str(path), load_meshes=False, build_scene_graph=False)
+    fitted = 0
+    for link in urdf.robot.links:
+        P = _link_points(link, path.parent)
+        if P is None:
+            continue
+        C, R, pose, half = _fit(P)
+        S = trimesh.sample.sample_surface(trimesh.convex.convex_hull(P), 3000, seed=0)[0]
+        S = np.vstack((S, P))
+        d = np.linalg.norm(S[:, None, :] - C[None], axis=2)
+        assert np.all((d <= R[None]).any(axis=1)), f"{link.name}: geometry outside its spheres"
+        inv = np.linalg.inv(pose)
+        assert np.all(np.abs(S @ inv[:3, :3].T + inv[:3, 3]) <= half + 1e-6), f"{link.name}: outside its box"
+        fitted += 1
+    assert fitted >= 6
+    r = load_robot(str(path))
+    assert len(r.box_half) >= 6 and len(r.spheres) >= len(r.box_half)
+
+
+def test_urdf_primitives_become_polyhedra_that_contain_them():
+    """A cylinder or sphere element is replaced by a polyhedron around it, never inside it."""
+    from types import SimpleNamespace as NS
+
+    from maintplan_cli.pathplan.urdf import _primitive
+
+    cyl = _primitive(NS(box=None, cylinder=NS(radius=0.05, length=0.2), sphere=None))
+    sph = _primitive(NS(box=None, cylinder=None, sphere=NS(radius=0.04)))
+    t = np.linspace(0, 2 * np.pi, 721)
+    rim = np.c_[0.05 * np.cos(t), 0.05 * np.sin(t), np.zeros_like(t)]
+    u = np.random.default_rng(0).normal(size=(2000, 3))
+    ball = 0.04 * u / np.linalg.norm(u, axis=1, keepdims=True)
+    for mesh, pts in ((cyl, rim), (sph, ball)):
+        # inside every face plane (the polyhedra are convex)
+        off = np.einsum("fj,fj->f", mesh.face_normals, mesh.triangles[:, 0])
+        assert np.all(pts @ mesh.face_normals.T <= off + 1e-9)
