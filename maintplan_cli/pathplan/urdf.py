@@ -123,7 +123,56 @@ def _fit(points: np.ndarray):
     return C, np.array(radii), pose, h
 
 
+# attribute -> how many numbers it holds, for the elements the chain and its geometry use
+_NUMBERS = {("origin", "xyz"): 3, ("origin", "rpy"): 3, ("axis", "xyz"): 3, ("box", "size"): 3, ("mesh", "scale"): 3,
+            ("limit", "lower"): 1, ("limit", "upper"): 1, ("limit", "velocity"): 1, ("limit", "effort"): 1,
+            ("cylinder", "radius"): 1, ("cylinder", "length"): 1, ("sphere", "radius"): 1}
+_JOINT_TYPES = ("revolute", "continuous", "prismatic", "fixed", "floating", "planar")
+
+
+def _check_urdf(p: Path) -> None:
+    """The URDF's own mistakes as ``file:line[:col]: what to fix`` (yourdfpy reports them
+    without a place, or as an unrelated exception)."""
+    from lxml import etree
+
+    try:
+        root = etree.parse(str(p), etree.XMLParser(remove_comments=True)).getroot()
+    except etree.XMLSyntaxError as exc:
+        line, col = exc.position if exc.position else (exc.lineno, 0)
+        raise InputError(f"{p}:{line}:{col}: not well-formed XML: {exc.msg}") from None
+    if root.tag != "robot":
+        raise InputError(f"{p}:{root.sourceline}: the root element is <{root.tag}>, expected <robot>")
+    links = {lk.get("name") for lk in root.findall("link")}
+    for el in root.iter():
+        if not isinstance(el.tag, str):
+            continue
+        for (tag, attr), k in _NUMBERS.items():
+            v = el.get(attr) if el.tag == tag else None
+            if v is None:
+                continue
+            try:
+                ok = len([float(x) for x in v.split()]) == k
+            except ValueError:
+                ok = False
+            if not ok:
+                raise InputError(f"{p}:{el.sourceline}: <{tag} {attr}=\"{v}\">: expected {k} number{'s' * (k > 1)}")
+    for j in root.findall("joint"):
+        name, where = j.get("name"), f"{p}:{j.sourceline}: <joint name=\"{j.get('name')}\">"
+        if not name:
+            raise InputError(f"{p}:{j.sourceline}: <joint> has no name attribute")
+        if j.get("type") not in _JOINT_TYPES:
+            raise InputError(f"{where}: type {j.get('type')!r} is not a URDF joint type ({', '.join(_JOINT_TYPES)})")
+        for role in ("parent", "child"):
+            e = j.find(role)
+            if e is None or not e.get("link"):
+                raise InputError(f"{where}: needs a <{role} link=\"...\"/> element")
+            if e.get("link") not in links:
+                raise InputError(f"{p}:{e.sourceline}: <{role} link=\"{e.get('link')}\"> of joint {name!r}: no <link> of that name")
+
+
 def load_urdf(path: str | Path, tip: str | None = None) -> Robot:
+    import logging
+
     try:
         import yourdfpy
     except ImportError:
@@ -131,12 +180,18 @@ def load_urdf(path: str | Path, tip: str | None = None) -> Robot:
     p = Path(path)
     if not p.exists():
         raise InputError(f"{p}: URDF file not found")
+    _check_urdf(p)
+    log = logging.getLogger("yourdfpy")
+    level = log.level
+    log.setLevel(logging.CRITICAL)  # its parser logs each problem on stderr before raising it
     try:
         u = yourdfpy.URDF.load(str(p), load_meshes=False, build_scene_graph=False, load_collision_meshes=False)
     except Exception as exc:  # lxml XMLSyntaxError (with its line), missing elements, bad values
         line = getattr(exc, "lineno", None)
         where = f"{p}:{line}" if line else str(p)
         raise InputError(f"{where}: URDF does not load ({str(exc).splitlines()[0] if str(exc) else type(exc).__name__})") from None
+    finally:
+        log.setLevel(level)
     joints = {j.child: j for j in u.robot.joints}
     links = {lk.name: lk for lk in u.robot.links}
     if not links:

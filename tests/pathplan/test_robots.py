@@ -80,12 +80,24 @@ def test_urdf_ur5_matches_dh_up_to_the_base_turn():
     assert len(u.spheres) > 6 and len(u.box_half) == 6
 
 
-def test_bad_urdf_is_an_input_error(tmp_path: Path):
+_JOINT = "<robot name='x'>\n<link name='a'/>\n<link name='b'/>\n<joint name='j' type='{t}'>\n<parent link='a'/>\n" \
+         "<child link='{c}'/>\n<axis xyz='{ax}'/>\n<limit lower='-1' upper='1' effort='1' velocity='1'/>\n</joint>\n</robot>\n"
+
+
+@pytest.mark.parametrize(("text", "message"), [
+    ("<robot name='x'><link name='a'/><joint name='j' type='revolute'>\n<parent link='a'/>",
+     r"broken.urdf:2:19: not well-formed XML: Premature end of data"),
+    (_JOINT.format(t="revolute", c="zz", ax="0 0 1"), r"broken.urdf:6: <child link=\"zz\"> of joint 'j': no <link>"),
+    (_JOINT.format(t="revolute", c="b", ax="0 0 q"), r"broken.urdf:7: <axis xyz=\"0 0 q\">: expected 3 numbers"),
+    (_JOINT.format(t="hinge", c="b", ax="0 0 1"), r"broken.urdf:4: <joint name=\"j\">: type 'hinge' is not a URDF"),
+])
+def test_bad_urdf_names_its_line_and_element(tmp_path: Path, capfd, text, message):
     pytest.importorskip("yourdfpy")
     p = tmp_path / "broken.urdf"
-    p.write_text("<robot name='x'><link name='a'/><joint name='j' type='revolute'>\n<parent link='a'/>")
-    with pytest.raises(InputError, match="broken.urdf"):
+    p.write_text(text)
+    with pytest.raises(InputError, match=message):
         load_robot(str(p))
+    assert capfd.readouterr().err == ""  # nothing from the URDF parser's own logging
 
 
 
