@@ -117,18 +117,33 @@ def _peer_ortools(name: str, time_limit: float):
     params.first_solution_strategy = routing_enums_pb2.FirstSolutionStrategy.PATH_CHEAPEST_ARC
     params.local_search_metaheuristic = routing_enums_pb2.LocalSearchMetaheuristic.GUIDED_LOCAL_SEARCH
     params.time_limit.FromMilliseconds(int(1000 * time_limit))
+    sop = bool(p.before[1:-1, 1:-1].any())
+    if sop:
+        from maintplan_cli.sequence.local_search import solve_sequence_nn
+
+        nn, _ = solve_sequence_nn(p)  # (before the clock: its first call loads compiled code)
     t = time.perf_counter()
-    sol = routing.SolveWithParameters(params)
+    start = "own"
+    if sop:
+        # with precedences none of OR-Tools' first-solution heuristics finds a feasible order
+        # (ROUTING_FAIL in 0.01-1 s with PATH_CHEAPEST_ARC, the insertions, SAVINGS, AUTOMATIC):
+        # its guided local search starts from the nearest-neighbour order instead
+        routing.CloseModelWithParameters(params)
+        init = routing.ReadAssignmentFromRoutes([[int(k) for k in nn[1:-1]]], True)
+        sol = routing.SolveFromAssignmentWithParameters(init, params) if init is not None else None
+        start = "nn"
+    else:
+        sol = routing.SolveWithParameters(params)
     took = time.perf_counter() - t
     if sol is None:
-        return {"feasible": False, "time_s": took}
+        return {"feasible": False, "time_s": took, "start": start}
     idx, path = routing.Start(0), []
     while not routing.IsEnd(idx):
         path.append(man.IndexToNode(idx))
         idx = sol.Value(routing.NextVar(idx))
     path.append(man.IndexToNode(idx))
     ok = p.is_feasible(np.array(path))
-    return {"feasible": bool(ok), "cost": p.path_cost(path) if ok else None, "time_s": took}
+    return {"feasible": bool(ok), "cost": p.path_cost(path) if ok else None, "time_s": took, "start": start}
 
 
 def _peer_elkai(name: str):
@@ -179,6 +194,9 @@ def bench_anytime(seeds: int, peers: bool) -> dict:
                "sop_gap_worst": float(max(r["gap_max"] for r in sop)),
                "atsp_gap_worst": float(max(r["gap_max"] for r in rows if r["instance"] in ANYTIME_ATSP)),
                "time_max_s": float(max(r["time_max_s"] for r in rows))}
+    if peers:
+        print("(OR-Tools: guided local search, 1 s; on the SOP instances it starts from the nearest-neighbour "
+              "order, as its own first-solution heuristics find no order that keeps the precedences)")
     print(f"SOP mean gap {summary['sop_gap_mean']:.2f} % (target <= 1), worst {summary['sop_gap_worst']:.2f} % "
           f"(<= 3); ATSP worst {summary['atsp_gap_worst']:.2f} % (<= 1); slowest run {summary['time_max_s']:.2f} s")
     return {"rows": rows, "summary": summary}
