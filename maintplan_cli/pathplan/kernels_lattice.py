@@ -2,10 +2,14 @@
 
 Lattice: every node is a point ``origin + u * unit`` of the finest lattice (``unit`` =
 s_min for adaptive steps, the fixed step otherwise), anchored at the map origin. A node
-belongs to level l when all of u is divisible by 2^l; it expands with step
-``unit * 2^l`` where l is the largest level at most the local ASD level that the node
-belongs to. So lattices of neighbouring regions are nested: a node on a region border
-lies on both, and a coarse node walking into a fine region lands on the fine lattice.
+belongs to level l when all of u is divisible by 2^l; a node on the lattice of its
+region's ASD level expands to its 26 neighbours at that step. So lattices of neighbouring
+regions are nested: a node on a region border lies on both, and a coarse node walking into
+a fine region lands on the fine lattice. A node off its region's lattice (the start, or a
+fine node that walked into a coarser region) steps onto it: its successors are the 8
+corners of its cell there. Without that step a fine node kept expanding at the fine step
+inside a coarse region until it hit a coarse lattice point by chance (on the clutter
+reference problem 5,000 of 14,103 expansions; 10,212 with it).
 
 Data structures are flat arrays: an open-addressing hash table (lattice key -> node
 id), an array binary heap of (f, node) with lazy deletion, node arrays that double
@@ -194,10 +198,17 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, s
         lloc = 0
         while lloc < lmax_cap and unit * (1 << (lloc + 1)) <= s_loc * 1.0000001:
             lloc += 1
+        # a node whose own lattice is finer than the region's step (it came in from a finer
+        # region) steps onto the region's lattice: its successors are its cell's corners there,
+        # as the start's are, so the search walks a coarse region at its stepsize at once
         if i == 0:
             lvl = lloc
+            snap = True
         else:
             lvl = _level(U[i], lloc)
+            snap = lvl < lloc
+            if snap:
+                lvl = lloc
         st = unit * (1 << lvl)
         # the goal is a successor of every node within one lattice diagonal of it
         if dg <= st * 1.7320509 + 1e-9 and not closed[1]:
@@ -208,9 +219,12 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, s
                     for r in range(dof):
                         qn[r] = qg[r]
                     ok = edge_ok(Q[i], qn, M, E, F, P, C, spacing)
-                if not ok:  # else in the position-only solution warm-started from the node
+                if not ok:  # else in the position-only solution warm-started from the node, at the
+                    # cost of one more lattice diagonal: an oriented end found from a node close by wins
                     ok = realize(xg, Q[i], qn, M, E, F, P, C) and edge_ok(Q[i], qn, M, E, F, P, C, spacing)
-                if ok:
+                    if M[14][0] == 2.0:
+                        gn += st * 1.7320509
+                if ok and gn < G[1]:
                     G[1] = gn
                     par[1] = i
                     Q[1] = qn
@@ -224,15 +238,20 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, s
         safe = -1.0
         if point:
             safe = CL[i] - rad - marg
-        if i == 0:  # the start is off the lattice: its successors are its cell's corners
+        if snap:  # the start (off the lattice) and nodes off the region's lattice: the cell's corners
             nb = 8
         else:
             nb = 27
         for c in range(nb):
-            if i == 0:
+            if snap:
                 for r in range(3):
-                    base = int(np.floor((xs[r] - anchor[r]) / (unit * m))) * m
+                    if i == 0:
+                        base = int(np.floor((xs[r] - anchor[r]) / (unit * m))) * m
+                    else:
+                        base = (U[i, r] // m) * m
                     u[r] = base + (m if (c >> r) & 1 else 0)
+                if i != 0 and u[0] == U[i, 0] and u[1] == U[i, 1] and u[2] == U[i, 2]:
+                    continue
             else:
                 if c == 13:
                     continue
@@ -255,7 +274,7 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, s
             x0 = anchor[0] + u[0] * unit
             x1 = anchor[1] + u[1] * unit
             x2 = anchor[2] + u[2] * unit
-            if i == 0:
+            if snap:
                 ec = np.sqrt((x0 - xi[0]) ** 2 + (x1 - xi[1]) ** 2 + (x2 - xi[2]) ** 2)
             else:
                 ec = offlen[c] * st
