@@ -32,6 +32,7 @@ def register(app: typer.Typer) -> None:
         part_radius: Annotated[float, typer.Option("--part-radius", help="Held part: a sphere at the TCP, m (arms).")] = 0.0,
         pairwise: Annotated[bool, typer.Option("--pairwise", help="Plan every pair of approach poses; write a maintplan.costmatrix.")] = False,
         smooth: Annotated[bool, typer.Option("--smooth/--no-smooth", help="Shortcut + Bezier smoothing.")] = True,
+        png: Annotated[Optional[Path], typer.Option("--png", help="Also draw the paths among the occupied voxels (three views) into this PNG.")] = None,
         seed: SeedOpt = 0,
         fmt: FormatOpt = None,
         quiet: QuietOpt = False,
@@ -57,6 +58,6 @@ def register(app: typer.Typer) -> None:
                                   sequence=sequence, mpset=mpset, scene=scene, planner=planner, step=step,
                                   space=space, time_limit=time_limit, goal_bias=goal_bias, unknown=unknown,
                                   tool_length=tool_length, part_radius=part_radius, pairwise=pairwise,
-                                  smooth=smooth, seed=seed, fmt=fmt)
+                                  smooth=smooth, seed=seed, fmt=fmt, png=png)
             summary = run_pathplan(req, progress=info)
             emit_summary(json_, summary, output)

@@ -40,6 +40,7 @@ class PathplanRequest:
     smooth: bool = True
     seed: int = 0
     fmt: Optional[str] = None
+    png: Optional[Path] = None
 
 
 def _r(a, nd: int = 6) -> list:
@@ -64,6 +65,12 @@ def run_pathplan(req: PathplanRequest, progress: Callable[[str], None] = lambda 
     from maintplan_cli.pathplan.robots import load_robot
     from maintplan_cli.pathplan.world import load_map, load_reference_problem
 
+    if req.png is not None:  # checked before any planning: a bad --png must not cost the run
+        png = Path(req.png)
+        if png.suffix.lower() != ".png":
+            raise InputError(f"--png {png}: give a file name ending in .png")
+        if not png.resolve().parent.is_dir():
+            raise InputError(f"--png {png}: folder {png.resolve().parent} does not exist (create it first)")
     scene = placement = base = None
     if req.scene is not None:
         from maintplan_cli.artifacts.scene import Scene
@@ -172,8 +179,14 @@ def run_pathplan(req: PathplanRequest, progress: Callable[[str], None] = lambda 
     art = Paths(data={"robot": robot.name, "map": map_ref, "paths": out_paths},
                 inputs=refs(req.output, *inputs, roles=roles), params=params, timing=timing)
     write_artifact(req.output, art, fmt=req.fmt)
-    return {"output": str(req.output), "paths": len(out_paths),
-            "length": round(sum(p["metrics"]["length"] for p in out_paths), 6)}
+    summary = {"output": str(req.output), "paths": len(out_paths),
+               "length": round(sum(p["metrics"]["length"] for p in out_paths), 6)}
+    if req.png is not None:
+        from maintplan_cli.pathplan.plot import write_paths_png
+
+        write_paths_png(req.png, pm, out_paths, forbid=[Path(x) for x in inputs if x is not None])
+        summary["png"] = str(req.png)
+    return summary
 
 
 def _compile_notice(planner: str, progress) -> None:

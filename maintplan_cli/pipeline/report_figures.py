@@ -8,7 +8,6 @@ All layouts are seeded or analytic, so the same artifacts give the same pictures
 from __future__ import annotations
 
 import base64
-import io
 from typing import Any
 
 import numpy as np
@@ -27,12 +26,9 @@ def _plt():
 
 
 def to_data_uri(fig: Any, dpi: int = 90) -> str:
-    plt = _plt()
-    buf = io.BytesIO()
-    # metadata without the software version/date keeps the PNG bytes reproducible
-    fig.savefig(buf, format="png", dpi=dpi, bbox_inches="tight", metadata={"Software": None})
-    plt.close(fig)
-    return "data:image/png;base64," + base64.b64encode(buf.getvalue()).decode("ascii")
+    from maintplan_cli.pathplan.plot import png_bytes
+
+    return "data:image/png;base64," + base64.b64encode(png_bytes(fig, dpi)).decode("ascii")
 
 
 def graph_layout(nodes: list[str], edges: list[tuple[str, str]]) -> dict[str, np.ndarray]:
@@ -143,51 +139,11 @@ def occupied_points(voxelmap: Any, limit: int | None = None) -> np.ndarray:
 
 
 def paths_3d(paths: list[Any], obstacles: np.ndarray | None) -> str:
-    """Three rendered views of the smoothed paths among the occupied voxels (paper Fig. 9-10).
+    """Three rendered views of the smoothed paths among the occupied voxels (paper Fig. 9-10)."""
+    from maintplan_cli.pathplan.plot import paths_figure
 
-    The views are zoomed to the paths' bounding box plus a margin, so motions of a few
-    centimetres stay visible in a metre-sized cell; only obstacles inside it are drawn.
-    """
-    plt = _plt()
-    pts_all = [np.asarray(p.smoothed if p.smoothed else p.raw, dtype=float) for p in paths]
-    pts_all = [q for q in pts_all if len(q)]
-    lo = hi = None
-    if pts_all:
-        stack = np.vstack(pts_all)
-        lo, hi = stack.min(axis=0), stack.max(axis=0)
-        margin = max(0.05, 0.25 * float((hi - lo).max()))
-        lo, hi = lo - margin, hi + margin
-        if obstacles is not None and len(obstacles):
-            inside = np.all((obstacles >= lo) & (obstacles <= hi), axis=1)
-            obstacles = obstacles[inside]
-    if obstacles is not None and len(obstacles) > 1500:  # evenly thinned: a picture, not a point cloud
-        obstacles = obstacles[np.linspace(0, len(obstacles) - 1, 1500).astype(int)]
-    fig = plt.figure(figsize=(11.0, 4.2))
-    views = ((28, -60, "perspective"), (90, -90, "top (x-y)"), (0, -90, "front (x-z)"))
-    colours = plt.get_cmap("tab10")
-    for k, (elev, azim, title) in enumerate(views):
-        ax = fig.add_subplot(1, 3, k + 1, projection="3d")
-        if obstacles is not None and len(obstacles):
-            ax.scatter(obstacles[:, 0], obstacles[:, 1], obstacles[:, 2], s=5, c="#9a9a9a", alpha=0.45,
-                       depthshade=False)
-        if pts_all:  # one collection per kind of mark: a 3D artist per segment costs ~10 ms to draw
-            from mpl_toolkits.mplot3d.art3d import Line3DCollection
-
-            cs = [colours(i % 10) for i in range(len(pts_all))]
-            ax.add_collection3d(Line3DCollection(pts_all, colors=cs, linewidths=1.6))
-            first = np.array([q[0] for q in pts_all])
-            last = np.array([q[-1] for q in pts_all])
-            ax.scatter(first[:, 0], first[:, 1], first[:, 2], c=cs, s=12, marker="o", depthshade=False)
-            ax.scatter(last[:, 0], last[:, 1], last[:, 2], c=cs, s=16, marker="^", depthshade=False)
-        if lo is not None:
-            ax.set_xlim(lo[0], hi[0])
-            ax.set_ylim(lo[1], hi[1])
-            ax.set_zlim(lo[2], hi[2])
-            ax.set_box_aspect(tuple(float(v) for v in (hi - lo)))
-        ax.view_init(elev=elev, azim=azim)
-        ax.set_title(title, fontsize=8)
-        ax.tick_params(labelsize=6)
-    return to_data_uri(fig)
+    return to_data_uri(paths_figure([np.asarray(p.smoothed if p.smoothed else p.raw, dtype=float) for p in paths],
+                                    obstacles))
 
 
 def histogram(values: list[float], xlabel: str, title: str) -> str:

@@ -148,3 +148,23 @@ def test_uncached_is_true_until_the_first_compile(tmp_path, monkeypatch):
     assert uncached(mod.add1)
     assert mod.add1(1) == 2
     assert not uncached(mod.add1)
+
+
+def test_png_draws_the_paths_and_repeats(tmp_path: Path):
+    prob = write_problem(tmp_path)
+    a, b = tmp_path / "a.png", tmp_path / "b.png"
+    r = _run(prob, "-o", tmp_path / "p.json", "--planner", "astar", "--png", a, "--json")
+    assert r.exit_code == 0, r.output
+    assert json.loads(r.stdout.strip().splitlines()[-1])["png"] == str(a)
+    assert a.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and a.stat().st_size > 10_000
+    assert _run(prob, "-o", tmp_path / "q.json", "--planner", "astar", "--png", b).exit_code == 0
+    assert a.read_bytes() == b.read_bytes()  # same inputs, same picture
+
+
+@pytest.mark.parametrize(("png", "message"), [("nodir/p.png", "does not exist"), ("p.jpg", "ending in .png")])
+def test_bad_png_is_refused_before_planning(tmp_path: Path, png, message):
+    prob = write_problem(tmp_path)
+    out = tmp_path / "out.json"
+    r = _run(prob, "-o", out, "--png", tmp_path / png)
+    assert r.exit_code == 1 and message in r.output
+    assert not out.exists()  # nothing written
