@@ -47,6 +47,89 @@ def _nearest(X, n, xt, wx):
     return bi, np.sqrt(best)
 
 
+# A point-robot tree's nearest-neighbour grid: GI int64 = [indexed, d0, d1, d2, head (d0*d1*d2
+# cells, -1 = empty), next (one per node slot)], GF = [lo0, lo1, lo2, 1/h, h, the indexed
+# nodes' bounding box min (3), max (3)]. Nodes are indexed lazily at the next query. The plain
+# scan serves trees below GRID_MIN nodes, trees without a grid (d0 = 0: arms, joint space) and
+# queries so far outside the tree's bounding box that the cells to search would outnumber the
+# nodes (many RRT samples). The grid returns the scan's node, ties included; it turns the
+# O(n) scan of large trees (8,000 nodes: 29 us per query) into a search of nearby cells.
+GRID_MIN = 1024
+
+
+@njit(cache=True)
+def _cell_axis(v, lo, inv, d):
+    c = int((v - lo) * inv)
+    return 0 if c < 0 else (d - 1 if c >= d else c)
+
+
+@njit(cache=True)
+def _nearest_ix(X, n, xt, wx, GI, GF):
+    d0, d1, d2 = GI[1], GI[2], GI[3]
+    if d0 == 0:
+        return _nearest(X, n, xt, wx)
+    base = 4 + d0 * d1 * d2
+    lo0, lo1, lo2, inv, h = GF[0], GF[1], GF[2], GF[3], GF[4]
+    for k in range(GI[0], n):  # index the nodes added since the last query
+        c = (_cell_axis(X[k, 0], lo0, inv, d0) * d1 + _cell_axis(X[k, 1], lo1, inv, d1)) * d2 \
+            + _cell_axis(X[k, 2], lo2, inv, d2)
+        GI[base + k] = GI[4 + c]
+        GI[4 + c] = k
+        for r in range(3):
+            if X[k, r] < GF[5 + r]:
+                GF[5 + r] = X[k, r]
+            if X[k, r] > GF[8 + r]:
+                GF[8 + r] = X[k, r]
+    GI[0] = n
+    a0, a1, a2 = xt[0], xt[1], xt[2]
+    # the nearest node is at least as far as the tree's bounding box: so many rings of cells
+    # that they outnumber the nodes make the scan the cheaper search
+    gap = 0.0
+    for r in range(3):
+        g = max(GF[5 + r] - xt[r], xt[r] - GF[8 + r])
+        if g > gap:
+            gap = g
+    rr = int(gap * inv) + 1
+    if (2 * rr + 1) ** 3 > n:
+        return _nearest(X, n, xt, wx)
+    c0, c1, c2 = _cell_axis(a0, lo0, inv, d0), _cell_axis(a1, lo1, inv, d1), _cell_axis(a2, lo2, inv, d2)
+    rmax = max(d0, max(d1, d2))
+    best, bi = 1e300, -1
+    r = 0
+    while True:
+        # the shell of cells at Chebyshev distance r from the query's cell
+        for dx in range(-r, r + 1):
+            x = c0 + dx
+            if x < 0 or x >= d0:
+                continue
+            for dy in range(-r, r + 1):
+                y = c1 + dy
+                if y < 0 or y >= d1:
+                    continue
+                full = dx == -r or dx == r or dy == -r or dy == r
+                dz = -r
+                while dz <= r:
+                    z = c2 + dz
+                    if 0 <= z < d2:
+                        j = GI[4 + (x * d1 + y) * d2 + z]
+                        while j >= 0:
+                            e0, e1, e2 = X[j, 0] - a0, X[j, 1] - a1, X[j, 2] - a2
+                            sq = e0 * e0 + e1 * e1 + e2 * e2
+                            if sq < best or (sq == best and j < bi):
+                                best, bi = sq, j
+                            j = GI[base + j]
+                    dz += 1 if full else max(2 * r, 1)
+        # every node not yet seen lies in a cell at least r + 1 away: farther than r * h
+        if bi >= 0 and best <= (r * h) ** 2:
+            break
+        r += 1
+        if r > rmax:
+            break
+        if (2 * r + 1) ** 3 > n:  # a far query: scanning the nodes is cheaper than the cells
+            return _nearest(X, n, xt, wx)
+    return bi, np.sqrt(best)
+
+
 @njit(cache=True)
 def _jumped(qa, qb, ta, xb, M, F, P, res):
     """Did Cartesian IK jump to another branch between a parent (qa, TCP ta) and its
@@ -70,7 +153,10 @@ def _jumped(qa, qb, ta, xb, M, F, P, res):
 
 @njit(cache=True)
 def _extend(X, Q, T, Par, n, xt, wx, fixed_step, M, E, spacing, F, P, C, xn, qn, tn):
-    """One RRT extension of a tree of n nodes toward xt; returns (status, new index)."""
+    """One RRT extension of a tree of n nodes toward xt; returns (status, new index).
+
+    Arms search with the plain scan: their trees are small next to the IK and FK of every
+    step, and two more array arguments on this call cost joint-space UR5 queries 10 %."""
     i, d = _nearest(X, n, xt, wx)
     step = fixed_step if fixed_step > 0.0 else step_at(T[i, 0], T[i, 1], T[i, 2], E)
     D = X.shape[1]
@@ -154,11 +240,12 @@ def _extend_point(X, Q, T, Par, n, i, d, xt, fixed_step, E, rad, spacing, xn):
 
 
 @njit(cache=True)
-def birrt_chunk(XA, QA, TA, PA, XB, QB, TB, PB, cnt, U, lo, hi, wx, fixed_step, M, E, spacing):
+def birrt_chunk(XA, QA, TA, PA, XB, QB, TB, PB, cnt, U, lo, hi, wx, fixed_step, M, E, spacing, GA, GB, GFA, GFB):
     """RRT-Connect (Kuffner & LaValle): extend one tree, connect the other, swap.
 
     cnt : int64 [n_start_tree, n_goal_tree, a_is_goal_tree, i_start_conn, i_goal_conn].
-    U : (k, D) uniforms for k iterations. Returns 1 solved, 0 not yet, 2 arrays full.
+    U : (k, D) uniforms for k iterations. GA, GFA, GB, GFB: the trees' nearest-neighbour grids
+    (see :func:`_nearest_ix`). Returns 1 solved, 0 not yet, 2 arrays full.
     """
     D = XA.shape[1]
     dof = QA.shape[1]
@@ -181,10 +268,16 @@ def birrt_chunk(XA, QA, TA, PA, XB, QB, TB, PB, cnt, U, lo, hi, wx, fixed_step, 
         a_goal = cnt[2] == 1
         if point:  # the point robot's own extension (no calls taking the robot tuple)
             if a_goal:
-                i0, d0 = _nearest(XB, cnt[1], xr, wx)
+                if cnt[1] < GRID_MIN:  # small trees: the scan (no call with the grid's arrays)
+                    i0, d0 = _nearest(XB, cnt[1], xr, wx)
+                else:
+                    i0, d0 = _nearest_ix(XB, cnt[1], xr, wx, GB, GFB)
                 st, ia = _extend_point(XB, QB, TB, PB, cnt[1], i0, d0, xr, fixed_step, E, rad, spacing, xn)
             else:
-                i0, d0 = _nearest(XA, cnt[0], xr, wx)
+                if cnt[0] < GRID_MIN:  # small trees: the scan (no call with the grid's arrays)
+                    i0, d0 = _nearest(XA, cnt[0], xr, wx)
+                else:
+                    i0, d0 = _nearest_ix(XA, cnt[0], xr, wx, GA, GFA)
                 st, ia = _extend_point(XA, QA, TA, PA, cnt[0], i0, d0, xr, fixed_step, E, rad, spacing, xn)
         elif a_goal:
             st, ia = _extend(XB, QB, TB, PB, cnt[1], xr, wx, fixed_step, M, E, spacing, F, P, C, xn, qn, tn)
@@ -210,7 +303,10 @@ def birrt_chunk(XA, QA, TA, PA, XB, QB, TB, PB, cnt, U, lo, hi, wx, fixed_step, 
                 if point:
                     if a_goal:
                         if ib < 0:
-                            ib, dd = _nearest(XA, cnt[0], xt, wx)
+                            if cnt[0] < GRID_MIN:  # small trees: the scan (no call with the grid's arrays)
+                                ib, dd = _nearest(XA, cnt[0], xt, wx)
+                            else:
+                                ib, dd = _nearest_ix(XA, cnt[0], xt, wx, GA, GFA)
                         else:
                             dd = _dist(XA, ib, xt, wx)
                         s2, ib = _extend_point(XA, QA, TA, PA, cnt[0], ib, dd, xt, fixed_step, E, rad, spacing, xn)
@@ -218,7 +314,10 @@ def birrt_chunk(XA, QA, TA, PA, XB, QB, TB, PB, cnt, U, lo, hi, wx, fixed_step, 
                             cnt[0] += 1
                     else:
                         if ib < 0:
-                            ib, dd = _nearest(XB, cnt[1], xt, wx)
+                            if cnt[1] < GRID_MIN:  # small trees: the scan (no call with the grid's arrays)
+                                ib, dd = _nearest(XB, cnt[1], xt, wx)
+                            else:
+                                ib, dd = _nearest_ix(XB, cnt[1], xt, wx, GB, GFB)
                         else:
                             dd = _dist(XB, ib, xt, wx)
                         s2, ib = _extend_point(XB, QB, TB, PB, cnt[1], ib, dd, xt, fixed_step, E, rad, spacing, xn)
@@ -254,7 +353,7 @@ def birrt_chunk(XA, QA, TA, PA, XB, QB, TB, PB, cnt, U, lo, hi, wx, fixed_step, 
 
 
 @njit(cache=True)
-def rrt_chunk(X, Q, T, Par, cnt, U, lo, hi, wx, fixed_step, goal, goal_bias, M, E, spacing, qgoal):
+def rrt_chunk(X, Q, T, Par, cnt, U, lo, hi, wx, fixed_step, goal, goal_bias, M, E, spacing, qgoal, G, GF):
     """RRT with goal bias; solved when a new node connects to the goal state.
 
     cnt : int64 [n_nodes, goal_parent]; U : (k, D + 1) uniforms (the last one decides
@@ -284,7 +383,10 @@ def rrt_chunk(X, Q, T, Par, cnt, U, lo, hi, wx, fixed_step, goal, goal_bias, M, 
             for r in range(D):
                 xr[r] = lo[r] + U[it, r] * (hi[r] - lo[r])
         if point:
-            i0, d0 = _nearest(X, cnt[0], xr, wx)
+            if cnt[0] < GRID_MIN:  # small trees: the scan (no call with the grid's arrays)
+                i0, d0 = _nearest(X, cnt[0], xr, wx)
+            else:
+                i0, d0 = _nearest_ix(X, cnt[0], xr, wx, G, GF)
             st, i = _extend_point(X, Q, T, Par, cnt[0], i0, d0, xr, fixed_step, E, rad, spacing, xn)
         else:
             st, i = _extend(X, Q, T, Par, cnt[0], xr, wx, fixed_step, M, E, spacing, F, P, C, xn, qn, tn)

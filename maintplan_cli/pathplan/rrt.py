@@ -24,6 +24,34 @@ def _grow(tree, n):
     return [np.concatenate((a, np.empty_like(a[: len(a)]))) for a in tree]
 
 
+# no grid (yet): a point-robot tree gets one when it reaches GRID_MIN nodes (building one
+# costs ~20 us, a tenth of a whole bi-RRT query on the bin problem); arms never do
+_NO_GRID = np.zeros(4, np.int64)
+_NO_GF = np.zeros(11)
+
+
+def _grid(pm, cap: int):
+    """A Cartesian tree's nearest-neighbour grid (kernels_rrt._nearest_ix): cells of s_max / 2
+    over the map, at most 48 per axis; its nodes are indexed at the next query."""
+    GF = np.zeros(11)
+    lo, hi = pm.bounds
+    ext = float(np.max(hi - lo))
+    h = max(0.5 * float(pm.s_max), ext / 48.0, float(pm.resolution))
+    dims = np.maximum(np.ceil((hi - lo) / h).astype(np.int64), 1)
+    GI = np.full(4 + int(np.prod(dims)) + cap, -1, np.int64)
+    GI[0], GI[1:4] = 0, dims
+    GF[:3], GF[3], GF[4] = lo, 1.0 / h, h
+    GF[5:8], GF[8:11] = np.inf, -np.inf  # the indexed nodes' bounding box
+    return GI, GF
+
+
+def _grow_grid(GI, cap_new: int):
+    if GI is _NO_GRID:
+        return GI
+    ncell = int(np.prod(GI[1:4]))
+    return np.concatenate((GI, np.full(4 + ncell + cap_new - len(GI), -1, np.int64)))
+
+
 def _branch(tree, i):
     X, Q, _, Par = tree
     idx = []
@@ -35,7 +63,7 @@ def _branch(tree, i):
 
 def search(pm, M, E, mode, robot, xs, qs, xg, qg, *, bidirectional: bool, time_limit: float, goal_bias: float, rng):
     """Returns (planning states (k, D), configurations (k, dof), stats)."""
-    from maintplan_cli.pathplan.kernels_rrt import birrt_chunk, rrt_chunk
+    from maintplan_cli.pathplan.kernels_rrt import GRID_MIN, birrt_chunk, rrt_chunk
 
     dof = len(qs)
     if mode == JOINT:
@@ -56,6 +84,8 @@ def search(pm, M, E, mode, robot, xs, qs, xg, qg, *, bidirectional: bool, time_l
     cap = 1024
     A = _trees(cap, D, dof)
     A[0][0], A[1][0], A[2][0] = x_s, qs, xs
+    GA = GB = _NO_GRID
+    GFA = GFB = _NO_GF
     if bidirectional:
         B = _trees(cap, D, dof)
         B[0][0], B[1][0], B[2][0] = x_g, qg, xg
@@ -70,17 +100,23 @@ def search(pm, M, E, mode, robot, xs, qs, xg, qg, *, bidirectional: bool, time_l
         U = rng.random((chunk, D + (0 if bidirectional else 1)))
         n_sig = len(kernel.signatures)
         if bidirectional:
-            status = birrt_chunk(*A, *B, cnt, U, lo, hi, wx, fixed, M, E, spacing)
+            status = birrt_chunk(*A, *B, cnt, U, lo, hi, wx, fixed, M, E, spacing, GA, GB, GFA, GFB)
         else:
-            status = rrt_chunk(*A, cnt, U, lo, hi, wx, fixed, x_g, goal_bias, M, E, spacing, qg)
+            status = rrt_chunk(*A, cnt, U, lo, hi, wx, fixed, x_g, goal_bias, M, E, spacing, qg, GA, GFA)
         if len(kernel.signatures) != n_sig:
             t0 = time.perf_counter()
         if status == 1:
             break
+        if robot.is_point and GA is _NO_GRID and cnt[0] >= GRID_MIN:
+            GA, GFA = _grid(pm, len(A[0]))
+        if robot.is_point and bidirectional and GB is _NO_GRID and cnt[1] >= GRID_MIN:
+            GB, GFB = _grid(pm, len(B[0]))
         if status == 2:
             A = _grow(A, cnt[0])
+            GA = _grow_grid(GA, len(A[0]))
             if bidirectional:
                 B = _grow(B, cnt[1])
+                GB = _grow_grid(GB, len(B[0]))
             continue
         if time.perf_counter() - t0 > time_limit:
             break
