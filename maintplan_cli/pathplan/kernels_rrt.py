@@ -266,32 +266,25 @@ def birrt_chunk(XA, QA, TA, PA, XB, QB, TB, PB, cnt, U, lo, hi, wx, fixed_step, 
         for r in range(D):
             xr[r] = lo[r] + U[it, r] * (hi[r] - lo[r])
         a_goal = cnt[2] == 1
-        if point:  # the point robot's own extension (no calls taking the robot tuple)
-            if a_goal:
-                if cnt[1] < GRID_MIN:  # small trees: the scan (no call with the grid's arrays)
-                    i0, d0 = _nearest(XB, cnt[1], xr, wx)
-                else:
-                    i0, d0 = _nearest_ix(XB, cnt[1], xr, wx, GB, GFB)
-                st, ia = _extend_point(XB, QB, TB, PB, cnt[1], i0, d0, xr, fixed_step, E, rad, spacing, xn)
-            else:
-                if cnt[0] < GRID_MIN:  # small trees: the scan (no call with the grid's arrays)
-                    i0, d0 = _nearest(XA, cnt[0], xr, wx)
-                else:
-                    i0, d0 = _nearest_ix(XA, cnt[0], xr, wx, GA, GFA)
-                st, ia = _extend_point(XA, QA, TA, PA, cnt[0], i0, d0, xr, fixed_step, E, rad, spacing, xn)
-        elif a_goal:
-            st, ia = _extend(XB, QB, TB, PB, cnt[1], xr, wx, fixed_step, M, E, spacing, F, P, C, xn, qn, tn)
+        # this iteration extends tree e (the goal tree when a_goal) and connects tree o; one
+        # call site per step for both trees (each site costs the cold compile seconds)
+        ke, ko = (1, 0) if a_goal else (0, 1)
+        if a_goal:
+            Xe, Qe, Te, Pe, Ge, GFe, Xo, Qo, To, Po, Go, GFo = XB, QB, TB, PB, GB, GFB, XA, QA, TA, PA, GA, GFA
         else:
-            st, ia = _extend(XA, QA, TA, PA, cnt[0], xr, wx, fixed_step, M, E, spacing, F, P, C, xn, qn, tn)
-        if st != TRAPPED and ia >= 0:
-            if a_goal:
-                if ia == cnt[1]:
-                    cnt[1] += 1
-                xt = XB[ia].copy()
+            Xe, Qe, Te, Pe, Ge, GFe, Xo, Qo, To, Po, Go, GFo = XA, QA, TA, PA, GA, GFA, XB, QB, TB, PB, GB, GFB
+        if point:  # the point robot's own extension (no calls taking the robot tuple)
+            if cnt[ke] < GRID_MIN:  # small trees: the scan (no call with the grid's arrays)
+                i0, d0 = _nearest(Xe, cnt[ke], xr, wx)
             else:
-                if ia == cnt[0]:
-                    cnt[0] += 1
-                xt = XA[ia].copy()
+                i0, d0 = _nearest_ix(Xe, cnt[ke], xr, wx, Ge, GFe)
+            st, ia = _extend_point(Xe, Qe, Te, Pe, cnt[ke], i0, d0, xr, fixed_step, E, rad, spacing, xn)
+        else:
+            st, ia = _extend(Xe, Qe, Te, Pe, cnt[ke], xr, wx, fixed_step, M, E, spacing, F, P, C, xn, qn, tn)
+        if st != TRAPPED and ia >= 0:
+            if ia == cnt[ke]:
+                cnt[ke] += 1
+            xt = Xe[ia].copy()
             # connect the other tree toward xt. After an advance the new node is the tree's
             # nearest to xt (it lies on the segment from the previous nearest toward xt,
             # strictly closer than every other node), so the point robot's connect searches
@@ -301,36 +294,18 @@ def birrt_chunk(XA, QA, TA, PA, XB, QB, TB, PB, cnt, U, lo, hi, wx, fixed_step, 
                 if cnt[0] >= cap - 2 or cnt[1] >= cap - 2:
                     return 2
                 if point:
-                    if a_goal:
-                        if ib < 0:
-                            if cnt[0] < GRID_MIN:  # small trees: the scan (no call with the grid's arrays)
-                                ib, dd = _nearest(XA, cnt[0], xt, wx)
-                            else:
-                                ib, dd = _nearest_ix(XA, cnt[0], xt, wx, GA, GFA)
+                    if ib < 0:
+                        if cnt[ko] < GRID_MIN:
+                            ib, dd = _nearest(Xo, cnt[ko], xt, wx)
                         else:
-                            dd = _dist(XA, ib, xt, wx)
-                        s2, ib = _extend_point(XA, QA, TA, PA, cnt[0], ib, dd, xt, fixed_step, E, rad, spacing, xn)
-                        if ib == cnt[0]:
-                            cnt[0] += 1
+                            ib, dd = _nearest_ix(Xo, cnt[ko], xt, wx, Go, GFo)
                     else:
-                        if ib < 0:
-                            if cnt[1] < GRID_MIN:  # small trees: the scan (no call with the grid's arrays)
-                                ib, dd = _nearest(XB, cnt[1], xt, wx)
-                            else:
-                                ib, dd = _nearest_ix(XB, cnt[1], xt, wx, GB, GFB)
-                        else:
-                            dd = _dist(XB, ib, xt, wx)
-                        s2, ib = _extend_point(XB, QB, TB, PB, cnt[1], ib, dd, xt, fixed_step, E, rad, spacing, xn)
-                        if ib == cnt[1]:
-                            cnt[1] += 1
-                elif a_goal:
-                    s2, ib = _extend(XA, QA, TA, PA, cnt[0], xt, wx, fixed_step, M, E, spacing, F, P, C, xn, qn, tn)
-                    if ib == cnt[0]:
-                        cnt[0] += 1
+                        dd = _dist(Xo, ib, xt, wx)
+                    s2, ib = _extend_point(Xo, Qo, To, Po, cnt[ko], ib, dd, xt, fixed_step, E, rad, spacing, xn)
                 else:
-                    s2, ib = _extend(XB, QB, TB, PB, cnt[1], xt, wx, fixed_step, M, E, spacing, F, P, C, xn, qn, tn)
-                    if ib == cnt[1]:
-                        cnt[1] += 1
+                    s2, ib = _extend(Xo, Qo, To, Po, cnt[ko], xt, wx, fixed_step, M, E, spacing, F, P, C, xn, qn, tn)
+                if ib == cnt[ko]:
+                    cnt[ko] += 1
                 if s2 != ADVANCED:
                     break
             if s2 == REACHED and ib >= 0 and M[14][0] == 2.0:
