@@ -29,6 +29,14 @@ def run_benchmark(pm, robot, start, goal, *, planners=("greedy", "astar", "rrt",
     out = {}
     for planner in planners:
         n = runs_search if planner in ("greedy", "astar") else runs_sampling
+        # one untimed run first: a kernel numba has to load (or, with a stale cache, compile)
+        # would otherwise land in the first run's t_p (seconds, against a mean of milliseconds)
+        try:
+            plan_path(pm, robot, start, goal, PlanOptions(planner=planner, step="max", space=space, time_limit=time_limit,
+                                                          stage2=stage2, self_collision=self_collision, smooth=smooth),
+                      np.random.default_rng(seed))
+        except NoSolution:
+            pass
         for step, _ in STEPS:
             runs = []
             for k in range(n):
@@ -93,5 +101,8 @@ def ompl_log(res: dict, experiment: str, time_limit: float) -> str:
 
 
 def to_json(res: dict) -> dict:
-    return {f"{p}/{s}": {"success": r["success"], "mean": r["mean"], "median": r["median"], "runs": len(r["runs"])}
+    """Means, medians and every run's t_p and |V| (the spread behind Fig. 9's box plots)."""
+    return {f"{p}/{s}": {"success": r["success"], "mean": r["mean"], "median": r["median"], "runs": len(r["runs"]),
+                         "t_p": [float(x["t_p"]) for x in r["runs"]],
+                         "vertices": [int(x["vertices"]) if x.get("success") else None for x in r["runs"]]}
             for (p, s), r in res.items()}
