@@ -52,6 +52,8 @@ def register(app: typer.Typer) -> None:
             sources = sum(x is not None for x in (start, queries, sequence))
             if sources > 1:
                 raise UsageError("give one query source: --start/--goal, --queries or --sequence")
+            if pairwise and png is not None:
+                raise UsageError("--png draws planned paths; --pairwise writes a cost matrix (leave one out)")
             if pairwise and mpset is None and sequence is None:
                 raise UsageError("--pairwise needs --mpset (or a --sequence whose inputs name it)")
             req = PathplanRequest(map=map_, output=output, robot=robot, start=start, goal=goal, queries=queries,

@@ -168,3 +168,9 @@ def test_bad_png_is_refused_before_planning(tmp_path: Path, png, message):
     r = _run(prob, "-o", out, "--png", tmp_path / png)
     assert r.exit_code == 1 and message in r.output
     assert not out.exists()  # nothing written
+
+
+def test_png_with_pairwise_is_a_usage_error(tmp_path: Path):
+    prob = write_problem(tmp_path)
+    r = _run(prob, "-o", tmp_path / "c.json", "--pairwise", "--png", tmp_path / "c.png")
+    assert r.exit_code == 2 and "--pairwise" in r.output and not (tmp_path / "c.json").exists()
