@@ -31,7 +31,7 @@ _NO_GF = np.zeros(11)
 
 
 def _grid(pm, cap: int):
-    """A Cartesian tree's nearest-neighbour grid (kernels_rrt._nearest_ix): cells of s_max / 2
+    """A point-robot tree's nearest-neighbour grid (kernels_rrt._nearest_ix): cells of s_max / 2
     over the map, at most 48 per axis; its nodes are indexed at the next query."""
     GF = np.zeros(11)
     lo, hi = pm.bounds
