@@ -21,6 +21,23 @@ TRAPPED, ADVANCED, REACHED = 0, 1, 2
 
 
 @njit(cache=True)
+def branch_indices(Par, i):
+    """Node indices from the root to node i along the parent links (a Python loop over the
+    links cost 10-30 us per query, as much as the search on small problems)."""
+    k = 0
+    j = i
+    while j >= 0:
+        k += 1
+        j = Par[j]
+    out = np.empty(k, np.int64)
+    j = i
+    for t in range(k - 1, -1, -1):
+        out[t] = j
+        j = Par[j]
+    return out
+
+
+@njit(cache=True)
 def _nearest(X, n, xt, wx):
     best, bi = 1e300, 0
     D = X.shape[1]

@@ -28,6 +28,7 @@ def _grow(tree, n):
 # costs ~20 us, a tenth of a whole bi-RRT query on the bin problem); arms never do
 _NO_GRID = np.zeros(4, np.int64)
 _NO_GF = np.zeros(11)
+_ONES3 = np.ones(3)  # Cartesian distance weights (the kernels only read them)
 
 
 def _grid(pm, cap: int):
@@ -53,12 +54,11 @@ def _grow_grid(GI, cap_new: int):
 
 
 def _branch(tree, i):
+    from maintplan_cli.pathplan.kernels_rrt import branch_indices
+
     X, Q, _, Par = tree
-    idx = []
-    while i >= 0:
-        idx.append(i)
-        i = Par[i]
-    return X[idx[::-1]], Q[idx[::-1]]
+    idx = branch_indices(Par, i)
+    return X[idx], Q[idx]
 
 
 def search(pm, M, E, mode, robot, xs, qs, xg, qg, *, bidirectional: bool, time_limit: float, goal_bias: float, rng):
@@ -72,7 +72,7 @@ def search(pm, M, E, mode, robot, xs, qs, xg, qg, *, bidirectional: bool, time_l
         x_s, x_g = qs, qg
     else:
         lo, hi = pm.bounds
-        wx = np.ones(3)
+        wx = _ONES3
         x_s, x_g = xs, xg
     # C-contiguous float64 everywhere: a strided view (a pose's translation column) is a
     # different numba signature and would compile the kernel a second time
@@ -98,12 +98,12 @@ def search(pm, M, E, mode, robot, xs, qs, xg, qg, *, bidirectional: bool, time_l
     status = 0
     while True:
         U = rng.random((chunk, D + (0 if bidirectional else 1)))
-        n_sig = len(kernel.signatures)
+        n_sig = len(kernel.overloads)  # (.signatures builds a list: 19 us a call)
         if bidirectional:
             status = birrt_chunk(*A, *B, cnt, U, lo, hi, wx, fixed, M, E, spacing, GA, GB, GFA, GFB)
         else:
             status = rrt_chunk(*A, cnt, U, lo, hi, wx, fixed, x_g, goal_bias, M, E, spacing, qg, GA, GFA)
-        if len(kernel.signatures) != n_sig:
+        if len(kernel.overloads) != n_sig:
             t0 = time.perf_counter()
         if status == 1:
             break
@@ -132,7 +132,8 @@ def search(pm, M, E, mode, robot, xs, qs, xg, qg, *, bidirectional: bool, time_l
         xb, qb = _branch(B, int(cnt[4]))
         # the trees meet at one planning state; in Cartesian space the two nodes there may
         # hold different configurations (the kernel checked the motion between them): keep both
-        cut = 1 if np.allclose(qa[-1], qb[-1], atol=1e-9) else 0
+        # np.allclose(qa[-1], qb[-1], atol=1e-9) on a few floats, without its ~20 us of ufunc calls
+        cut = 1 if all(abs(a - b) <= 1e-9 + 1e-5 * abs(b) for a, b in zip(qa[-1].tolist(), qb[-1].tolist())) else 0
         X = np.concatenate((xa, xb[::-1][cut:]))
         Q = np.concatenate((qa, qb[::-1][cut:]))
     else:
