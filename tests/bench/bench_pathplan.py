@@ -42,13 +42,20 @@ def _ompl(pm, start, goal, radius, rng_range, runs):
     ou.setLogLevel(ou.LogLevel.LOG_WARN)
 
     lo, hi = pm.bounds
-    clear, origin, res, shape = pm.clear, pm.origin, pm.resolution, np.asarray(pm.shape)
+    # plain Python floats and ints, and ndarray.item: the cheapest checker Python allows (numpy
+    # scalar arithmetic and indexing per call made the peer 2-3x slower than it need be)
+    o0, o1, o2 = (float(v) for v in pm.origin)
+    n0, n1, n2 = (int(v) for v in pm.shape)
+    inv, r, item = 1.0 / float(pm.resolution), float(radius), pm.clear.item
 
     def valid(s):
-        i, j, k = int((s[0] - origin[0]) / res), int((s[1] - origin[1]) / res), int((s[2] - origin[2]) / res)
-        if s[0] < lo[0] or s[1] < lo[1] or s[2] < lo[2] or i >= shape[0] or j >= shape[1] or k >= shape[2]:
+        x, y, z = s[0], s[1], s[2]
+        if x < o0 or y < o1 or z < o2:
             return False
-        return bool(clear[i, j, k] > radius)
+        i, j, k = int((x - o0) * inv), int((y - o1) * inv), int((z - o2) * inv)
+        if i >= n0 or j >= n1 or k >= n2:
+            return False
+        return item(i, j, k) > r
 
     space = ob.RealVectorStateSpace(3)
     b = ob.RealVectorBounds(3)
@@ -68,8 +75,11 @@ def _ompl(pm, start, goal, radius, rng_range, runs):
         pl.setRange(rng_range)
         ss.setPlanner(pl)
         ss.setup()
+        # a 1 s condition without a checking thread: solve(1.0) starts one (OMPL does for limits of
+        # 1 s and more), which cost the peer 0.1-0.8 ms a query on these problems
+        ptc = ob.timedPlannerTerminationCondition(1.0)
         t = time.perf_counter()
-        solved = ss.solve(1.0)
+        solved = ss.solve(ptc)
         dt = time.perf_counter() - t
         if solved and ss.haveExactSolutionPath():
             ok += 1
