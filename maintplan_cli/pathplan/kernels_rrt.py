@@ -38,6 +38,35 @@ def branch_indices(Par, i):
 
 
 @njit(cache=True)
+def joined_path(XA, QA, PA, ia, XB, QB, PB, ib):
+    """RRT-Connect's path: the start tree's branch to ia, then the goal tree's from ib back to
+    its root. The meeting state appears once when both nodes hold the same configuration
+    (np.allclose with atol 1e-9); in Cartesian space position-only IK may have reached it in
+    two configurations, and both are kept (the kernel checked the motion between them)."""
+    a = branch_indices(PA, ia)
+    b = branch_indices(PB, ib)
+    cut = 1
+    for r in range(QA.shape[1]):
+        if abs(QA[ia, r] - QB[ib, r]) > 1e-9 + 1e-5 * abs(QB[ib, r]):
+            cut = 0
+    na, nb = a.shape[0], b.shape[0] - cut
+    X = np.empty((na + nb, XA.shape[1]))
+    Q = np.empty((na + nb, QA.shape[1]))
+    for t in range(na):
+        for r in range(XA.shape[1]):
+            X[t, r] = XA[a[t], r]
+        for r in range(QA.shape[1]):
+            Q[t, r] = QA[a[t], r]
+    for t in range(nb):
+        j = b[b.shape[0] - 1 - cut - t]
+        for r in range(XB.shape[1]):
+            X[na + t, r] = XB[j, r]
+        for r in range(QB.shape[1]):
+            Q[na + t, r] = QB[j, r]
+    return X, Q
+
+
+@njit(cache=True)
 def _nearest(X, n, xt, wx):
     best, bi = 1e300, 0
     D = X.shape[1]

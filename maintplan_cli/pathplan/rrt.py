@@ -13,6 +13,7 @@ import time
 
 import numpy as np
 
+from maintplan_cli.pathplan.kernels_rrt import GRID_MIN, birrt_chunk, branch_indices, joined_path, rrt_chunk
 from maintplan_cli.pathplan.model import JOINT
 
 
@@ -54,8 +55,6 @@ def _grow_grid(GI, cap_new: int):
 
 
 def _branch(tree, i):
-    from maintplan_cli.pathplan.kernels_rrt import branch_indices
-
     X, Q, _, Par = tree
     idx = branch_indices(Par, i)
     return X[idx], Q[idx]
@@ -63,8 +62,6 @@ def _branch(tree, i):
 
 def search(pm, M, E, mode, robot, xs, qs, xg, qg, *, bidirectional: bool, time_limit: float, goal_bias: float, rng):
     """Returns (planning states (k, D), configurations (k, dof), stats)."""
-    from maintplan_cli.pathplan.kernels_rrt import GRID_MIN, birrt_chunk, rrt_chunk
-
     dof = len(qs)
     if mode == JOINT:
         lo, hi = robot.limits[:, 0].copy(), robot.limits[:, 1].copy()
@@ -128,14 +125,7 @@ def search(pm, M, E, mode, robot, xs, qs, xg, qg, *, bidirectional: bool, time_l
         closest = float(np.min(np.linalg.norm(T - np.asarray(xg), axis=1)))
         return np.empty((0, D)), np.empty((0, dof)), {"vertices": verts, "closest": closest}
     if bidirectional:
-        xa, qa = _branch(A, int(cnt[3]))
-        xb, qb = _branch(B, int(cnt[4]))
-        # the trees meet at one planning state; in Cartesian space the two nodes there may
-        # hold different configurations (the kernel checked the motion between them): keep both
-        # np.allclose(qa[-1], qb[-1], atol=1e-9) on a few floats, without its ~20 us of ufunc calls
-        cut = 1 if all(abs(a - b) <= 1e-9 + 1e-5 * abs(b) for a, b in zip(qa[-1].tolist(), qb[-1].tolist())) else 0
-        X = np.concatenate((xa, xb[::-1][cut:]))
-        Q = np.concatenate((qa, qb[::-1][cut:]))
+        X, Q = joined_path(A[0], A[1], A[3], int(cnt[3]), B[0], B[1], B[3], int(cnt[4]))
     else:
         X, Q = _branch(A, int(cnt[1]))
     return X, Q, {"vertices": verts, "closest": 0.0}
