@@ -424,9 +424,9 @@ def edge_valid(qa, qb, M, E, F, P, C, spacing):
             return False
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _edge_point(qa, qb, E, rad, spacing):
-    """edge_valid for the point robot (qa valid), inlined into the planners.
+    """edge_valid for the point robot (qa valid), inlined into the planners (numba inline=always).
 
     Exact, not sampled: validity is per voxel (``clear[voxel(p)] > rad``), so the edge is
     valid iff every voxel it passes through is. A voxel of clearance c certifies every

@@ -246,7 +246,7 @@ def _dist(X, i, xt, wx):
     return np.sqrt(s)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _extend_point(X, Q, T, Par, n, i, d, xt, fixed_step, E, rad, spacing, xn):
     """:func:`_extend` from node i (at distance d of xt) for the point robot (state = centre = TCP).
 
