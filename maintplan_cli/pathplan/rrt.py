@@ -18,7 +18,11 @@ from maintplan_cli.pathplan.model import JOINT
 
 
 def _trees(cap, D, dof):
-    return [np.empty((cap, D)), np.empty((cap, dof)), np.empty((cap, 3)), np.full(cap, -1, np.int64)]
+    """States, configurations, TCP positions and parent links; the kernels write a node's
+    slots when they add it, so only the root's parent link needs a value (-1)."""
+    Par = np.empty(cap, np.int64)
+    Par[0] = -1
+    return [np.empty((cap, D)), np.empty((cap, dof)), np.empty((cap, 3)), Par]
 
 
 def _grow(tree, n):
@@ -68,7 +72,7 @@ def search(pm, M, E, mode, robot, xs, qs, xg, qg, *, bidirectional: bool, time_l
         wx = robot.lever_arms()
         x_s, x_g = qs, qg
     else:
-        lo, hi = pm.bounds
+        lo, hi = pm.bounds_cached()
         wx = _ONES3
         x_s, x_g = xs, xg
     # C-contiguous float64 everywhere: a strided view (a pose's translation column) is a

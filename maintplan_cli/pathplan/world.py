@@ -61,6 +61,13 @@ class PlanningMap:
     def bounds(self) -> tuple[np.ndarray, np.ndarray]:
         return self.origin.copy(), self.origin + np.asarray(self.shape) * self.resolution
 
+    def bounds_cached(self) -> tuple[np.ndarray, np.ndarray]:
+        """:attr:`bounds` computed once per map, for the planners' per-query setup: read only."""
+        b = self.__dict__.get("_bounds")
+        if b is None:
+            b = self.__dict__["_bounds"] = self.bounds
+        return b
+
     def voxel_of(self, points) -> np.ndarray:
         return np.floor((np.atleast_2d(points) - self.origin) / self.resolution).astype(np.int64)
 
