@@ -202,7 +202,8 @@ def _extend(X, Q, T, Par, n, xt, wx, fixed_step, M, E, spacing, F, P, C, xn, qn,
     """One RRT extension of a tree of n nodes toward xt; returns (status, new index).
 
     Arms search with the plain scan: their trees are small next to the IK and FK of every
-    step, and two more array arguments on this call cost joint-space UR5 queries 10 %."""
+    step, and passing the grid's two arrays through this call slowed joint-space UR5 queries
+    (0.86 -> 0.95 ms in one back-to-back run)."""
     i, d = _nearest(X, n, xt, wx)
     step = fixed_step if fixed_step > 0.0 else step_at(T[i, 0], T[i, 1], T[i, 2], E)
     D = X.shape[1]

@@ -30,7 +30,7 @@ def _grow(tree, n):
 
 
 # no grid (yet): a point-robot tree gets one when it reaches GRID_MIN nodes (building one
-# costs ~20 us, a tenth of a whole bi-RRT query on the bin problem); arms never do
+# costs ~20 us, about a third of a whole bi-RRT query on the bin problem); arms never do
 _NO_GRID = np.zeros(4, np.int64)
 _NO_GF = np.zeros(11)
 _ONES3 = np.ones(3)  # Cartesian distance weights (the kernels only read them)
@@ -40,7 +40,7 @@ def _grid(pm, cap: int):
     """A point-robot tree's nearest-neighbour grid (kernels_rrt._nearest_ix): cells of s_max / 2
     over the map, at most 48 per axis; its nodes are indexed at the next query."""
     GF = np.zeros(11)
-    lo, hi = pm.bounds
+    lo, hi = pm.bounds_cached()
     ext = float(np.max(hi - lo))
     h = max(0.5 * float(pm.s_max), ext / 48.0, float(pm.resolution))
     dims = np.maximum(np.ceil((hi - lo) / h).astype(np.int64), 1)

@@ -72,7 +72,7 @@ def _link_points(link, urdf_dir: Path) -> np.ndarray | None:
                 local = trimesh.load(path, force="mesh").vertices
             except Exception:  # an unreadable mesh: fall back to segment spheres
                 continue
-            local = np.asarray(local, float) * np.asarray(g.mesh.scale if g.mesh.scale is not None else [1, 1, 1])
+            local = local * np.asarray(g.mesh.scale if g.mesh.scale is not None else [1, 1, 1], float)
         else:
             continue
         pts.append(np.asarray(local, float) @ T[:3, :3].T + T[:3, 3])
@@ -123,10 +123,10 @@ def _fit(points: np.ndarray):
     return C, np.array(radii), pose, h
 
 
-# attribute -> how many numbers it holds, for the elements the chain and its geometry use
-_NUMBERS = {("origin", "xyz"): 3, ("origin", "rpy"): 3, ("axis", "xyz"): 3, ("box", "size"): 3, ("mesh", "scale"): 3,
-            ("limit", "lower"): 1, ("limit", "upper"): 1, ("limit", "velocity"): 1, ("limit", "effort"): 1,
-            ("cylinder", "radius"): 1, ("cylinder", "length"): 1, ("sphere", "radius"): 1}
+# element -> (attribute, how many numbers it holds), for the elements the chain and its geometry use
+_NUMBERS = {"origin": (("xyz", 3), ("rpy", 3)), "axis": (("xyz", 3),), "box": (("size", 3),),
+            "mesh": (("scale", 3),), "cylinder": (("radius", 1), ("length", 1)), "sphere": (("radius", 1),),
+            "limit": (("lower", 1), ("upper", 1), ("velocity", 1), ("effort", 1))}
 _JOINT_TYPES = ("revolute", "continuous", "prismatic", "fixed", "floating", "planar")
 
 
@@ -143,11 +143,9 @@ def _check_urdf(p: Path) -> None:
     if root.tag != "robot":
         raise InputError(f"{p}:{root.sourceline}: the root element is <{root.tag}>, expected <robot>")
     links = {lk.get("name") for lk in root.findall("link")}
-    for el in root.iter():
-        if not isinstance(el.tag, str):
-            continue
-        for (tag, attr), k in _NUMBERS.items():
-            v = el.get(attr) if el.tag == tag else None
+    for el in root.iter(*_NUMBERS):
+        for attr, k in _NUMBERS[el.tag]:
+            v = el.get(attr)
             if v is None:
                 continue
             try:
@@ -155,7 +153,7 @@ def _check_urdf(p: Path) -> None:
             except ValueError:
                 ok = False
             if not ok:
-                raise InputError(f"{p}:{el.sourceline}: <{tag} {attr}=\"{v}\">: expected {k} number{'s' * (k > 1)}")
+                raise InputError(f"{p}:{el.sourceline}: <{el.tag} {attr}=\"{v}\">: expected {k} number{'s' * (k > 1)}")
     for j in root.findall("joint"):
         name, where = j.get("name"), f"{p}:{j.sourceline}: <joint name=\"{j.get('name')}\">"
         if not name:

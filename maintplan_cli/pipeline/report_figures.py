@@ -12,22 +12,13 @@ from typing import Any
 
 import numpy as np
 
+from maintplan_cli.pathplan.plot import _plt, paths_figure, png_bytes
+
 SDOF_COLOURS = {"fix": "#7f7f7f", "lin": "#1f77b4", "rot": "#9467bd", "fits": "#2ca02c", "agpp": "#ff7f0e",
                 "free": "#d62728"}
 
 
-def _plt():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
-
-
 def to_data_uri(fig: Any, dpi: int = 90) -> str:
-    from maintplan_cli.pathplan.plot import png_bytes
-
     return "data:image/png;base64," + base64.b64encode(png_bytes(fig, dpi)).decode("ascii")
 
 
@@ -140,8 +131,6 @@ def occupied_points(voxelmap: Any, limit: int | None = None) -> np.ndarray:
 
 def paths_3d(paths: list[Any], obstacles: np.ndarray | None) -> str:
     """Three rendered views of the smoothed paths among the occupied voxels (paper Fig. 9-10)."""
-    from maintplan_cli.pathplan.plot import paths_figure
-
     return to_data_uri(paths_figure([np.asarray(p.smoothed if p.smoothed else p.raw, dtype=float) for p in paths],
                                     obstacles))
 

@@ -168,6 +168,14 @@ def _fallback(problem: Problem, solver: str, reason: str, expanded: int, generat
 _LS_LOADED = False
 
 
+def _probe_problem() -> Problem:
+    """A 6-node instance whose solves load (or compile) a solver's kernels."""
+    from maintplan_cli.sequence.problem import open_path_problem
+
+    rng = np.random.default_rng(0)
+    return open_path_problem(rng.uniform(1, 2, (6, 6)), np.zeros((6, 6), bool), [str(k) for k in range(6)])
+
+
 def _load_local_search() -> float:
     """Load (or compile) the local-search kernels once per process; returns the seconds spent.
 
@@ -178,11 +186,9 @@ def _load_local_search() -> float:
     if _LS_LOADED:
         return 0.0
     from maintplan_cli.sequence.local_search import solve_sequence_ls, solve_sequence_nn
-    from maintplan_cli.sequence.problem import open_path_problem
 
     t = time.perf_counter()
-    rng = np.random.default_rng(0)
-    p = open_path_problem(rng.uniform(1, 2, (6, 6)), np.zeros((6, 6), bool), [str(k) for k in range(6)])
+    p = _probe_problem()
     solve_sequence_ls(p, time_limit=0.01, max_kicks=2, initial=solve_sequence_nn(p)[0])
     _LS_LOADED = True
     return time.perf_counter() - t
@@ -198,11 +204,9 @@ def warm_up(solver: str = "auto") -> float:
     is too large for the DP alone (:func:`_load_local_search`, outside its time limit).
     """
     from maintplan_cli.sequence.local_search import solve_sequence_nn
-    from maintplan_cli.sequence.problem import open_path_problem
 
     t = time.perf_counter()
-    rng = np.random.default_rng(0)
-    p = open_path_problem(rng.uniform(1, 2, (6, 6)), np.zeros((6, 6), bool), [str(k) for k in range(6)])
+    p = _probe_problem()
     path, _ = solve_sequence_nn(p)
     if solver == "ls":
         _load_local_search()
