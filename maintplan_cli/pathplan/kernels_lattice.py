@@ -14,7 +14,15 @@ reference problem 5,000 of 14,103 expansions; 10,212 with it).
 Data structures are flat arrays: an open-addressing hash table (lattice key -> node
 id), an array binary heap of (f, node) with lazy deletion, node arrays that double
 when full. Expansion cost is a few hundred ns plus the collision checks.
-f = w_g * g + h with h the Euclidean distance to the goal: w_g = 1 is A*, w_g = 0 Greedy.
+f = w_g * g + h: w_g = 1 is A*, w_g = 0 Greedy. h is the octile distance to the goal, the
+least cost of any chain of 26-neighbour moves (of any lattice's size) covering the
+displacement: admissible and consistent on the lattices, and up to 8 % above the
+Euclidean distance, which it replaced (expansions, reference problems: bin s_min 1,228 ->
+719, s_Delta 423 -> 214; clutter 19,232 -> 12,416 and 10,212 -> 6,800). Only the straight
+goal edge and the snapping steps, both Euclidean, can cost less than it says, by a few
+per cent of one step. Equal f (frequent with octile h: every lattice path of one shape
+costs the same) goes to the deeper node (g is weighted 1 - TIE), which runs straight on
+instead of widening the front.
 """
 
 from __future__ import annotations
@@ -29,6 +37,7 @@ _OFF = 1 << 20
 _EMPTY = -1
 _BAD = -2  # a lattice point whose state is invalid
 _DENSE_MAX = 1 << 22  # lattice points for the dense index (16 MB of int32)
+TIE = 1e-6  # g's weight is 1 - TIE: equal f to the deeper node; paths stay within 1e-6 of optimal
 
 
 @njit(cache=True)
@@ -94,6 +103,20 @@ def _pop(hf, hn, size):
         hn[c], hn[i] = hn[i], hn[c]
         i = c
     return node, size
+
+
+@njit(cache=True, inline="always")
+def _octile(d0, d1, d2):
+    """The least cost of a displacement made of 26-neighbour lattice moves (any sizes):
+    sorted |d| = a >= b >= c costs sqrt(3) c + sqrt(2) (b - c) + (a - b)."""
+    a, b, c = abs(d0), abs(d1), abs(d2)
+    if a < b:
+        a, b = b, a
+    if b < c:
+        b, c = c, b
+    if a < b:
+        a, b = b, a
+    return 1.7320508075688772 * c + 1.4142135623730951 * (b - c) + (a - b)
 
 
 @njit(cache=True)
@@ -176,7 +199,7 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, s
     CL[1] = clearance_at(xg[0], xg[1], xg[2], E)
     nn = 2
     d0 = np.sqrt(np.sum((xs - xg) ** 2))
-    hsize = _push(hf, hn, hsize, d0, 0)
+    hsize = _push(hf, hn, hsize, _octile(xs[0] - xg[0], xs[1] - xg[1], xs[2] - xg[2]), 0)
     best = d0
     expanded = 0
     generated = 0
@@ -232,7 +255,7 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, s
                         hcap *= 2
                         hf = np.concatenate((hf, np.empty(hcap - hf.shape[0])))
                         hn = np.concatenate((hn, np.empty(hcap - hn.shape[0], np.int64)))
-                    hsize = _push(hf, hn, hsize, w_g * gn, 1)
+                    hsize = _push(hf, hn, hsize, w_g * gn * (1.0 - TIE), 1)
         m = 1 << lvl
         # point robot: neighbours inside the node's safe ball need no check at all
         safe = -1.0
@@ -345,8 +368,8 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, s
                 hcap *= 2
                 hf = np.concatenate((hf, np.empty(hcap - hf.shape[0])))
                 hn = np.concatenate((hn, np.empty(hcap - hn.shape[0], np.int64)))
-            hg = np.sqrt((x0 - xg[0]) ** 2 + (x1 - xg[1]) ** 2 + (x2 - xg[2]) ** 2)
-            hsize = _push(hf, hn, hsize, w_g * gn + hg, j)
+            hg = _octile(x0 - xg[0], x1 - xg[1], x2 - xg[2])
+            hsize = _push(hf, hn, hsize, w_g * gn * (1.0 - TIE) + hg, j)
             if not dense and 2 * n_keys > keys.shape[0]:
                 keys, vals = _ht_grow(keys, vals)
     out_stats[0] = expanded

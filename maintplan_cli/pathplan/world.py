@@ -100,7 +100,11 @@ class PlanningMap:
     @property
     def fixed_step(self) -> float:
         """The step of a constant-step map (0 for adaptive)."""
-        return 0.0 if self.step_mode == "adaptive" else float(self.step.flat[0])
+        if self.step_mode == "adaptive":
+            return 0.0
+        # the step as given, in float64: the float32 grid's 0.03999999910593033 put lattice
+        # points that should lie on a voxel face (0.4 m at 2 cm voxels) inside the voxel below
+        return {"min": self.s_min, "max": self.s_max}.get(self.step_mode) or float(self.step_mode)
 
 
 def build_map(occupied, origin, resolution, *, s_max: float | None = None, rho_limit: float | None = None,

@@ -33,6 +33,21 @@ def wall_map(hole: bool = True):
     return build_map(wall_grid(hole), ORIGIN, RES, s_max=0.16, rho_limit=0.02, max_depth=3)
 
 
+ROOM_START, ROOM_GOAL = np.array([0.1, 0.1, 0.5]), np.array([1.2, 0.32, 0.32])
+
+
+def room_map():
+    """1.28 x 0.64 x 0.64 m of open space before a wall with a 16 cm hole (0.88 m along x):
+    the ASD leaves half the room coarse, where s_Delta saves most of the search. (The wall
+    map is 68 % refined around its pillar and hole: there s_Delta cannot save expansions.)"""
+    from maintplan_cli.pathplan.world import build_map
+
+    occ = np.zeros((64, 32, 32), bool)
+    occ[44:46] = True
+    occ[44:46, 12:20, 12:20] = False
+    return build_map(occ, ORIGIN, RES, s_max=0.16, rho_limit=0.02, max_depth=3)
+
+
 def write_problem(tmp: Path, hole: bool = True, name: str = "wall") -> Path:
     """A reference-style problem (.npy + .json) like ../shared/data/scenes."""
     np.save(tmp / f"{name}.npy", wall_grid(hole).astype(np.uint8))

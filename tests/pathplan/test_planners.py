@@ -9,7 +9,17 @@ import pytest
 from maintplan_cli.errors import InputError, NoSolution, UsageError
 from maintplan_cli.pathplan.planner import PLANNERS, PlanOptions, plan_path
 from maintplan_cli.pathplan.robots import load_robot
-from tests.pathplan.helpers import GOAL, RES, START, independent_point_check, wall_grid, wall_map
+from tests.pathplan.helpers import (
+    GOAL,
+    RES,
+    ROOM_GOAL,
+    ROOM_START,
+    START,
+    independent_point_check,
+    room_map,
+    wall_grid,
+    wall_map,
+)
 
 
 @pytest.fixture(scope="module")
@@ -39,12 +49,56 @@ def test_paths_end_at_query_and_are_free(pmap, planner, step):
     assert m["t_c"] <= m["t_p"]
 
 
-def test_astar_adaptive_near_min_length(pmap):
-    robot = load_robot("sphere:0.03")
-    a_min = plan_path(pmap, robot, START, GOAL, PlanOptions(planner="astar", step="min"))
-    a_ad = plan_path(pmap, robot, START, GOAL, PlanOptions(planner="astar", step="adaptive"))
-    assert a_ad.metrics["vertices"] < a_min.metrics["vertices"]
+def test_astar_adaptive_near_min_length():
+    room, robot, s, g = room_map(), load_robot("sphere:0.03"), ROOM_START, ROOM_GOAL
+    a_min = plan_path(room, robot, s, g, PlanOptions(planner="astar", step="min"))
+    a_ad = plan_path(room, robot, s, g, PlanOptions(planner="astar", step="adaptive"))
+    assert a_ad.metrics["vertices"] < 0.3 * a_min.metrics["vertices"]
     assert a_ad.metrics["raw_length"] <= 1.1 * a_min.metrics["raw_length"]
+
+
+def _lattice_dijkstra(pm, start, goal, step, radius):
+    """Shortest 26-connected lattice path (step ``step``, anchored at the map origin) between
+    two lattice points, vertices and edges valid under the planners' own exact edge test."""
+    import heapq
+
+    from maintplan_cli.pathplan.kernels_robot import _edge_point
+    from maintplan_cli.pathplan.model import env_tuple
+
+    E = env_tuple(pm)
+    offs = [np.array(o) for o in np.ndindex(3, 3, 3) if o != (1, 1, 1)]
+    key = lambda p: tuple(np.round((p - pm.origin) / step).astype(int))  # noqa: E731
+    dist, openh = {key(start): 0.0}, [(0.0, key(start))]
+    while openh:
+        d, u = heapq.heappop(openh)
+        if d > dist[u]:
+            continue
+        if u == key(goal):
+            return d
+        pu = pm.origin + np.array(u) * step
+        for o in offs:
+            v = tuple(np.array(u) + o - 1)
+            pv = pm.origin + np.array(v) * step
+            dv = d + step * float(np.linalg.norm(o - 1))
+            if dv >= dist.get(v, np.inf) or not pm.clearance(pv[None])[0] > radius:
+                continue
+            if _edge_point(pu, pv, E, radius, 0.5 * pm.resolution):
+                dist[v] = dv
+                heapq.heappush(openh, (dv, v))
+    return np.inf
+
+
+def test_astar_is_optimal_on_its_lattice(pmap):
+    """A* (octile heuristic, deeper-node tie-break) returns a shortest lattice path; a weighted
+    or otherwise inadmissible heuristic finds a longer way round the pillar and through the hole."""
+    robot = load_robot("sphere:0.03")
+    s, g = np.array([0.08, 0.12, 0.28]), np.array([0.68, 0.48, 0.16])
+    res = plan_path(pmap, robot, s, g, PlanOptions(planner="astar", step=0.04, smooth=False))
+    best = _lattice_dijkstra(pmap, s, g, 0.04, 0.03)
+    assert np.isfinite(best)
+    assert res.metrics["raw_length"] == pytest.approx(best, rel=1e-5)
+    greedy = plan_path(pmap, robot, s, g, PlanOptions(planner="greedy", step=0.04, smooth=False))
+    assert greedy.metrics["raw_length"] >= best - 1e-9
 
 
 def test_seeded_runs_repeat(pmap):
