@@ -40,6 +40,14 @@ _DENSE_MAX = 1 << 22  # lattice points for the dense index (16 MB of int32)
 TIE = 1e-6  # g's weight is 1 - TIE: equal f to the deeper node; paths stay within 1e-6 of optimal
 
 
+def dense_size(shape, resolution: float, unit: float) -> int:
+    """Lattice points of the map at spacing ``unit`` (the dense index's length)."""
+    n = 1
+    for s in shape:
+        n *= int(np.floor(s * resolution / unit + 1e-9)) + 1
+    return n
+
+
 @njit(cache=True)
 def _key(u0, u1, u2):
     return ((u0 + _OFF) << 42) | ((u1 + _OFF) << 21) | (u2 + _OFF)
@@ -132,11 +140,15 @@ def _level(u, lmax):
 
 
 @njit(cache=True)
-def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, spacing, out_stats):
+def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, spacing, grid, out_stats):
     """Search from xs to xg; returns (node positions (k, 3), configurations (k, dof)).
 
     An empty result means no path within ``max_exp`` expansions. ``out_stats`` (4,)
     receives [expanded, generated, closest distance to the goal reached (m), success].
+    ``grid``: the dense index (int32, every entry _EMPTY, :func:`dense_size` entries) or
+    one entry for the hash table; the entries the search wrote are _EMPTY again on return,
+    so the caller keeps it for the next query on this map (clearing 227 k entries cost
+    25 us, a twentieth of a bin query).
     """
     dof = qs.shape[0]
     n = M[0].shape[0]
@@ -162,8 +174,6 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, s
     offlen = np.empty(27)
     for c in range(27):
         offlen[c] = np.sqrt(float((c // 9 - 1) ** 2 + ((c // 3) % 3 - 1) ** 2 + (c % 3 - 1) ** 2))
-    keys = np.full(1 << 14, _EMPTY, np.int64)
-    vals = np.zeros(1 << 14, np.int64)
     n_keys = 0
     # lattice point -> node id: a dense array over the map when the finest lattice has at most
     # _DENSE_MAX points (direct indexing, neighbours in z adjacent in memory: 2x faster than the
@@ -172,10 +182,14 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, s
     n0 = int(np.floor(shp[0] * E[3][0] / unit + 1e-9)) + 1
     n1 = int(np.floor(shp[1] * E[3][0] / unit + 1e-9)) + 1
     n2 = int(np.floor(shp[2] * E[3][0] / unit + 1e-9)) + 1
-    dense = n0 * n1 * n2 <= _DENSE_MAX
+    dense = grid.shape[0] == n0 * n1 * n2
+    hsz = 2 if dense else 1 << 14
+    keys = np.full(hsz, _EMPTY, np.int64)
+    vals = np.zeros(hsz, np.int64)
+    bad = np.empty(256 if dense else 1, np.int64)  # dense entries marked _BAD, reset on return
+    n_bad = 0
     # (the three places that record a point below repeat their dense/hash branches inline: a
     # helper taking the index arrays costs 25 % of the search in numba's reference counting)
-    grid = np.full(n0 * n1 * n2 if dense else 1, _EMPTY, np.int32)
     gi = 0
     h = 0
     key = 0
@@ -317,6 +331,10 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, s
                     if j < 0:
                         if dense:
                             grid[gi] = _BAD
+                            if n_bad == bad.shape[0]:
+                                bad = np.concatenate((bad, np.empty(n_bad, np.int64)))
+                            bad[n_bad] = gi
+                            n_bad += 1
                         else:
                             keys[h] = key
                             vals[h] = _BAD
@@ -331,6 +349,10 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, s
                 if j < 0 and M[14][0] != 2.0:  # state invalid for every parent (no IK branch)
                     if dense:
                         grid[gi] = _BAD
+                        if n_bad == bad.shape[0]:
+                            bad = np.concatenate((bad, np.empty(n_bad, np.int64)))
+                        bad[n_bad] = gi
+                        n_bad += 1
                     else:
                         keys[h] = key
                         vals[h] = _BAD
@@ -376,6 +398,11 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, s
     out_stats[1] = generated
     out_stats[2] = best
     out_stats[3] = 1.0 if found else 0.0
+    if dense:  # hand the index back clean
+        for t in range(n_bad):
+            grid[bad[t]] = _EMPTY
+        for t in range(2, nn):
+            grid[(U[t, 0] * n1 + U[t, 1]) * n2 + U[t, 2]] = _EMPTY
     if not found:
         return np.empty((0, 3)), np.empty((0, dof))
     k = 0

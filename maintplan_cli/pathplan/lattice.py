@@ -10,16 +10,31 @@ from __future__ import annotations
 import numpy as np
 
 
+# dense lattice indexes, all entries empty, by length: the kernel hands its index back clean,
+# so queries on one map (a benchmark, --pairwise, a sequence's legs) allocate it once
+_INDEXES: dict[int, np.ndarray] = {}
+
+
 def search(pm, M, E, xs, qs, xg, qg, *, greedy: bool, max_expansions: int):
     """Returns (positions (k, 3), configurations (k, dof), stats dict)."""
-    from maintplan_cli.pathplan.kernels_lattice import lattice_search
+    from maintplan_cli.pathplan.kernels_lattice import _DENSE_MAX, _EMPTY, dense_size, lattice_search
 
     fixed = pm.fixed_step
     unit = fixed if fixed > 0 else pm.s_min
     lmax = 0 if fixed > 0 else int(round(np.log2(pm.s_max / pm.s_min)))
     stats = np.zeros(4)
+    n = dense_size(pm.shape, pm.resolution, unit)
+    if n > _DENSE_MAX:
+        n = 1  # the kernel's hash table
+    # taken out while in use: an exception inside the kernel leaves it out (written to), not back
+    grid = _INDEXES.pop(n, None)
+    if grid is None:
+        grid = np.full(n, _EMPTY, np.int32)
     # C-contiguous float64: a strided view would be a second numba signature (a second compile)
     xs, qs, xg, qg = (np.ascontiguousarray(a, float) for a in (xs, qs, xg, qg))
     X, Q = lattice_search(xs, qs, xg, qg, M, E, float(unit), np.asarray(pm.origin, float), lmax,
-                          0.0 if greedy else 1.0, int(max_expansions), 0.5 * pm.resolution, stats)
+                          0.0 if greedy else 1.0, int(max_expansions), 0.5 * pm.resolution, grid, stats)
+    if len(_INDEXES) >= 4:  # a few maps' worth (16 MB at most each)
+        _INDEXES.pop(next(iter(_INDEXES)))
+    _INDEXES[n] = grid
     return X, Q, {"vertices": int(stats[0]), "generated": int(stats[1]), "closest": float(stats[2])}
