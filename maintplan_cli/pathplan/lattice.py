@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import numpy as np
 
-
 # dense lattice indexes, all entries empty, by length: the kernel hands its index back clean,
 # so queries on one map (a benchmark, --pairwise, a sequence's legs) allocate it once
 _INDEXES: dict[int, np.ndarray] = {}
