@@ -22,7 +22,9 @@ Euclidean distance, which it replaced (expansions, reference problems: bin s_min
 goal edge and the snapping steps, both Euclidean, can cost less than it says, by a few
 per cent of one step. Equal f (frequent with octile h: every lattice path of one shape
 costs the same) goes to the deeper node (g is weighted 1 - TIE), which runs straight on
-instead of widening the front.
+instead of widening the front. Greedy keeps the Euclidean h: ordered by h alone, octile's
+plateaus of equal h cost it expansions (clutter s_min 278 -> 452 and s_Delta 185 -> 311,
+scenario 2 66 -> 74; only bin gained, 611 -> 513 and 596).
 """
 
 from __future__ import annotations
@@ -213,7 +215,7 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, s
     CL[1] = clearance_at(xg[0], xg[1], xg[2], E)
     nn = 2
     d0 = np.sqrt(np.sum((xs - xg) ** 2))
-    hsize = _push(hf, hn, hsize, _octile(xs[0] - xg[0], xs[1] - xg[1], xs[2] - xg[2]), 0)
+    hsize = _push(hf, hn, hsize, _octile(xs[0] - xg[0], xs[1] - xg[1], xs[2] - xg[2]) if w_g > 0.0 else d0, 0)
     best = d0
     expanded = 0
     generated = 0
@@ -390,7 +392,10 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, s
                 hcap *= 2
                 hf = np.concatenate((hf, np.empty(hcap - hf.shape[0])))
                 hn = np.concatenate((hn, np.empty(hcap - hn.shape[0], np.int64)))
-            hg = _octile(x0 - xg[0], x1 - xg[1], x2 - xg[2])
+            if w_g > 0.0:
+                hg = _octile(x0 - xg[0], x1 - xg[1], x2 - xg[2])
+            else:
+                hg = np.sqrt((x0 - xg[0]) ** 2 + (x1 - xg[1]) ** 2 + (x2 - xg[2]) ** 2)
             hsize = _push(hf, hn, hsize, w_g * gn * (1.0 - TIE) + hg, j)
             if not dense and 2 * n_keys > keys.shape[0]:
                 keys, vals = _ht_grow(keys, vals)
