@@ -95,7 +95,13 @@ class PlanningMap:
             s = float(mode)
             if not s > 0:
                 raise InputError(f"--step {mode}: use min, max, adaptive or a positive step in m")
-        return replace(self, step=np.full(self.shape, s, np.float32), step_mode=str(mode))
+        # one constant-step map per mode and map: its step grid is a full-size array (7 MB at
+        # 120^3 voxels, ~2 ms to fill), and a benchmark or --pairwise asks for it per query
+        cache = self.__dict__.setdefault("_fixed_maps", {})
+        key = (str(mode), s)
+        if key not in cache:
+            cache[key] = replace(self, step=np.full(self.shape, s, np.float32), step_mode=str(mode))
+        return cache[key]
 
     @property
     def fixed_step(self) -> float:

@@ -153,29 +153,6 @@ def run(quick: bool = False) -> dict:
         figures[f"birrt_vs_ompl/{name}"] = {"ours_ms": t_ours * 1e3, "ours_ok": ok_ours, "ompl_ms": best[0] * 1e3,
                                             "ompl_range": best[2], "ratio": t_ours / best[0]}
 
-    print("\nA* s_D vs s_min (medians of 5), and per-expansion cost vs a heapq A* in Python")
-    print(f"{'problem':10}{'t min ms':>10}{'t sD ms':>10}{'t ratio':>9}{'len ratio':>10}{'us/exp sD':>10}{'heapq us/exp':>13}")
-    for name, (pm, meta) in maps.items():
-        tm, _, rm = _ours(pm, robot, meta["start"], meta["goal"], "astar", "min", 5)
-        ta, _, ra = _ours(pm, robot, meta["start"], meta["goal"], "astar", "adaptive", 5)
-        per = ta / max(ra.metrics["vertices"], 1) * 1e6
-        if name == "bin" or not quick:
-            th, eh = _heapq_astar(pm, meta["start"], meta["goal"], 0.03) if name == "bin" else (float("nan"), 1)
-        hq = th / max(eh, 1) * 1e6
-        lr = ra.metrics["raw_length"] / rm.metrics["raw_length"]
-        print(f"{name:10}{tm * 1e3:>10.2f}{ta * 1e3:>10.2f}{ta / tm:>9.2f}{lr:>10.3f}{per:>10.2f}{hq:>13.2f}")
-        figures[f"astar/{name}"] = {"t_min_ms": tm * 1e3, "t_adaptive_ms": ta * 1e3, "time_ratio": ta / tm,
-                                    "length_ratio": lr, "us_per_expansion": per, "heapq_us_per_expansion": hq}
-
-    pm, meta = load_reference_problem(SCENES / "bin_1cm_ur5_problem.json")
-    ur5 = robot_from_reference(meta)
-    pr = meta["problem"]
-    _ours(pm, ur5, pr["q_start"], pr["q_goal"], "birrt", "adaptive", 2, space="joint")
-    tu, oku, ru = _ours(pm, ur5, pr["q_start"], pr["q_goal"], "birrt", "adaptive", n_s, space="joint")
-    print(f"\nUR5 joint space, bin, bi-RRT s_D: median {tu * 1e3:.2f} ms, {oku}/{n_s} ok (target <= 3 ms; "
-          f"OMPL with a compiled checker: 1.2 ms per README)")
-    figures["ur5_joint_bin"] = {"median_ms": tu * 1e3, "ok": oku, "runs": n_s}
-
     # the paper's scenario 2 (sample scene): voxelize + asd with their defaults
     import subprocess
     import sys
@@ -188,6 +165,41 @@ def run(quick: bool = False) -> dict:
     from maintplan_cli.pathplan.world import load_map
 
     maps["scenario2"] = (load_map(am), {"start": [-0.45, 0.0, 0.5], "goal": [0.45, 0.0, 0.5]})
+
+    # A* is deterministic: its runs differ only in timing noise, so s_min and s_Delta alternate
+    # run by run (a slow phase of the host then slows both) and each time is a median of 15
+    n_a = 5 if quick else 15
+    print(f"\nA* s_D vs s_min (medians of {n_a}, alternating), and per-expansion cost vs a heapq A* in Python")
+    print(f"{'problem':10}{'t min ms':>10}{'t sD ms':>10}{'t ratio':>9}{'len ratio':>10}{'us/exp sD':>10}{'heapq us/exp':>13}")
+    for name, (pm, meta) in maps.items():
+        tms, tas = [], []
+        for _ in range(n_a):
+            t, _, rm = _ours(pm, robot, meta["start"], meta["goal"], "astar", "min", 1)
+            tms.append(t)
+            t, _, ra = _ours(pm, robot, meta["start"], meta["goal"], "astar", "adaptive", 1)
+            tas.append(t)
+        tm, ta = float(np.median(tms)), float(np.median(tas))
+        per = ta / max(ra.metrics["vertices"], 1) * 1e6
+        th, eh = float("nan"), 1
+        if name == "bin":
+            th, eh = _heapq_astar(pm, meta["start"], meta["goal"], 0.03)
+        hq = th / max(eh, 1) * 1e6
+        lr = ra.metrics["raw_length"] / rm.metrics["raw_length"]
+        print(f"{name:10}{tm * 1e3:>10.2f}{ta * 1e3:>10.2f}{ta / tm:>9.2f}{lr:>10.3f}{per:>10.2f}{hq:>13.2f}")
+        figures[f"astar/{name}"] = {"t_min_ms": tm * 1e3, "t_adaptive_ms": ta * 1e3, "time_ratio": ta / tm,
+                                    "length_ratio": lr, "us_per_expansion": per, "heapq_us_per_expansion": hq,
+                                    "vertices_min": rm.metrics["vertices"], "vertices_adaptive": ra.metrics["vertices"],
+                                    "runs": n_a}
+
+    pm, meta = load_reference_problem(SCENES / "bin_1cm_ur5_problem.json")
+    ur5 = robot_from_reference(meta)
+    pr = meta["problem"]
+    _ours(pm, ur5, pr["q_start"], pr["q_goal"], "birrt", "adaptive", 2, space="joint")
+    tu, oku, ru = _ours(pm, ur5, pr["q_start"], pr["q_goal"], "birrt", "adaptive", n_s, space="joint")
+    print(f"\nUR5 joint space, bin, bi-RRT s_D: median {tu * 1e3:.2f} ms, {oku}/{n_s} ok (target <= 3 ms; "
+          f"OMPL with a compiled checker: 1.2 ms per README)")
+    figures["ur5_joint_bin"] = {"median_ms": tu * 1e3, "ok": oku, "runs": n_s}
+
     for name, (pm, meta) in maps.items():
         res = run_benchmark(pm, robot, meta["start"], meta["goal"], runs_search=3 if quick else 5,
                             runs_sampling=10 if quick else 30, time_limit=1.0, stage2=False, self_collision=False)
