@@ -233,7 +233,8 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, s
         dg = np.sqrt(np.sum((xi - xg) ** 2))
         if dg < best:
             best = dg
-        s_loc = step_at(xi[0], xi[1], xi[2], E)
+        # (a fixed step has one level: no read of the step grid)
+        s_loc = step_at(xi[0], xi[1], xi[2], E) if lmax_cap > 0 else unit
         lloc = 0
         while lloc < lmax_cap and unit * (1 << (lloc + 1)) <= s_loc * 1.0000001:
             lloc += 1
