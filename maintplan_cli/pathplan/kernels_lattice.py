@@ -33,7 +33,7 @@ import numpy as np
 from numba import njit
 
 from maintplan_cli.pathplan.kernels_ik import realize
-from maintplan_cli.pathplan.kernels_robot import _edge_point, clearance_at, edge_ok, put_row, step_at
+from maintplan_cli.pathplan.kernels_robot import _edge_point, clearance_at, edge_ok, step_at
 
 _OFF = 1 << 20
 _EMPTY = -1
@@ -203,10 +203,10 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, s
     u = np.empty(3, np.int64)
     xt = np.empty(3)
     # node 0 = start, node 1 = goal (reached through a checked straight edge)
-    put_row(X, 0, xs)
-    put_row(Q, 0, qs)
-    put_row(X, 1, xg)
-    put_row(Q, 1, qg)
+    X[0] = xs
+    Q[0] = qs
+    X[1] = xg
+    Q[1] = qg
     G[0] = 0.0
     G[1] = 1e300
     par[0] = -1
@@ -267,7 +267,7 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, s
                 if ok and gn < G[1]:
                     G[1] = gn
                     par[1] = i
-                    put_row(Q, 1, qn)
+                    Q[1] = qn
                     if hsize + 1 >= hcap:
                         hcap *= 2
                         hf = np.concatenate((hf, np.empty(hcap - hf.shape[0])))
@@ -377,8 +377,8 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, s
                     CL = np.concatenate((CL, np.empty(cap - CL.shape[0])))
                 j = nn
                 nn += 1
-                put_row(X, j, xt)
-                put_row(U, j, u)
+                X[j] = xt
+                U[j] = u
                 CL[j] = ct
                 if dense:
                     grid[gi] = j
@@ -386,7 +386,7 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, s
                     keys[h] = key
                     vals[h] = j
                     n_keys += 1
-            put_row(Q, j, qn)
+            Q[j] = qn
             G[j] = gn
             par[j] = i
             if hsize + 1 >= hcap:

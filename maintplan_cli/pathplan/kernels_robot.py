@@ -482,14 +482,6 @@ def _edge_point(qa, qb, E, rad, spacing):
                 return True  # qb's voxel was the last one visited
 
 
-@njit(cache=True, inline="always")
-def put_row(dst, i, src):
-    """``dst[i, :] = src`` as a loop: numba's slice assignment compiles its broadcasting
-    machinery (error messages included) into every kernel that uses it, ~2 s of a cold compile."""
-    for r in range(src.shape[0]):
-        dst[i, r] = src[r]
-
-
 @njit(cache=True)
 def _dda_axis(p, ur, o, res, idx, t):
     """(distance along the edge to the next voxel border on this axis, distance between borders, index step)."""
@@ -518,8 +510,7 @@ def valid_batch(Q, M, E):
     out = np.empty(Q.shape[0], np.bool_)
     q = np.empty(Q.shape[1])
     for i in range(Q.shape[0]):
-        for r in range(Q.shape[1]):  # (a loop: a slice assignment compiles numba's broadcasting, ~2 s cold)
-            q[r] = Q[i, r]
+        q[:] = Q[i]
         out[i] = valid_q(q, M, E, F, P, C)
     return out
 

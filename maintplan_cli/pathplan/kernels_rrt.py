@@ -15,7 +15,7 @@ import numpy as np
 from numba import njit
 
 from maintplan_cli.pathplan.kernels_ik import realize, tcp_of
-from maintplan_cli.pathplan.kernels_robot import _edge_point, clearance_at, edge_ok, fk_frames, put_row, step_at
+from maintplan_cli.pathplan.kernels_robot import _edge_point, clearance_at, edge_ok, fk_frames, step_at
 
 TRAPPED, ADVANCED, REACHED = 0, 1, 2
 
@@ -231,9 +231,9 @@ def _extend(X, Q, T, Par, n, xt, wx, fixed_step, M, E, spacing, F, P, C, xn, qn,
     if not edge_ok(Q[i], qn, M, E, F, P, C, spacing):
         return TRAPPED, -1
     tcp_of(qn, xn, M, F, P, tn)
-    put_row(X, n, xn)
-    put_row(Q, n, qn)
-    put_row(T, n, tn)
+    X[n, :] = xn
+    Q[n, :] = qn
+    T[n, :] = tn
     Par[n] = i
     return status, n
 
@@ -279,9 +279,9 @@ def _extend_point(X, Q, T, Par, n, i, d, xt, fixed_step, E, rad, spacing, xn):
         return TRAPPED, -1
     if not _edge_point(X[i], xn, E, rad, spacing):
         return TRAPPED, -1
-    put_row(X, n, xn)
-    put_row(Q, n, xn)
-    put_row(T, n, xn)
+    X[n, :] = xn
+    Q[n, :] = xn
+    T[n, :] = xn
     Par[n] = i
     return status, n
 
@@ -442,10 +442,10 @@ def rrt_chunk(X, Q, T, Par, cnt, U, lo, hi, wx, fixed_step, goal, goal_bias, M, 
                 ok = realize(goal, Q[i], qn, M, E, F, P, C) and edge_ok(Q[i], qn, M, E, F, P, C, spacing)
             if ok:
                 j = cnt[0]
-                put_row(X, j, goal)
-                put_row(Q, j, qn)
+                X[j, :] = goal
+                Q[j, :] = qn
                 tcp_of(qn, goal, M, F, P, tn)
-                put_row(T, j, tn)
+                T[j, :] = tn
                 Par[j] = i
                 cnt[0] += 1
                 cnt[1] = j
