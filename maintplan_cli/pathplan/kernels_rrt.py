@@ -302,6 +302,7 @@ def birrt_chunk(XA, QA, TA, PA, XB, QB, TB, PB, cnt, U, lo, hi, wx, fixed_step, 
     C = np.empty((M[7].shape[0], 3))
     xr = np.empty(D)
     xn = np.empty(D)
+    xt = np.empty(D)
     qn = np.empty(dof)
     tn = np.empty(3)
     cap = XA.shape[0]
@@ -331,7 +332,8 @@ def birrt_chunk(XA, QA, TA, PA, XB, QB, TB, PB, cnt, U, lo, hi, wx, fixed_step, 
         if st != TRAPPED and ia >= 0:
             if ia == cnt[ke]:
                 cnt[ke] += 1
-            xt = Xe[ia].copy()
+            for r in range(D):  # (into a buffer: a copy per extension allocated)
+                xt[r] = Xe[ia, r]
             # connect the other tree toward xt. After an advance the new node is the tree's
             # nearest to xt (it lies on the segment from the previous nearest toward xt,
             # strictly closer than every other node), so the point robot's connect searches
