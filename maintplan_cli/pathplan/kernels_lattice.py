@@ -17,8 +17,8 @@ when full. Expansion cost is a few hundred ns plus the collision checks.
 f = w_g * g + h: w_g = 1 is A*, w_g = 0 Greedy. h is the octile distance to the goal, the
 least cost of any chain of 26-neighbour moves (of any lattice's size) covering the
 displacement: admissible and consistent on the lattices, and up to 8 % above the
-Euclidean distance, which it replaced (expansions, reference problems: bin s_min 1,228 ->
-719, s_Delta 423 -> 214; clutter 19,232 -> 12,416 and 10,212 -> 6,800). Only the straight
+Euclidean distance, which it replaced (expansions, reference problems: bin s_min 1,398 ->
+820, s_Delta 423 -> 214; clutter 21,417 -> 13,510 and 10,212 -> 6,794). Only the straight
 goal edge and the snapping steps, both Euclidean, can cost less than it says, by a few
 per cent of one step. Equal f (frequent with octile h: every lattice path of one shape
 costs the same) goes to the deeper node (g is weighted 1 - TIE), which runs straight on
