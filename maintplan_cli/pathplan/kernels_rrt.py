@@ -38,32 +38,39 @@ def branch_indices(Par, i):
 
 
 @njit(cache=True)
-def joined_path(XA, QA, PA, ia, XB, QB, PB, ib):
-    """RRT-Connect's path: the start tree's branch to ia, then the goal tree's from ib back to
-    its root. The meeting state appears once when both nodes hold the same configuration
-    (np.allclose with atol 1e-9); in Cartesian space position-only IK may have reached it in
-    two configurations, and both are kept (the kernel checked the motion between them)."""
-    a = branch_indices(PA, ia)
-    b = branch_indices(PB, ib)
+def join_into(PX, PQ, XA, QA, PA, ia, XB, QB, PB, ib):
+    """RRT-Connect's path into PX, PQ (rows for both trees' nodes); returns its length: the
+    start tree's branch to ia, then the goal tree's from ib back to its root. The meeting
+    state appears once when both nodes hold the same configuration (np.allclose with atol
+    1e-9); in Cartesian space position-only IK may have reached it in two configurations, and
+    both are kept (the kernel checked the motion between them). Written by the kernel when the
+    trees meet: a separate call returning new arrays cost 10 % of a bin query."""
     cut = 1
     for r in range(QA.shape[1]):
         if abs(QA[ia, r] - QB[ib, r]) > 1e-9 + 1e-5 * abs(QB[ib, r]):
             cut = 0
-    na, nb = a.shape[0], b.shape[0] - cut
-    X = np.empty((na + nb, XA.shape[1]))
-    Q = np.empty((na + nb, QA.shape[1]))
-    for t in range(na):
+    na = 0
+    j = ia
+    while j >= 0:
+        na += 1
+        j = PA[j]
+    j = ia
+    for t in range(na - 1, -1, -1):
         for r in range(XA.shape[1]):
-            X[t, r] = XA[a[t], r]
+            PX[t, r] = XA[j, r]
         for r in range(QA.shape[1]):
-            Q[t, r] = QA[a[t], r]
-    for t in range(nb):
-        j = b[b.shape[0] - 1 - cut - t]
+            PQ[t, r] = QA[j, r]
+        j = PA[j]
+    k = na
+    j = ib if cut == 0 else PB[ib]
+    while j >= 0:
         for r in range(XB.shape[1]):
-            X[na + t, r] = XB[j, r]
+            PX[k, r] = XB[j, r]
         for r in range(QB.shape[1]):
-            Q[na + t, r] = QB[j, r]
-    return X, Q
+            PQ[k, r] = QB[j, r]
+        k += 1
+        j = PB[j]
+    return k
 
 
 @njit(cache=True)
@@ -287,10 +294,11 @@ def _extend_point(X, Q, T, Par, n, i, d, xt, fixed_step, E, rad, spacing, xn):
 
 
 @njit(cache=True)
-def birrt_chunk(XA, QA, TA, PA, XB, QB, TB, PB, cnt, U, lo, hi, wx, fixed_step, M, E, spacing, GA, GB, GFA, GFB):
+def birrt_chunk(XA, QA, TA, PA, XB, QB, TB, PB, cnt, U, lo, hi, wx, fixed_step, M, E, spacing, GA, GB, GFA, GFB, PX, PQ):
     """RRT-Connect (Kuffner & LaValle): extend one tree, connect the other, swap.
 
-    cnt : int64 [n_start_tree, n_goal_tree, a_is_goal_tree, i_start_conn, i_goal_conn].
+    cnt : int64 [n_start_tree, n_goal_tree, a_is_goal_tree, i_start_conn, i_goal_conn, path length];
+    once solved the path is in PX[:cnt[5]], PQ[:cnt[5]] (:func:`join_into`).
     U : (k, D) uniforms for k iterations. GA, GFA, GB, GFB: the trees' nearest-neighbour grids
     (see :func:`_nearest_ix`). Returns 1 solved, 0 not yet, 2 arrays full.
     """
@@ -371,6 +379,7 @@ def birrt_chunk(XA, QA, TA, PA, XB, QB, TB, PB, cnt, U, lo, hi, wx, fixed_step, 
                     cnt[3], cnt[4] = ib, ia
                 else:
                     cnt[3], cnt[4] = ia, ib
+                cnt[5] = join_into(PX, PQ, XA, QA, PA, cnt[3], XB, QB, PB, cnt[4])
                 return 1
         cnt[2] = 1 - cnt[2]
     return 0

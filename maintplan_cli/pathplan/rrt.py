@@ -13,7 +13,7 @@ import time
 
 import numpy as np
 
-from maintplan_cli.pathplan.kernels_rrt import GRID_MIN, birrt_chunk, branch_indices, joined_path, rrt_chunk
+from maintplan_cli.pathplan.kernels_rrt import GRID_MIN, birrt_chunk, branch_indices, rrt_chunk
 from maintplan_cli.pathplan.model import JOINT
 
 
@@ -116,18 +116,20 @@ def search(pm, M, E, mode, robot, xs, qs, xg, qg, *, bidirectional: bool, time_l
         B[0][0] = x_g
         if not point:
             B[1][0], B[2][0] = qg, xg
-        cnt = np.array([1, 1, 0, -1, -1], np.int64)
+        cnt = np.array([1, 1, 0, -1, -1, 0], np.int64)
     else:
         cnt = np.array([1, -1], np.int64)
     # each kernel call costs tens of us of argument checking: start with 256 iterations
     kernel = birrt_chunk if bidirectional else rrt_chunk
+    if bidirectional:  # the kernel writes the path here when the trees meet
+        PX, PQ = np.empty((2 * cap, D)), np.empty((2 * cap, dof))
     chunk, t0 = 256, time.perf_counter()
     status = 0
     while True:
         U = rng.random((chunk, D + (0 if bidirectional else 1)))
         n_sig = len(kernel.overloads)  # (.signatures builds a list: 19 us a call)
         if bidirectional:
-            status = birrt_chunk(*A, *B, cnt, U, lo, hi, wx, fixed, M, E, spacing, GA, GB, GFA, GFB)
+            status = birrt_chunk(*A, *B, cnt, U, lo, hi, wx, fixed, M, E, spacing, GA, GB, GFA, GFB, PX, PQ)
         else:
             status = rrt_chunk(*A, cnt, U, lo, hi, wx, fixed, x_g, goal_bias, M, E, spacing, qg, GA, GFA)
         if len(kernel.overloads) != n_sig:
@@ -144,6 +146,7 @@ def search(pm, M, E, mode, robot, xs, qs, xg, qg, *, bidirectional: bool, time_l
             if bidirectional:
                 B = _grow(B)
                 GB = _grow_grid(GB, len(B[0]))
+                PX, PQ = np.empty((len(A[0]) + len(B[0]), D)), np.empty((len(A[0]) + len(B[0]), dof))
             continue
         if time.perf_counter() - t0 > time_limit:
             break
@@ -155,7 +158,8 @@ def search(pm, M, E, mode, robot, xs, qs, xg, qg, *, bidirectional: bool, time_l
         closest = float(np.min(np.linalg.norm(T - np.asarray(xg), axis=1)))
         return np.empty((0, D)), np.empty((0, dof)), {"vertices": verts, "closest": closest}
     if bidirectional:
-        X, Q = joined_path(A[0], A[1], A[3], int(cnt[3]), B[0], B[1], B[3], int(cnt[4]))
+        k = int(cnt[5])
+        X, Q = PX[:k], PQ[:k]  # (this query's own arrays)
     else:
         X, Q = _branch(A, int(cnt[1]))  # (fancy indexing: copies, the trees go back to the pool)
     if len(A[0]) == cap and (B is None or len(B[0]) == cap):
