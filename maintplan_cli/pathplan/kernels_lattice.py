@@ -157,10 +157,10 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, s
     F = np.empty((n + 2, 4, 4))
     P = np.empty((n + 2, 4, 4))
     C = np.empty((M[7].shape[0], 3))
-    cap = 1 << 12
+    cap = 1 << 10  # (node arrays and heap double when full: small first, a bin s_Delta query has 1,300 nodes)
     X = np.empty((cap, 3))
     Q = np.empty((cap, dof))
-    U = np.zeros((cap, 3), np.int64)
+    U = np.empty((cap, 3), np.int64)
     G = np.empty(cap)
     par = np.empty(cap, np.int64)
     closed = np.zeros(cap, np.bool_)
@@ -195,7 +195,7 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, s
     gi = 0
     h = 0
     key = 0
-    hcap = 1 << 14
+    hcap = 1 << 11
     hf = np.empty(hcap)
     hn = np.empty(hcap, np.int64)
     hsize = 0
@@ -370,7 +370,7 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, s
                     cap *= 2
                     X = np.concatenate((X, np.empty((cap - X.shape[0], 3))))
                     Q = np.concatenate((Q, np.empty((cap - Q.shape[0], dof))))
-                    U = np.concatenate((U, np.zeros((cap - U.shape[0], 3), np.int64)))
+                    U = np.concatenate((U, np.empty((cap - U.shape[0], 3), np.int64)))
                     G = np.concatenate((G, np.empty(cap - G.shape[0])))
                     par = np.concatenate((par, np.empty(cap - par.shape[0], np.int64)))
                     closed = np.concatenate((closed, np.zeros(cap - closed.shape[0], np.bool_)))
