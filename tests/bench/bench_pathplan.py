@@ -132,14 +132,15 @@ def run(quick: bool = False) -> dict:
     figures = {}
     n_s = 10 if quick else 30
     robot = load_robot("sphere:0.03")
-    print("bi-RRT (s_D) vs OMPL RRTConnect, sphere:0.03, README validity rule, medians of", n_s, "runs")
-    print(f"{'problem':10}{'ours ms':>10}{'ok':>5}{'OMPL best ms':>14}{'range':>7}{'ok':>5}{'ratio':>8}")
+    rounds = 3 if quick else 5
+    print(f"bi-RRT (s_D) vs OMPL RRTConnect, sphere:0.03, README validity rule: OMPL's best range (medians of {n_s}),"
+          f" then {rounds} alternating rounds of {n_s} runs each; ratio = median of the rounds' ratios")
+    print(f"{'problem':10}{'ours ms':>10}{'ok':>5}{'OMPL best ms':>14}{'range':>7}{'ok':>5}{'ratio':>8}  rounds")
     maps = {}
     for name in ("bin", "clutter"):
         pm, meta = load_reference_problem(SCENES / f"{name}_1cm.json")
         maps[name] = (pm, meta)
         _ours(pm, robot, meta["start"], meta["goal"], "birrt", "adaptive", 2)  # load the compiled kernels
-        t_ours, ok_ours, _ = _ours(pm, robot, meta["start"], meta["goal"], "birrt", "adaptive", n_s)
         best = (float("nan"), 0, None)
         try:
             for rr in (0.02, 0.05, 0.1, 0.2):
@@ -148,10 +149,27 @@ def run(quick: bool = False) -> dict:
                     best = (t, ok, rr)
         except ImportError:
             best = (float("nan"), 0, "ompl not installed (README: bin 0.15/0.06 ms, clutter 5.4/0.81 ms)")
-        print(f"{name:10}{t_ours * 1e3:>10.3f}{ok_ours:>5}{best[0] * 1e3:>14.3f}{str(best[2]):>7}{best[1]:>5}"
-              f"{t_ours / best[0]:>8.2f}")
-        figures[f"birrt_vs_ompl/{name}"] = {"ours_ms": t_ours * 1e3, "ours_ok": ok_ours, "ompl_ms": best[0] * 1e3,
-                                            "ompl_range": best[2], "ratio": t_ours / best[0]}
+        # ours and the peer alternate, a round each, so a slow phase of the host (common on this
+        # machine: whole-run swings of 1.5x) falls on both rather than on one side's block
+        mine, peer, ratios, oks, oks_peer = [], [], [], [], [0]
+        for _ in range(rounds if best[1] else 1):
+            t_o, k_o, _ = _ours(pm, robot, meta["start"], meta["goal"], "birrt", "adaptive", n_s)
+            mine.append(t_o)
+            oks.append(k_o)
+            if best[1]:
+                t_p, k_p = _ompl(pm, meta["start"], meta["goal"], 0.03, best[2], n_s)
+                peer.append(t_p)
+                oks_peer.append(k_p)
+                ratios.append(t_o / t_p)
+        ok_ours, ok_peer = min(oks), min(oks_peer[1:] or oks_peer)  # successes of the worst round
+        t_ours = float(np.median(mine))
+        t_peer = float(np.median(peer)) if peer else float("nan")
+        ratio = float(np.median(ratios)) if ratios else float("nan")
+        print(f"{name:10}{t_ours * 1e3:>10.3f}{ok_ours:>5}{t_peer * 1e3:>14.3f}{str(best[2]):>7}{ok_peer:>5}"
+              f"{ratio:>8.2f}  {' '.join(f'{r:.2f}' for r in ratios)}")
+        figures[f"birrt_vs_ompl/{name}"] = {"ours_ms": t_ours * 1e3, "ours_ok": ok_ours, "ompl_ms": t_peer * 1e3,
+                                            "ompl_range": best[2], "ompl_ok": ok_peer, "ratio": ratio,
+                                            "round_ratios": ratios, "runs_per_round": n_s}
 
     # the paper's scenario 2 (sample scene): voxelize + asd with their defaults
     import subprocess
