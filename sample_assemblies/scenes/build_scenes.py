@@ -96,14 +96,17 @@ def scenario2() -> None:
     z_edges = [0.0, 0.37, 0.47, 0.53, 0.63, 1.1]
     holes = {(1, 1), (3, 1), (1, 3), (3, 3)}  # tunnels centred at y = +-0.08, z = 0.42 and 0.58
     static = [box("table", [-0.6, -0.6, -0.1], [0.6, 0.6, 0.0])]
-    static += slab_boxes(-0.10, 0.10, y_edges, z_edges, holes)
+    # the slab lies inside one cell of the division's second level (x in [0, 0.3]): centred on
+    # x = 0 it had cut every octant of the root, and the ASD refined all of them (steps 0.02 and
+    # 0.04 only), so the adaptive step had nowhere to be coarse
+    static += slab_boxes(0.05, 0.25, y_edges, z_edges, holes)
     data = {"name": "scenario2_occupied", "robot": "sphere:0.03",
             "workspace": {"min": [-0.6, -0.6, -0.1], "max": [0.6, 0.6, 1.1]}, "resolution": 0.01,
             "static": static,
             "queries": [{"name": "cross", "start": [-0.45, 0.0, 0.5], "goal": [0.45, 0.0, 0.5]}]}
     write(HERE / "scenario2_occupied.yaml",
           "Scenario 2, an occupied space to cross (paper Fig. 8 second row, Table III).\n"
-          "Tunnels (10 x 10 cm) at y = +-0.08, z = 0.42 / 0.58 through a slab x in [-0.1, 0.1]:\n"
+          "Tunnels (10 x 10 cm) at y = +-0.08, z = 0.42 / 0.58 through a slab x in [0.05, 0.25]:\n"
           "a 0.03 m sphere passes only within 2 cm of a tunnel axis, which no s_max = 0.16 m lattice\n"
           "line reaches, while the ASD's 2 cm lattice does.", data)
 

@@ -50,9 +50,9 @@ def _valid(grid, pts):
     return out
 
 
-def _crosses(grid, anchor, step, neighbours, x_from=-0.2, x_to=0.2):
+def _crosses(grid, anchor, step, neighbours, x_from=0.0, x_to=0.3):
     """Whether the lattice ``anchor + step * Z^3`` (valid nodes, edges sampled every res / 2)
-    connects a node with x < x_from to one with x > x_to."""
+    connects a node with x < x_from to one with x > x_to (either side of the slab, x in [0.05, 0.25])."""
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import connected_components
 
@@ -107,3 +107,20 @@ def test_scenario2_blocks_the_coarse_lattice_but_not_the_fine(maps):
     path = (nodes[:-1, None, :] + t[None, :, None] * np.diff(nodes, axis=0)[:, None, :]).reshape(-1, 3)
     assert _valid(grid, path).all()
     assert _crosses(grid, start, 0.08, N6)  # depth 1 of the division already fits
+
+
+def test_scenario2_division_keeps_free_space_coarse(maps):
+    """The slab sits in one second-level cell of the division, so the ASD leaves the free space
+    before it at the first level's step (0.08 m) and refines only around the slab; centred on
+    x = 0 it had cut every octant and no region kept a step above 0.04 m."""
+    from maintplan_cli.asd.division import default_rho_limit, default_s_max, divide_octree
+
+    grid, scene = maps["scenario2_occupied"]
+    occ = grid.occupied()
+    s_max = default_s_max(occ.shape, grid.resolution)
+    leaves = divide_octree(occ, grid.origin, grid.resolution, s_max=s_max,
+                           rho_limit=default_rho_limit(float(occ.mean())), max_depth=3)
+    start, goal = (np.array(q) for q in (scene.queries[0].start, scene.queries[0].goal))
+    assert np.isclose(leaves.step_at(start[None])[0], 0.08)
+    assert leaves.step_at(np.array([[0.15, 0.0, 0.5]]))[0] == pytest.approx(0.02)  # in the slab
+    assert leaves.step_at(goal[None])[0] == pytest.approx(0.04)
