@@ -18,9 +18,11 @@ KEEP = 3  # cache directories kept (several checkouts or versions on one machine
 
 
 def kernel_sources(root: Path | None = None) -> list[Path]:
-    """The package's numba kernel modules (by convention every njit function lives in one)."""
+    """The package's numba kernel modules: by convention every njit function lives in a
+    ``*kernel*.py`` module of a stage package (two globs, not a walk of the whole tree:
+    this runs at every start, 0.6 ms against 3 ms)."""
     root = root or Path(__file__).resolve().parent
-    return sorted(p for p in root.rglob("*.py") if "kernel" in p.name)
+    return sorted([*root.glob("*kernel*.py"), *root.glob("*/*kernel*.py")])
 
 
 def cache_dir(root: Path | None = None, base: Path | None = None) -> Path:

@@ -42,12 +42,17 @@ _DENSE_MAX = 1 << 22  # lattice points for the dense index (16 MB of int32)
 TIE = 1e-6  # g's weight is 1 - TIE: equal f to the deeper node; paths stay within 1e-6 of optimal
 
 
+@njit(cache=True)
+def lattice_dims(v0, v1, v2, resolution, unit):
+    """Lattice points per axis of a map of v0 x v1 x v2 voxels at spacing ``unit``."""
+    return (int(np.floor(v0 * resolution / unit + 1e-9)) + 1, int(np.floor(v1 * resolution / unit + 1e-9)) + 1,
+            int(np.floor(v2 * resolution / unit + 1e-9)) + 1)
+
+
 def dense_size(shape, resolution: float, unit: float) -> int:
     """Lattice points of the map at spacing ``unit`` (the dense index's length)."""
-    n = 1
-    for s in shape:
-        n *= int(np.floor(s * resolution / unit + 1e-9)) + 1
-    return n
+    n0, n1, n2 = lattice_dims(int(shape[0]), int(shape[1]), int(shape[2]), float(resolution), float(unit))
+    return n0 * n1 * n2
 
 
 @njit(cache=True)
@@ -181,9 +186,7 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, s
     # _DENSE_MAX points (direct indexing, neighbours in z adjacent in memory: 2x faster than the
     # hash table, whose probes miss the cache), else the open-addressing hash table
     shp = E[0].shape
-    n0 = int(np.floor(shp[0] * E[3][0] / unit + 1e-9)) + 1
-    n1 = int(np.floor(shp[1] * E[3][0] / unit + 1e-9)) + 1
-    n2 = int(np.floor(shp[2] * E[3][0] / unit + 1e-9)) + 1
+    n0, n1, n2 = lattice_dims(shp[0], shp[1], shp[2], E[3][0], unit)
     dense = grid.shape[0] == n0 * n1 * n2
     hsz = 2 if dense else 1 << 14
     keys = np.full(hsz, _EMPTY, np.int64)

@@ -17,7 +17,7 @@ from maintplan_cli.pathplan.kernels_rrt import GRID_MIN, birrt_chunk, branch_ind
 from maintplan_cli.pathplan.model import JOINT
 
 
-def _trees(cap, D, dof, point: bool = False):
+def _trees(cap, D, dof, point: bool):
     """States, configurations, TCP positions and parent links; the kernels write a node's
     slots when they add it, so only the root's parent link needs a value (-1). A point
     robot's state, configuration and TCP are one position: one array serves all three (the

@@ -110,7 +110,11 @@ class PlanningMap:
             return 0.0
         # the step as given, in float64: the float32 grid's 0.03999999910593033 put lattice
         # points that should lie on a voxel face (0.4 m at 2 cm voxels) inside the voxel below
-        return {"min": self.s_min, "max": self.s_max}.get(self.step_mode) or float(self.step_mode)
+        if self.step_mode == "min":
+            return self.s_min
+        if self.step_mode == "max":
+            return self.s_max
+        return float(self.step_mode)
 
 
 def build_map(occupied, origin, resolution, *, s_max: float | None = None, rho_limit: float | None = None,

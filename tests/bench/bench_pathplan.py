@@ -151,7 +151,7 @@ def run(quick: bool = False) -> dict:
             best = (float("nan"), 0, "ompl not installed (README: bin 0.15/0.06 ms, clutter 5.4/0.81 ms)")
         # ours and the peer alternate, a round each, so a slow phase of the host (common on this
         # machine: whole-run swings of 1.5x) falls on both rather than on one side's block
-        mine, peer, ratios, oks, oks_peer = [], [], [], [], [0]
+        mine, peer, ratios, oks, oks_peer = [], [], [], [], []
         for _ in range(rounds if best[1] else 1):
             t_o, k_o, _ = _ours(pm, robot, meta["start"], meta["goal"], "birrt", "adaptive", n_s)
             mine.append(t_o)
@@ -161,7 +161,7 @@ def run(quick: bool = False) -> dict:
                 peer.append(t_p)
                 oks_peer.append(k_p)
                 ratios.append(t_o / t_p)
-        ok_ours, ok_peer = min(oks), min(oks_peer[1:] or oks_peer)  # successes of the worst round
+        ok_ours, ok_peer = min(oks), min(oks_peer, default=0)  # successes of the worst round
         t_ours = float(np.median(mine))
         t_peer = float(np.median(peer)) if peer else float("nan")
         ratio = float(np.median(ratios)) if ratios else float("nan")

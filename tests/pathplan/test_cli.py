@@ -196,7 +196,7 @@ def test_kernel_cache_dir_follows_every_kernel_source(tmp_path):
 
 
 def test_kernel_caches_of_old_sources_are_pruned(tmp_path):
-    import time
+    import os
 
     from maintplan_cli.jit import KEEP, configure_cache
 
@@ -208,7 +208,7 @@ def test_kernel_caches_of_old_sources_are_pruned(tmp_path):
         env = {}
         configure_cache(pkg, tmp_path / "cache", env)
         made.append(env["NUMBA_CACHE_DIR"])
-        time.sleep(0.01)
+        os.utime(made[-1], (1e9 + v, 1e9 + v))  # the age order, whatever the file system's mtime resolution
     left = sorted(str(p) for p in (tmp_path / "cache").iterdir())
     assert left == sorted(made[-KEEP:])  # the newest KEEP, the current one included
 
