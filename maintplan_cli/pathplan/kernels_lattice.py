@@ -29,6 +29,9 @@ scenario 2 66 -> 74; only bin gained, 611 -> 513 and 596).
 
 from __future__ import annotations
 
+import time
+
+import numba
 import numpy as np
 from numba import njit
 
@@ -40,6 +43,8 @@ _EMPTY = -1
 _BAD = -2  # a lattice point whose state is invalid
 _DENSE_MAX = 1 << 22  # lattice points for the dense index (16 MB of int32)
 TIE = 1e-6  # g's weight is 1 - TIE: equal f to the deeper node; paths stay within 1e-6 of optimal
+CLOCK_EVERY = 1024  # expansions between two reads of the clock (a read leaves compiled code: ~1 us)
+STOP_FOUND, STOP_EXHAUSTED, STOP_EXPANSIONS, STOP_TIME = 0, 1, 2, 3
 
 
 @njit(cache=True)
@@ -147,11 +152,22 @@ def _level(u, lmax):
 
 
 @njit(cache=True)
-def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, spacing, grid, out_stats):
+def past(deadline):
+    """True once time.perf_counter() exceeds ``deadline``. (Its own function: a clock read in
+    the search loop's body, an opaque call there, made every expansion 4-6 % slower.)"""
+    with numba.objmode(t="float64"):
+        t = time.perf_counter()
+    return t > deadline
+
+
+@njit(cache=True)
+def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, deadline, spacing, grid, out_stats):
     """Search from xs to xg; returns (node positions (k, 3), configurations (k, dof)).
 
-    An empty result means no path within ``max_exp`` expansions. ``out_stats`` (4,)
-    receives [expanded, generated, closest distance to the goal reached (m), success].
+    An empty result means no path: the open list ran empty, or ``max_exp`` expansions were
+    made, or the ``deadline`` passed (a time.perf_counter() value, <= 0 for none; the clock
+    is read every CLOCK_EVERY expansions). ``out_stats`` (5,) receives [expanded, generated,
+    closest distance to the goal reached (m), success, why it stopped (STOP_*)].
     ``grid``: the dense index (int32, every entry _EMPTY, :func:`dense_size` entries) or
     one entry for the hash table; the entries the search wrote are _EMPTY again on return,
     so the caller keeps it for the next query on this map (clearing 227 k entries cost
@@ -223,15 +239,23 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, s
     expanded = 0
     generated = 0
     found = False
-    while hsize > 0 and expanded < max_exp:
+    stop = STOP_EXHAUSTED
+    while hsize > 0:
+        if expanded >= max_exp:
+            stop = STOP_EXPANSIONS
+            break
         i, hsize = _pop(hf, hn, hsize)
         if closed[i]:
             continue
         closed[i] = True
         if i == 1:
             found = True
+            stop = STOP_FOUND
             break
         expanded += 1
+        if deadline > 0.0 and expanded % CLOCK_EVERY == 0 and past(deadline):
+            stop = STOP_TIME
+            break
         xi = X[i]
         dg = np.sqrt(np.sum((xi - xg) ** 2))
         if dg < best:
@@ -407,6 +431,7 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, s
     out_stats[1] = generated
     out_stats[2] = best
     out_stats[3] = 1.0 if found else 0.0
+    out_stats[4] = stop
     if dense:  # hand the index back clean
         for t in range(n_bad):
             grid[bad[t]] = _EMPTY

@@ -7,6 +7,8 @@ and the deepest level (s_max / unit).
 
 from __future__ import annotations
 
+import time
+
 import numpy as np
 
 # dense lattice indexes, all entries empty, by length: the kernel hands its index back clean,
@@ -14,26 +16,32 @@ import numpy as np
 _INDEXES: dict[int, np.ndarray] = {}
 
 
-def search(pm, M, E, xs, qs, xg, qg, *, greedy: bool, max_expansions: int):
-    """Returns (positions (k, 3), configurations (k, dof), stats dict)."""
-    from maintplan_cli.pathplan.kernels_lattice import _DENSE_MAX, _EMPTY, dense_size, lattice_search
+def search(pm, M, E, xs, qs, xg, qg, *, greedy: bool, max_expansions: int, time_limit: float = 0.0):
+    """Returns (positions (k, 3), configurations (k, dof), stats dict); ``time_limit`` in s
+    (<= 0: none). Without a path, stats["stop"] says why the search ended."""
+    from maintplan_cli.pathplan import kernels_lattice as kl
 
     fixed = pm.fixed_step
     unit = fixed if fixed > 0 else pm.s_min
     lmax = 0 if fixed > 0 else int(round(np.log2(pm.s_max / pm.s_min)))
-    stats = np.zeros(4)
-    n = dense_size(pm.shape, pm.resolution, unit)
-    if n > _DENSE_MAX:
+    stats = np.zeros(5)
+    n = kl.dense_size(pm.shape, pm.resolution, unit)
+    if n > kl._DENSE_MAX:
         n = 1  # the kernel's hash table
     # taken out while in use: an exception inside the kernel leaves it out (written to), not back
     grid = _INDEXES.pop(n, None)
     if grid is None:
-        grid = np.full(n, _EMPTY, np.int32)
+        grid = np.full(n, kl._EMPTY, np.int32)
+    deadline = time.perf_counter() + time_limit if time_limit > 0 else 0.0
     # C-contiguous float64: a strided view would be a second numba signature (a second compile)
     xs, qs, xg, qg = (np.ascontiguousarray(a, float) for a in (xs, qs, xg, qg))
-    X, Q = lattice_search(xs, qs, xg, qg, M, E, float(unit), np.asarray(pm.origin, float), lmax,
-                          0.0 if greedy else 1.0, int(max_expansions), 0.5 * pm.resolution, grid, stats)
+    X, Q = kl.lattice_search(xs, qs, xg, qg, M, E, float(unit), np.asarray(pm.origin, float), lmax,
+                             0.0 if greedy else 1.0, int(max_expansions), deadline, 0.5 * pm.resolution, grid,
+                             stats)
     if len(_INDEXES) >= 4:  # a few maps' worth (16 MB at most each)
         _INDEXES.pop(next(iter(_INDEXES)))
     _INDEXES[n] = grid
-    return X, Q, {"vertices": int(stats[0]), "generated": int(stats[1]), "closest": float(stats[2])}
+    why = {kl.STOP_EXHAUSTED: "every lattice node reachable from the start was expanded",
+           kl.STOP_EXPANSIONS: f"the expansion limit ({int(max_expansions):,}) was reached",
+           kl.STOP_TIME: f"the time limit ({time_limit:g} s) was reached"}.get(int(stats[4]), "")
+    return X, Q, {"vertices": int(stats[0]), "generated": int(stats[1]), "closest": float(stats[2]), "stop": why}

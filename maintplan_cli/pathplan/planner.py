@@ -71,7 +71,10 @@ def resolve_state(robot, pmap, value, which: str, *, q_hint=None, options: PlanO
 
             T = pose_matrix(v[:3], v[3:])
         q0 = robot.home() if q_hint is None else q_hint
-        q = robot.ik(T, q0, orientation=v.size == 7)
+        try:
+            q = robot.ik(T, q0, orientation=v.size == 7)
+        except InputError as e:  # name the query end, as the other checks do
+            raise InputError(f"--{which} {_fmt(v[:3])}: {e}") from None
     else:
         raise InputError(f"--{which}: give x,y,z (+ quaternion x,y,z,w) or {robot.dof} joint values, got {v.size}")
     tcp = q[:3] if robot.is_point else robot.fk(q)[0, :3, 3]
@@ -118,16 +121,16 @@ def plan_path(pmap, robot, start, goal, options: PlanOptions | None = None, rng:
     t0 = time.perf_counter()
     if o.planner in ("greedy", "astar"):
         X, Q, stats = lattice.search(pm, M, E, xs, qs, xg, qg, greedy=o.planner == "greedy",
-                                     max_expansions=o.max_expansions)
+                                     max_expansions=o.max_expansions, time_limit=o.time_limit)
     else:
         X, Q, stats = rrt.search(pm, M, E, mode, robot, xs, qs, xg, qg, bidirectional=o.planner == "birrt",
                                  time_limit=o.time_limit, goal_bias=o.goal_bias, rng=rng)
     t_p = time.perf_counter() - t0
     checks = int(E[5][0])
     if len(X) == 0:
-        raise NoSolution(f"{o.planner} ({o.step} step) found no path from {_fmt(xs)} to {_fmt(xg)} "
-                         f"within the limit; closest distance reached {stats['closest']:.4f} m "
-                         f"after {stats['vertices']} vertices")
+        why = stats.get("stop") or f"the time limit ({o.time_limit:g} s) was reached"
+        raise NoSolution(f"{o.planner} ({o.step} step) found no path from {_fmt(xs)} to {_fmt(xg)}: {why}; "
+                         f"closest distance reached {stats['closest']:.4f} m after {stats['vertices']} vertices")
     P = Q if mode == POINT else X
     raw_tcp = np.asarray(P, float) if mode != JOINT else robot.fk(Q)[:, :3, 3]
     t1 = time.perf_counter()

@@ -118,6 +118,26 @@ def test_no_path_reports_closest_distance():
         plan_path(closed, robot, START, GOAL, PlanOptions(planner="birrt", time_limit=0.2))
 
 
+@pytest.mark.parametrize("planner", ["astar", "greedy"])
+def test_search_planners_say_why_they_stopped(planner):
+    """Exhausted lattice, expansion limit and time limit each end the search with their own
+    reason; the clock is read every CLOCK_EVERY expansions, so a deadline already past stops
+    the search at exactly that many."""
+    from maintplan_cli.pathplan.kernels_lattice import CLOCK_EVERY
+
+    closed = wall_map(hole=False)
+    robot = load_robot("sphere:0.03")
+    o = dict(planner=planner, step="min", time_limit=0.0)
+    with pytest.raises(NoSolution, match="every lattice node reachable from the start was expanded") as e:
+        plan_path(closed, robot, START, GOAL, PlanOptions(**o))
+    exhausted = int(str(e.value).rsplit("after ", 1)[1].split()[0])
+    assert exhausted > 3 * CLOCK_EVERY
+    with pytest.raises(NoSolution, match=r"the expansion limit \(500\) was reached; .* after 500 vertices"):
+        plan_path(closed, robot, START, GOAL, PlanOptions(**{**o, "max_expansions": 500}))
+    with pytest.raises(NoSolution, match=rf"the time limit \(1e-09 s\) was reached; .* after {CLOCK_EVERY} vertices"):
+        plan_path(closed, robot, START, GOAL, PlanOptions(**{**o, "time_limit": 1e-9}))
+
+
 def test_bad_ends_name_start_goal_and_clearance(pmap):
     robot = load_robot("sphere:0.03")
     with pytest.raises(InputError, match=r"--start .* in collision: clearance"):

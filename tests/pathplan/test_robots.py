@@ -40,6 +40,14 @@ def test_ik_unreachable_is_an_input_error():
         r.ik(T, orientation=False)
 
 
+def test_unreachable_query_end_is_named():
+    from maintplan_cli.pathplan.planner import resolve_state
+    from tests.pathplan.helpers import wall_map
+
+    with pytest.raises(InputError, match=r"^--goal \(0\.79, 0\.59, 0\.59\): robot ur5: no IK solution"):
+        resolve_state(load_robot("ur5"), wall_map(), [0.79, 0.59, 0.59], "goal")
+
+
 def test_vectorised_fk_matches_single():
     r = load_robot("ur5")
     Q = np.random.default_rng(1).uniform(-3, 3, (50, 6))
