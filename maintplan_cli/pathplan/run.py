@@ -197,7 +197,7 @@ def _compile_notice(planner: str, progress) -> None:
     main = {"greedy": kernels_lattice.lattice_search, "astar": kernels_lattice.lattice_search,
             "rrt": kernels_rrt.rrt_chunk, "birrt": kernels_rrt.birrt_chunk}.get(planner)
     if uncached(kernels_robot.valid_batch, *([main] if main is not None else [])):
-        progress("first run on this machine: compiling the planning kernels (once, 20-40 s; cached afterwards)")
+        progress("first run on this machine: compiling the planning kernels (once, about a minute; cached afterwards)")
 
 
 def _join(a, b, q):
