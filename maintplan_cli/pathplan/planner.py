@@ -129,8 +129,9 @@ def plan_path(pmap, robot, start, goal, options: PlanOptions | None = None, rng:
     checks = int(E[5][0])
     if len(X) == 0:
         why = stats.get("stop") or f"the time limit ({o.time_limit:g} s) was reached"
+        hint = _branch_hint(robot, pm, qs, qg, xg, o) if mode == CARTESIAN and o.planner != "birrt" else ""
         raise NoSolution(f"{o.planner} ({o.step} step) found no path from {_fmt(xs)} to {_fmt(xg)}: {why}; "
-                         f"closest distance reached {stats['closest']:.4f} m after {stats['vertices']} vertices")
+                         f"closest distance reached {stats['closest']:.4f} m after {stats['vertices']} vertices{hint}")
     P = Q if mode == POINT else X
     raw_tcp = np.asarray(P, float) if mode != JOINT else robot.fk(Q)[:, :3, 3]
     t1 = time.perf_counter()
@@ -145,6 +146,26 @@ def plan_path(pmap, robot, start, goal, options: PlanOptions | None = None, rng:
     m.update(t_p=t_p, t_c=min(checks * per_check, t_p), t_smooth=t_smooth, t_pre=pm.t_pre,
              vertices=int(stats["vertices"]), success=True, checks=checks, raw_length=path_metrics(raw_tcp, xs, xg)["length"])
     return PlanResult(raw=raw_tcp, raw_q=np.asarray(Q, float), smoothed=S_tcp, smoothed_q=SQ, metrics=m)
+
+
+def _branch_hint(robot, pm, qs, qg, xg, o: PlanOptions) -> str:
+    """Why a Cartesian search from the start may never reach the goal: its nodes' IK is
+    warm-started from their parents, so the whole tree stays in the start's IK branch. When
+    that branch's solution at the goal collides (or fails) while the goal configuration is
+    free, say so: only a joint-space motion can change the branch."""
+    from maintplan_cli.pathplan.collision import CollisionChecker
+
+    T = robot.fk(qs)[0]
+    T[:3, 3] = xg
+    try:
+        q = robot.ik(T, qs, orientation=o.orientation)
+    except InputError:
+        return "; the start's IK branch has no solution at the goal (try --space joint or --planner birrt)"
+    cc = CollisionChecker(pm, robot, stage2=o.stage2, self_collision=o.self_collision)
+    if not cc.check(q[None])[0]:
+        return ("; in the start's IK branch the arm collides at the goal, and Cartesian search keeps that branch"
+                " (try --space joint or --planner birrt, whose trees meet in joint space)")
+    return ""
 
 
 _COST_CACHE: dict = {}

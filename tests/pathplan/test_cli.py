@@ -133,6 +133,25 @@ def test_reference_ur5_joint_space(shared_data):
     assert np.linalg.norm(res.smoothed[-1] - r.fk(np.array(pr["q_goal"]))[0, :3, 3]) <= 0.005
 
 
+def test_reference_ur5_cartesian_search_names_the_ik_branch(shared_data):
+    """The UR5 problem's start and goal lie in different wrist branches (q5 = -pi/2 and +pi/2):
+    a Cartesian search, whose IK follows each parent, stays in the start's branch, where the
+    arm collides at the goal. The no-path message says so; bi-RRT, whose trees meet in
+    joint space, solves it in Cartesian space too."""
+    from maintplan_cli.errors import NoSolution
+    from maintplan_cli.pathplan.dh import robot_from_reference
+    from maintplan_cli.pathplan.planner import PlanOptions, plan_path
+    from maintplan_cli.pathplan.world import load_reference_problem
+
+    pm, meta = load_reference_problem(shared_data / "scenes" / "bin_1cm_ur5_problem.json")
+    r, pr = robot_from_reference(meta), meta["problem"]
+    o = dict(stage2=False, self_collision=False, time_limit=0.3)
+    with pytest.raises(NoSolution, match="in the start's IK branch the arm collides at the goal"):
+        plan_path(pm, r, pr["q_start"], pr["q_goal"], PlanOptions(planner="greedy", **o))
+    res = plan_path(pm, r, pr["q_start"], pr["q_goal"], PlanOptions(planner="birrt", **o), np.random.default_rng(0))
+    np.testing.assert_allclose(res.raw_q[-1], pr["q_goal"])
+
+
 
 def test_uncached_is_true_until_the_first_compile(tmp_path, monkeypatch):
     """The first-run notice rests on numba's cache index: missing before the first call of a
