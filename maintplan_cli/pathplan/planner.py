@@ -49,12 +49,18 @@ def _fmt(p) -> str:
     return "(" + ", ".join(f"{v:.4g}" for v in np.asarray(p, float)) + ")"
 
 
-def resolve_state(robot, pmap, value, which: str, *, q_hint=None, options: PlanOptions | None = None, checker=None):
+IK_SEEDS = 16  # other IK branches tried for a TCP goal whose first solution collides
+
+
+def resolve_state(robot, pmap, value, which: str, *, q_hint=None, options: PlanOptions | None = None, checker=None,
+                  branches: bool = False):
     """A query end (TCP position, or a joint vector for an arm) -> (tcp (3,), q (dof,)).
 
     Raises InputError naming ``which`` (start/goal) when it is outside the map, in
     collision (with its clearance) or out of IK reach. ``checker``: a CollisionChecker
-    of this map and robot to reuse (callers testing many candidates).
+    of this map and robot to reuse (callers testing many candidates). ``branches``: an arm's
+    TCP end whose IK solution (warm-started from ``q_hint``) collides takes the first
+    collision-free solution from IK_SEEDS seeded restarts instead (another IK branch).
     """
     v = np.asarray(value, dtype=float).reshape(-1)
     if robot.is_point:
@@ -85,11 +91,58 @@ def resolve_state(robot, pmap, value, which: str, *, q_hint=None, options: PlanO
 
     cc = checker or CollisionChecker(pmap, robot, stage2=options.stage2 if options else True,
                                      self_collision=options.self_collision if options else True)
+    if not cc.check(q[None])[0] and branches and not robot.is_point and v.size in (3, 7):
+        alt = _free_branch(robot, T, cc, orientation=v.size == 7)
+        if alt is not None:
+            q, tcp = alt, robot.fk(alt)[0, :3, 3]
     if not cc.check(q[None])[0]:
         clear = cc.clearance(q[None])[0]
         raise InputError(f"--{which} {_fmt(tcp)} is in collision: clearance {clear:.4f} m "
                          f"(needs > 0 beyond the robot's radius; move it or use a smaller robot)")
     return tcp, q
+
+
+def _free_branch(robot, T, cc, *, orientation: bool):
+    """A collision-free IK solution of pose T from seeded restarts (a fixed generator: the same
+    solution every run), or None."""
+    seeds = np.random.default_rng(0).uniform(robot.limits[:, 0], robot.limits[:, 1], (IK_SEEDS, robot.dof))
+    for s in seeds:
+        try:
+            q = robot.ik(T, s, orientation=orientation)
+        except InputError:
+            continue
+        if cc.check(q[None])[0]:
+            return q
+    return None
+
+
+def _reconfigure_start(robot, pm, qs, qg, xg, o: PlanOptions):
+    """A Cartesian search warm-starts each node's IK from its parent, so it stays in the
+    start's IK branch. When that branch collides (or has no solution) at the goal while the
+    goal configuration, in another branch, is free, the arm first changes branch where it
+    stands: the start TCP position in the goal's branch (IK warm-started from the goal), if
+    that configuration and the joint motion to it are collision-free.
+
+    Returns (configuration to search from or None, the start's branch is blocked at the goal).
+    """
+    from maintplan_cli.pathplan.collision import CollisionChecker
+
+    cc = CollisionChecker(pm, robot, stage2=o.stage2, self_collision=o.self_collision)
+    Ts = robot.fk(qs)[0]
+    T = Ts.copy()
+    T[:3, 3] = xg
+    try:
+        if cc.check(robot.ik(T, qs, orientation=o.orientation)[None])[0]:
+            return None, False  # the start's branch reaches the goal free
+    except InputError:
+        pass
+    try:
+        q1 = robot.ik(Ts, qg, orientation=o.orientation)
+    except InputError:
+        return None, True
+    if np.allclose(q1, qs, atol=1e-6) or not cc.check_motion(np.stack((qs, q1))):
+        return None, True
+    return q1, True
 
 
 def plan_path(pmap, robot, start, goal, options: PlanOptions | None = None, rng: np.random.Generator | None = None
@@ -113,23 +166,32 @@ def plan_path(pmap, robot, start, goal, options: PlanOptions | None = None, rng:
     if mode == JOINT and o.planner in ("greedy", "astar"):
         raise UsageError("--planner greedy/astar search a Cartesian lattice: use --space cartesian or an RRT")
     xs, qs = resolve_state(robot, pm, start, "start", options=o)
-    xg, qg = resolve_state(robot, pm, goal, "goal", q_hint=qs, options=o)
-    target = robot.fk(qs)[0] if mode == CARTESIAN else None
-    M = robot_model(robot, mode, target=target, orient=o.orientation, self_collision=o.self_collision,
-                    stage2=o.stage2)
+    xg, qg = resolve_state(robot, pm, goal, "goal", q_hint=qs, options=o, branches=mode != POINT)
     E = env_tuple(pm)
     t0 = time.perf_counter()
+    # (bi-RRT needs no change of branch first: its trees meet in joint space)
+    q_from, blocked = qs, False
+    if mode == CARTESIAN and o.planner != "birrt":
+        q1, blocked = _reconfigure_start(robot, pm, qs, qg, xg, o)
+        q_from = qs if q1 is None else q1
+    target = robot.fk(q_from)[0] if mode == CARTESIAN else None
+    M = robot_model(robot, mode, target=target, orient=o.orientation, self_collision=o.self_collision,
+                    stage2=o.stage2)
     if o.planner in ("greedy", "astar"):
-        X, Q, stats = lattice.search(pm, M, E, xs, qs, xg, qg, greedy=o.planner == "greedy",
+        X, Q, stats = lattice.search(pm, M, E, xs, q_from, xg, qg, greedy=o.planner == "greedy",
                                      max_expansions=o.max_expansions, time_limit=o.time_limit)
     else:
-        X, Q, stats = rrt.search(pm, M, E, mode, robot, xs, qs, xg, qg, bidirectional=o.planner == "birrt",
+        X, Q, stats = rrt.search(pm, M, E, mode, robot, xs, q_from, xg, qg, bidirectional=o.planner == "birrt",
                                  time_limit=o.time_limit, goal_bias=o.goal_bias, rng=rng)
+    if len(X) and q_from is not qs:  # the change of branch where the arm stands comes first
+        X, Q = np.vstack((X[:1], X)), np.vstack((qs[None], Q))
     t_p = time.perf_counter() - t0
     checks = int(E[5][0])
     if len(X) == 0:
         why = stats.get("stop") or f"the time limit ({o.time_limit:g} s) was reached"
-        hint = _branch_hint(robot, pm, qs, qg, xg, o) if mode == CARTESIAN and o.planner != "birrt" else ""
+        hint = ("; in the start's IK branch the arm collides at the goal, Cartesian search keeps that branch, and no "
+                "collision-free change of branch at the start was found (try --space joint or --planner birrt, whose "
+                "trees meet in joint space)") if blocked and q_from is qs else ""
         raise NoSolution(f"{o.planner} ({o.step} step) found no path from {_fmt(xs)} to {_fmt(xg)}: {why}; "
                          f"closest distance reached {stats['closest']:.4f} m after {stats['vertices']} vertices{hint}")
     P = Q if mode == POINT else X
@@ -146,26 +208,6 @@ def plan_path(pmap, robot, start, goal, options: PlanOptions | None = None, rng:
     m.update(t_p=t_p, t_c=min(checks * per_check, t_p), t_smooth=t_smooth, t_pre=pm.t_pre,
              vertices=int(stats["vertices"]), success=True, checks=checks, raw_length=path_metrics(raw_tcp, xs, xg)["length"])
     return PlanResult(raw=raw_tcp, raw_q=np.asarray(Q, float), smoothed=S_tcp, smoothed_q=SQ, metrics=m)
-
-
-def _branch_hint(robot, pm, qs, qg, xg, o: PlanOptions) -> str:
-    """Why a Cartesian search from the start may never reach the goal: its nodes' IK is
-    warm-started from their parents, so the whole tree stays in the start's IK branch. When
-    that branch's solution at the goal collides (or fails) while the goal configuration is
-    free, say so: only a joint-space motion can change the branch."""
-    from maintplan_cli.pathplan.collision import CollisionChecker
-
-    T = robot.fk(qs)[0]
-    T[:3, 3] = xg
-    try:
-        q = robot.ik(T, qs, orientation=o.orientation)
-    except InputError:
-        return "; the start's IK branch has no solution at the goal (try --space joint or --planner birrt)"
-    cc = CollisionChecker(pm, robot, stage2=o.stage2, self_collision=o.self_collision)
-    if not cc.check(q[None])[0]:
-        return ("; in the start's IK branch the arm collides at the goal, and Cartesian search keeps that branch"
-                " (try --space joint or --planner birrt, whose trees meet in joint space)")
-    return ""
 
 
 _COST_CACHE: dict = {}

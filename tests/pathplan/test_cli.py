@@ -133,24 +133,56 @@ def test_reference_ur5_joint_space(shared_data):
     assert np.linalg.norm(res.smoothed[-1] - r.fk(np.array(pr["q_goal"]))[0, :3, 3]) <= 0.005
 
 
-def test_reference_ur5_cartesian_search_names_the_ik_branch(shared_data):
-    """The UR5 problem's start and goal lie in different wrist branches (q5 = -pi/2 and +pi/2):
-    a Cartesian search, whose IK follows each parent, stays in the start's branch, where the
-    arm collides at the goal. The no-path message says so; bi-RRT, whose trees meet in
-    joint space, solves it in Cartesian space too."""
+@pytest.mark.parametrize("planner", ["greedy", "astar", "rrt"])
+def test_reference_ur5_cartesian_search_changes_ik_branch_first(shared_data, planner, monkeypatch):
+    """The UR5 problem's start and goal lie in different wrist branches (q5 = -pi/2 and +pi/2).
+    A Cartesian search warm-starts each node's IK from its parent, so it would stay in the
+    start's branch, where the arm collides at the goal: the arm first changes branch where it
+    stands (a checked joint motion), then searches. Without that change the no-path message
+    names the branch as the reason."""
     from maintplan_cli.errors import NoSolution
+    from maintplan_cli.pathplan.collision import CollisionChecker
     from maintplan_cli.pathplan.dh import robot_from_reference
     from maintplan_cli.pathplan.planner import PlanOptions, plan_path
     from maintplan_cli.pathplan.world import load_reference_problem
 
     pm, meta = load_reference_problem(shared_data / "scenes" / "bin_1cm_ur5_problem.json")
     r, pr = robot_from_reference(meta), meta["problem"]
-    o = dict(stage2=False, self_collision=False, time_limit=0.3)
+    qs, qg = np.array(pr["q_start"]), np.array(pr["q_goal"])
+    o = PlanOptions(planner=planner, stage2=False, self_collision=False, time_limit=5.0)
+    res = plan_path(pm, r, qs, qg, o, np.random.default_rng(0))
+    np.testing.assert_allclose(res.raw_q[0], qs)
+    np.testing.assert_allclose(res.raw_q[-1], qg)
+    assert np.sign(res.raw_q[1, 4]) == np.sign(qg[4]) != np.sign(qs[4])  # the wrist's branch, at the start
+    np.testing.assert_allclose(res.raw[1], res.raw[0], atol=1e-4)  # ... where the TCP stands
+    cc = CollisionChecker(pm, r, stage2=False, self_collision=False)
+    assert cc.check_motion(res.raw_q) and cc.check_motion(res.smoothed_q)
+    if planner != "greedy":
+        return
+    # no change of branch allowed (every joint motion refused): the search fails and says why
+    monkeypatch.setattr(CollisionChecker, "check_motion", lambda self, qs, spacing=None: False)
     with pytest.raises(NoSolution, match="in the start's IK branch the arm collides at the goal"):
-        plan_path(pm, r, pr["q_start"], pr["q_goal"], PlanOptions(planner="greedy", **o))
-    res = plan_path(pm, r, pr["q_start"], pr["q_goal"], PlanOptions(planner="birrt", **o), np.random.default_rng(0))
-    np.testing.assert_allclose(res.raw_q[-1], pr["q_goal"])
+        plan_path(pm, r, qs, qg, PlanOptions(planner=planner, stage2=False, self_collision=False, time_limit=0.3))
 
+
+def test_tcp_goal_takes_a_free_ik_branch(shared_data):
+    """A TCP goal whose IK solution from the start's branch collides takes another, free one."""
+    from maintplan_cli.errors import InputError
+    from maintplan_cli.pathplan.dh import robot_from_reference
+    from maintplan_cli.pathplan.planner import PlanOptions, plan_path, resolve_state
+    from maintplan_cli.pathplan.world import load_reference_problem
+
+    pm, meta = load_reference_problem(shared_data / "scenes" / "bin_1cm_ur5_problem.json")
+    r, pr = robot_from_reference(meta), meta["problem"]
+    qs = np.array(pr["q_start"])
+    xg = r.fk(np.array(pr["q_goal"]))[0, :3, 3]
+    o = PlanOptions(planner="astar", stage2=False, self_collision=False)
+    with pytest.raises(InputError, match="--goal .* is in collision"):
+        resolve_state(r, pm, xg, "goal", q_hint=qs, options=o)
+    x, q = resolve_state(r, pm, xg, "goal", q_hint=qs, options=o, branches=True)
+    np.testing.assert_allclose(x, xg, atol=2e-4)
+    res = plan_path(pm, r, qs, xg, o)
+    assert np.linalg.norm(res.smoothed[-1] - xg) <= 0.005
 
 
 def test_uncached_is_true_until_the_first_compile(tmp_path, monkeypatch):
