@@ -217,6 +217,23 @@ def run(quick: bool = False) -> dict:
     print(f"\nUR5 joint space, bin, bi-RRT s_D: median {tu * 1e3:.2f} ms, {oku}/{n_s} ok (target <= 3 ms; "
           f"OMPL with a compiled checker: 1.2 ms per README)")
     figures["ur5_joint_bin"] = {"median_ms": tu * 1e3, "ok": oku, "runs": n_s}
+    # the same UR5 problem in Cartesian space (IK per lattice node; the start and goal lie in
+    # different wrist branches, so the arm changes branch at the start first)
+    line = []
+    for planner in ("astar", "greedy"):
+        tm_, ta_ = [], []
+        for _ in range(3 if quick else 5):
+            t, ok_m, rm_ = _ours(pm, ur5, pr["q_start"], pr["q_goal"], planner, "min", 1, time_limit=5.0)
+            tm_.append(t)
+            t, ok_a, ra_ = _ours(pm, ur5, pr["q_start"], pr["q_goal"], planner, "adaptive", 1, time_limit=5.0)
+            ta_.append(t)
+        tmu, tau = float(np.median(tm_)), float(np.median(ta_))
+        line.append(f"{planner} s_min {tmu * 1e3:.1f} ms ({rm_.metrics['vertices']} exp), s_D {tau * 1e3:.1f} ms "
+                    f"({ra_.metrics['vertices']} exp), ratio {tau / tmu:.2f}")
+        figures[f"ur5_cartesian_bin/{planner}"] = {"t_min_ms": tmu * 1e3, "t_adaptive_ms": tau * 1e3,
+                                                   "time_ratio": tau / tmu, "vertices_min": rm_.metrics["vertices"],
+                                                   "vertices_adaptive": ra_.metrics["vertices"]}
+    print("UR5 Cartesian space, bin (medians, alternating): " + "; ".join(line))
 
     for name, (pm, meta) in maps.items():
         res = run_benchmark(pm, robot, meta["start"], meta["goal"], runs_search=3 if quick else 5,
