@@ -58,7 +58,10 @@ $(OUT)/report.html: $(OUT)/program.mpl
 lint: $(STAMP)
 	$(BIN)/ruff check maintplan_cli tests
 
+# the kernels compile once, one family per process, before the test workers start: left to
+# them, each worker compiled the same planners again (a cold run: 115-120 s of compilation each)
 test: $(STAMP) lint
+	$(BIN)/maintplan warmup
 	$(BIN)/python -m pytest -n auto --durations=15
 
 bench: $(BENCH_STAMP)

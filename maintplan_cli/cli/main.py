@@ -29,6 +29,7 @@ COMMAND_MODULES = [
     "compile_dsl",
     "run",
     "batch",
+    "warmup",
 ]
 
 app = typer.Typer(

@@ -1,0 +1,131 @@
+"""Compile every numba kernel once, in parallel processes, before the first real run.
+
+A fresh install (or an edit to a kernel module, which starts a new cache directory, see
+:mod:`maintplan_cli.jit`) compiles the kernels at their first call: about two minutes of
+one core for all of them. Left to the test workers, each compiled the same planners again
+(lattice search, RRT and RRT-Connect, the batch checks: 115-120 s of compilation in each of
+two pytest-xdist workers on a cold cache). :func:`warm` instead runs small real workloads,
+one kernel family per process, in two stages so that no family compiles what another is
+compiling: first the shared robot kernels (FK/IK, batch and motion checks, smoothing) beside
+the sequencing, fusion and DSL ones; then the three planner kernels, each in its own process,
+which find their robot callees in the cache. On a warm cache every job only loads.
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from concurrent.futures import ProcessPoolExecutor
+from multiprocessing import get_context
+
+
+def _tiny_map():
+    """A 0.6 m box at 2 cm voxels with a wall that has a hole: every planner finds a path."""
+    import numpy as np
+
+    from maintplan_cli.pathplan.world import build_map
+
+    occ = np.zeros((30, 30, 30), bool)
+    occ[14:16] = True
+    occ[14:16, 11:19, 11:19] = False
+    return build_map(occ, [0.0, 0.0, 0.0], 0.02, s_max=0.16, rho_limit=0.02, max_depth=3)
+
+
+def _robot() -> None:
+    """FK, IK, the batch and motion checks and smoothing, for a point robot and an arm."""
+    import numpy as np
+
+    from maintplan_cli.pathplan import smoothing
+    from maintplan_cli.pathplan.collision import CollisionChecker
+    from maintplan_cli.pathplan.model import CARTESIAN, POINT, env_tuple, robot_model
+    from maintplan_cli.pathplan.planner import _check_cost
+    from maintplan_cli.pathplan.robots import load_robot
+
+    pm = _tiny_map()
+    E = env_tuple(pm)
+    rng = np.random.default_rng(0)
+    for spec, mode in (("sphere:0.03", POINT), ("ur5", CARTESIAN)):
+        robot = load_robot(spec)
+        q0 = np.full(3, 0.1) if robot.is_point else robot.home()
+        Q = np.stack([q0, q0 + 0.01, q0 + 0.02])
+        if not robot.is_point:
+            robot.ik(robot.fk(Q[1])[0], q0)
+        cc = CollisionChecker(pm, robot, stage2=True, self_collision=True)
+        cc.check(Q), cc.check_motion(Q), cc.clearance(Q)
+        M = robot_model(robot, mode, target=None if robot.is_point else robot.fk(q0)[0])
+        smoothing.smooth(Q, M, E, pm.resolution, rng)
+        smoothing.densify(Q, M, pm.resolution)
+        _check_cost(M, E, Q)
+
+
+def _planner(name: str) -> None:
+    import numpy as np
+
+    from maintplan_cli.errors import NoSolution
+    from maintplan_cli.pathplan.planner import PlanOptions, plan_path
+    from maintplan_cli.pathplan.robots import load_robot
+
+    try:  # (the point robot's kernel signature is the arms' too: one compilation serves both)
+        plan_path(_tiny_map(), load_robot("sphere:0.03"), [0.1, 0.3, 0.3], [0.5, 0.3, 0.3],
+                  PlanOptions(planner=name, time_limit=5.0), np.random.default_rng(0))
+    except NoSolution:
+        pass
+
+
+def _lattice() -> None:
+    _planner("astar")
+
+
+def _rrt() -> None:
+    _planner("rrt")
+
+
+def _birrt() -> None:
+    _planner("birrt")
+
+
+def _stages() -> None:
+    """Sequencing (DP, local search, nearest neighbour, A*), the fusion filter, the DSL parser."""
+    from maintplan_cli.dsl.parse import warm_up as dsl_warm
+    from maintplan_cli.fuse._kernels import warm_up as fuse_warm
+    from maintplan_cli.sequence.solve import _load_local_search, warm_up
+
+    warm_up("auto")
+    warm_up("astar")
+    _load_local_search()
+    fuse_warm()
+    dsl_warm()
+
+
+JOBS = {"robot": _robot, "stages": _stages, "lattice": _lattice, "birrt": _birrt, "rrt": _rrt}
+# stage 1 compiles what the planners of stage 2 call; within a stage the jobs share nothing
+STAGES = (("robot", "stages"), ("lattice", "birrt", "rrt"))
+
+
+def _run(name: str) -> tuple[str, float]:
+    t = time.perf_counter()
+    JOBS[name]()
+    return name, time.perf_counter() - t
+
+
+def warm(jobs=None, workers: int | None = None, progress=None) -> dict[str, float]:
+    """Run the warm-up jobs (all by default), ``workers`` processes at a time (the CPU count);
+    returns each job's seconds. ``progress(name, seconds)`` is called as each one ends."""
+    from maintplan_cli.errors import UsageError
+
+    chosen = list(JOBS) if not jobs else list(jobs)
+    unknown = [j for j in chosen if j not in JOBS]
+    if unknown:
+        raise UsageError(f"warmup: unknown job {unknown[0]!r} (known: {', '.join(JOBS)})")
+    workers = max(1, workers or os.cpu_count() or 1)
+    done: dict[str, float] = {}
+    # spawned, not forked: each job starts from a clean interpreter (numba and the map state
+    # of the parent are not copied); the cache directory comes with the environment
+    with ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn")) as pool:
+        for stage in STAGES:
+            names = [n for n in stage if n in chosen]
+            for name, dt in pool.map(_run, names):
+                done[name] = dt
+                if progress is not None:
+                    progress(name, dt)
+    return done
