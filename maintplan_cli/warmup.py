@@ -38,7 +38,6 @@ def _robot() -> None:
     from maintplan_cli.pathplan import smoothing
     from maintplan_cli.pathplan.collision import CollisionChecker
     from maintplan_cli.pathplan.model import CARTESIAN, POINT, env_tuple, robot_model
-    from maintplan_cli.pathplan.planner import _check_cost
     from maintplan_cli.pathplan.robots import load_robot
 
     pm = _tiny_map()
@@ -55,7 +54,6 @@ def _robot() -> None:
         M = robot_model(robot, mode, target=None if robot.is_point else robot.fk(q0)[0])
         smoothing.smooth(Q, M, E, pm.resolution, rng)
         smoothing.densify(Q, M, pm.resolution)
-        _check_cost(M, E, Q)
 
 
 def _planner(name: str) -> None:
@@ -88,11 +86,10 @@ def _stages() -> None:
     """Sequencing (DP, local search, nearest neighbour, A*), the fusion filter, the DSL parser."""
     from maintplan_cli.dsl.parse import warm_up as dsl_warm
     from maintplan_cli.fuse._kernels import warm_up as fuse_warm
-    from maintplan_cli.sequence.solve import _load_local_search, warm_up
+    from maintplan_cli.sequence.solve import warm_up
 
-    warm_up("auto")
-    warm_up("astar")
-    _load_local_search()
+    for solver in ("auto", "astar-mst", "ls"):  # (the A* family: one kernel, the heuristic an argument)
+        warm_up(solver)
     fuse_warm()
     dsl_warm()
 
