@@ -91,7 +91,7 @@ def resolve_state(robot, pmap, value, which: str, *, q_hint=None, options: PlanO
 
     cc = checker or CollisionChecker(pmap, robot, stage2=options.stage2 if options else True,
                                      self_collision=options.self_collision if options else True)
-    if not cc.check(q[None])[0] and branches and not robot.is_point and v.size in (3, 7):
+    if branches and not robot.is_point and v.size in (3, 7) and not cc.check(q[None])[0]:
         alt = _free_branch(robot, T, cc, orientation=v.size == 7)
         if alt is not None:
             q, tcp = alt, robot.fk(alt)[0, :3, 3]
