@@ -92,7 +92,7 @@ def resolve_state(robot, pmap, value, which: str, *, q_hint=None, options: PlanO
     cc = checker or CollisionChecker(pmap, robot, stage2=options.stage2 if options else True,
                                      self_collision=options.self_collision if options else True)
     if branches and not robot.is_point and v.size in (3, 7) and not cc.check(q[None])[0]:
-        alt = _free_branch(robot, T, cc, orientation=v.size == 7)
+        alt = _free_branch(robot, T, cc, q, orientation=v.size == 7)
         if alt is not None:
             q, tcp = alt, robot.fk(alt)[0, :3, 3]
     if not cc.check(q[None])[0]:
@@ -102,18 +102,25 @@ def resolve_state(robot, pmap, value, which: str, *, q_hint=None, options: PlanO
     return tcp, q
 
 
-def _free_branch(robot, T, cc, *, orientation: bool):
-    """A collision-free IK solution of pose T from seeded restarts (a fixed generator: the same
-    solution every run), or None."""
+def _free_branch(robot, T, cc, q_near, *, orientation: bool):
+    """The collision-free IK solution of pose T nearest to ``q_near`` (joint distance weighted
+    by the joints' lever arms, so metres of robot motion) among seeded restarts (a fixed
+    generator: the same answer every run), or None. The nearest, not the first: a distant
+    branch would make the arm's change of branch at the start a large sweep."""
     seeds = np.random.default_rng(0).uniform(robot.limits[:, 0], robot.limits[:, 1], (IK_SEEDS, robot.dof))
+    sols = []
     for s in seeds:
         try:
-            q = robot.ik(T, s, orientation=orientation)
+            sols.append(robot.ik(T, s, orientation=orientation))
         except InputError:
             continue
-        if cc.check(q[None])[0]:
-            return q
-    return None
+    if not sols:
+        return None
+    Q = np.stack(sols)
+    Q = Q[cc.check(Q)]
+    if not len(Q):
+        return None
+    return Q[int(np.argmin(np.abs(Q - q_near) @ robot.lever_arms()))]
 
 
 def _reconfigure_start(robot, pm, qs, qg, xg, o: PlanOptions):
