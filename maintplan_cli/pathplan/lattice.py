@@ -41,7 +41,9 @@ def search(pm, M, E, xs, qs, xg, qg, *, greedy: bool, max_expansions: int, time_
     if len(_INDEXES) >= 4:  # a few maps' worth (16 MB at most each)
         _INDEXES.pop(next(iter(_INDEXES)))
     _INDEXES[n] = grid
-    why = {kl.STOP_EXHAUSTED: "every lattice node reachable from the start was expanded",
-           kl.STOP_EXPANSIONS: f"the expansion limit ({int(max_expansions):,}) was reached",
-           kl.STOP_TIME: f"the time limit ({time_limit:g} s) was reached"}.get(int(stats[4]), "")
+    why = ""
+    if len(X) == 0:  # (worded only when there is no path)
+        why = {kl.STOP_EXHAUSTED: "every lattice node reachable from the start was expanded",
+               kl.STOP_EXPANSIONS: f"the expansion limit ({int(max_expansions):,}) was reached",
+               kl.STOP_TIME: f"the time limit ({time_limit:g} s) was reached"}.get(int(stats[4]), "")
     return X, Q, {"vertices": int(stats[0]), "generated": int(stats[1]), "closest": float(stats[2]), "stop": why}

@@ -59,8 +59,8 @@ def resolve_state(robot, pmap, value, which: str, *, q_hint=None, options: PlanO
     Raises InputError naming ``which`` (start/goal) when it is outside the map, in
     collision (with its clearance) or out of IK reach. ``checker``: a CollisionChecker
     of this map and robot to reuse (callers testing many candidates). ``branches``: an arm's
-    TCP end whose IK solution (warm-started from ``q_hint``) collides takes the first
-    collision-free solution from IK_SEEDS seeded restarts instead (another IK branch).
+    TCP end whose IK solution (warm-started from ``q_hint``) collides takes the collision-free
+    solution nearest to it from IK_SEEDS seeded restarts instead (another IK branch).
     """
     v = np.asarray(value, dtype=float).reshape(-1)
     if robot.is_point:
@@ -91,11 +91,12 @@ def resolve_state(robot, pmap, value, which: str, *, q_hint=None, options: PlanO
 
     cc = checker or CollisionChecker(pmap, robot, stage2=options.stage2 if options else True,
                                      self_collision=options.self_collision if options else True)
-    if branches and not robot.is_point and v.size in (3, 7) and not cc.check(q[None])[0]:
+    free = cc.check(q[None])[0]
+    if not free and branches and not robot.is_point and v.size in (3, 7):
         alt = _free_branch(robot, T, cc, q, orientation=v.size == 7)
-        if alt is not None:
-            q, tcp = alt, robot.fk(alt)[0, :3, 3]
-    if not cc.check(q[None])[0]:
+        if alt is not None:  # (checked free by _free_branch)
+            q, tcp, free = alt, robot.fk(alt)[0, :3, 3], True
+    if not free:
         clear = cc.clearance(q[None])[0]
         raise InputError(f"--{which} {_fmt(tcp)} is in collision: clearance {clear:.4f} m "
                          f"(needs > 0 beyond the robot's radius; move it or use a smaller robot)")
@@ -123,18 +124,16 @@ def _free_branch(robot, T, cc, q_near, *, orientation: bool):
     return Q[int(np.argmin(np.abs(Q - q_near) @ robot.lever_arms()))]
 
 
-def _reconfigure_start(robot, pm, qs, qg, xg, o: PlanOptions):
+def _reconfigure_start(robot, cc, qs, qg, xg, o: PlanOptions):
     """A Cartesian search warm-starts each node's IK from its parent, so it stays in the
     start's IK branch. When that branch collides (or has no solution) at the goal while the
     goal configuration, in another branch, is free, the arm first changes branch where it
     stands: the start TCP position in the goal's branch (IK warm-started from the goal), if
     that configuration and the joint motion to it are collision-free.
 
-    Returns (configuration to search from or None, the start's branch is blocked at the goal).
+    ``cc``: the query's CollisionChecker. Returns (configuration to search from or None, the
+    start's branch is blocked at the goal).
     """
-    from maintplan_cli.pathplan.collision import CollisionChecker
-
-    cc = CollisionChecker(pm, robot, stage2=o.stage2, self_collision=o.self_collision)
     Ts = robot.fk(qs)[0]
     T = Ts.copy()
     T[:3, 3] = xg
@@ -172,8 +171,12 @@ def plan_path(pmap, robot, start, goal, options: PlanOptions | None = None, rng:
     mode = POINT if robot.is_point else (JOINT if o.space == "joint" else CARTESIAN)
     if mode == JOINT and o.planner in ("greedy", "astar"):
         raise UsageError("--planner greedy/astar search a Cartesian lattice: use --space cartesian or an RRT")
-    xs, qs = resolve_state(robot, pm, start, "start", options=o)
-    xg, qg = resolve_state(robot, pm, goal, "goal", q_hint=qs, options=o, branches=mode != POINT)
+    from maintplan_cli.pathplan.collision import CollisionChecker
+
+    cc = CollisionChecker(pm, robot, stage2=o.stage2, self_collision=o.self_collision)  # (one per query)
+    xs, qs = resolve_state(robot, pm, start, "start", options=o, checker=cc)
+    xg, qg = resolve_state(robot, pm, goal, "goal", q_hint=qs, options=o, checker=cc, branches=mode != POINT)
+
     def model(q):
         return robot_model(robot, mode, target=robot.fk(q)[0] if mode == CARTESIAN else None, orient=o.orientation,
                            self_collision=o.self_collision, stage2=o.stage2)
@@ -184,7 +187,7 @@ def plan_path(pmap, robot, start, goal, options: PlanOptions | None = None, rng:
     # (bi-RRT needs no change of branch first: its trees meet in joint space)
     q_from, blocked = qs, False
     if mode == CARTESIAN and o.planner != "birrt":
-        q1, blocked = _reconfigure_start(robot, pm, qs, qg, xg, o)
+        q1, blocked = _reconfigure_start(robot, cc, qs, qg, xg, o)
         if q1 is not None:
             q_from = q1
             M = model(q1)
