@@ -1,14 +1,20 @@
 """Large numpy arrays embedded in an artifact: zlib-compressed, base64, exact.
 
-An ``EncodedArray`` keeps the artifact a single text file while storing a 256^3
-voxel grid in a few hundred kilobytes. Compression is deterministic (fixed level),
-so equal arrays give byte-identical artifacts.
+The one codec of the artifacts. An ``EncodedArray`` keeps the artifact a single text
+file while storing a 256^3 voxel grid in a few hundred kilobytes. The payload is one
+zlib stream of the C-order little-endian bytes (bool as uint8 0/1), or the plain bytes
+when zlib does not pay. Large payloads are deflated in chunks on several threads (zlib
+releases the GIL), as pigz does: each chunk is raw deflate ended by a sync flush, the
+last one by a final block, behind one zlib header and the adler-32 of the whole; a
+payload of one chunk is exactly what ``zlib.compress`` gives. Output depends only on
+the array (fixed chunk size and level), so equal arrays give byte-identical artifacts.
 """
 
 from __future__ import annotations
 
 import base64
 import zlib
+from concurrent.futures import ThreadPoolExecutor
 from typing import Literal
 
 import numpy as np
@@ -20,11 +26,10 @@ _DTYPES = {"bool", "uint8", "int8", "uint16", "int16", "uint32", "int32", "int64
 # zlib level 6 is the usual speed/size balance; level 1 is ~3x faster on 256^3 grids
 # and only ~10 % larger, which matters for the 0.5 s read/write target.
 _LEVEL = 1
-
+_CHUNK = 1 << 23  # 8 MiB per thread task
 
 # an array whose first _PROBE bytes do not shrink below _WORTH of their size is stored
-# uncompressed: zlib runs at ~35 MB/s on incompressible float data (a relation graph's
-# 10,000 unit directions: 7 ms to encode, 2.4 ms to decode, for 4 % smaller)
+# uncompressed: zlib runs at ~35 MB/s on incompressible float data
 _PROBE = 1 << 14
 _WORTH = 0.9
 
@@ -53,38 +58,75 @@ class EncodedArray(Strict):
         return v
 
     def to_numpy(self) -> np.ndarray:
-        """Decode; raises ValueError when the payload does not match dtype and shape."""
-        try:
-            raw = base64.b64decode(self.data.encode("ascii"), validate=True)
-            if self.encoding == "zlib+base64":
-                raw = zlib.decompress(raw)
-        except Exception as exc:  # binascii.Error, zlib.error
-            raise ValueError(f"array payload is corrupt ({exc})") from None
-        dt = np.dtype(self.dtype).newbyteorder("<")
-        expected = int(np.prod(self.shape, dtype=np.int64)) * dt.itemsize
-        if len(raw) != expected:
-            raise ValueError(f"array payload has {len(raw)} bytes, shape {self.shape} needs {expected}")
-        arr = np.frombuffer(raw, dtype=dt).reshape(self.shape)
-        return arr.astype(dt.newbyteorder("="), copy=True)
+        """Decode into a new, writeable array; raises ValueError when the payload does not match."""
+        return decode_array(self).copy()
+
+
+def _deflate(view: memoryview, last: bool) -> bytes:
+    c = zlib.compressobj(_LEVEL, zlib.DEFLATED, -15)
+    return c.compress(view) + c.flush(zlib.Z_FINISH if last else zlib.Z_SYNC_FLUSH)
+
+
+def _zlib_stream(buf: memoryview, pool: ThreadPoolExecutor | None) -> bytes:
+    """One zlib stream of ``buf``; chunk-wise on ``pool`` when it is longer than one chunk."""
+    n = len(buf)
+    if pool is None or n <= _CHUNK:
+        return zlib.compress(buf, _LEVEL)
+    starts = list(range(0, n, _CHUNK))
+    check = pool.submit(zlib.adler32, buf)  # overlaps with the deflate tasks
+    parts = list(pool.map(lambda s: _deflate(buf[s:s + _CHUNK], s + _CHUNK >= n), starts))
+    return b"\x78\x01" + b"".join(parts) + check.result().to_bytes(4, "big")
+
+
+def _bytes_view(arr: np.ndarray) -> memoryview:
+    a = np.ascontiguousarray(arr)
+    if a.dtype == np.bool_:
+        a = a.view(np.uint8)
+    elif a.dtype.byteorder == ">":
+        a = a.astype(a.dtype.newbyteorder("<"))
+    return memoryview(a.reshape(-1)).cast("B")
+
+
+def _encode(arr: np.ndarray, pool: ThreadPoolExecutor | None, probe: bool) -> EncodedArray:
+    name = "bool" if arr.dtype == np.bool_ else arr.dtype.name
+    buf = _bytes_view(arr)
+    head = buf[:_PROBE]
+    if probe and len(buf) > _PROBE and len(zlib.compress(head, _LEVEL)) > _WORTH * len(head):
+        return EncodedArray(encoding="base64", dtype=name, shape=list(arr.shape),
+                            data=base64.b64encode(buf).decode("ascii"))
+    return EncodedArray(dtype=name, shape=list(arr.shape),
+                        data=base64.b64encode(_zlib_stream(buf, pool)).decode("ascii"))
 
 
 def encode_array(arr: np.ndarray) -> EncodedArray:
-    """Encode an array exactly (dtype and shape kept)."""
-    a = np.ascontiguousarray(arr)
-    if a.dtype == np.bool_:
-        payload = a.astype(np.uint8).tobytes()
-        name = "bool"
-    else:
-        name = a.dtype.name
-        payload = a.astype(a.dtype.newbyteorder("<"), copy=False).tobytes()
-    head = payload[:_PROBE]
-    if len(payload) > _PROBE and len(zlib.compress(head, _LEVEL)) > _WORTH * len(head):
-        return EncodedArray(encoding="base64", dtype=name, shape=list(a.shape),
-                            data=base64.b64encode(payload).decode("ascii"))
-    comp = zlib.compress(payload, _LEVEL)
-    return EncodedArray(dtype=name, shape=list(a.shape), data=base64.b64encode(comp).decode("ascii"))
+    """Encode an array exactly (dtype and shape kept); incompressible data is stored plain."""
+    return _encode(np.asarray(arr), None, probe=True)
+
+
+def encode_arrays(*arrays: np.ndarray) -> list[EncodedArray]:
+    """Encode large arrays (voxel grids) exactly, deflating each on several threads; always zlib."""
+    with ThreadPoolExecutor(max_workers=3) as pool:
+        return [_encode(np.asarray(a), pool, probe=False) for a in arrays]
 
 
 def decode_array(enc: EncodedArray) -> np.ndarray:
-    arr = enc.to_numpy()
-    return arr
+    """Decode without extra copies; the result may be read-only (copy before writing).
+
+    Raises ValueError when the payload is corrupt or does not match dtype and shape.
+    """
+    try:
+        raw = base64.b64decode(enc.data.encode("ascii"), validate=True)
+        if enc.encoding == "zlib+base64":
+            raw = zlib.decompress(raw)
+    except Exception as exc:  # binascii.Error, zlib.error
+        raise ValueError(f"array payload is corrupt ({exc})") from None
+    dt = np.dtype(np.uint8 if enc.dtype == "bool" else enc.dtype).newbyteorder("<")
+    expected = int(np.prod(enc.shape, dtype=np.int64)) * dt.itemsize
+    if len(raw) != expected:
+        raise ValueError(f"array payload has {len(raw)} bytes, shape {enc.shape} needs {expected}")
+    arr = np.frombuffer(raw, dtype=dt).reshape(enc.shape)
+    if enc.dtype == "bool":
+        if arr.size and arr.max() > 1:
+            raise ValueError("bool array payload holds values other than 0 and 1")
+        return arr.view(np.bool_)
+    return arr if dt.isnative else arr.astype(dt.newbyteorder("="))

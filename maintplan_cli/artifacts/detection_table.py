@@ -10,14 +10,14 @@ from __future__ import annotations
 
 import numpy as np
 
-from maintplan_cli.artifacts.arrays import decode_array, encode_array
+from maintplan_cli.artifacts.arrays import encode_array
 from maintplan_cli.artifacts.detections import DetectionTable, FrameColumns
 from maintplan_cli.errors import ArtifactError
 
 
 def _column(enc, name: str, where: str, shape: tuple, dtype) -> np.ndarray:
     try:
-        arr = decode_array(enc)
+        arr = enc.to_numpy()
     except ValueError as exc:
         raise ArtifactError(f"{where}: data.table.{name}: {exc}") from None
     if arr.ndim != len(shape) or any(s is not None and a != s for a, s in zip(arr.shape, shape)):

@@ -330,15 +330,25 @@ _FILE_MODE = _umask_mode()
 
 
 def atomic_write_text(path: str | Path, text: str, *, forbid: list[Path] | None = None) -> None:
-    """Write ``text`` to ``path`` via a temporary file beside it and a rename.
+    """Write ``text`` (UTF-8, ``\\n`` line ends) atomically; ``-`` writes to stdout.
 
-    ``-`` writes to stdout. ``forbid`` lists files that must never be overwritten
-    (the inputs of the artifact).
+    See :func:`atomic_write_bytes` for ``forbid`` and the guarantees.
     """
     if str(path) == STDIO:
         sys.stdout.write(text)
         sys.stdout.flush()
         return
+    atomic_write_bytes(path, text.encode("utf-8"), forbid=forbid)
+
+
+def atomic_write_bytes(path: str | Path, payload: bytes, *, forbid: list[Path] | None = None) -> None:
+    """Write ``payload`` to ``path`` via a temporary file beside it and a rename.
+
+    The one atomic writer: a reader sees the old file or the new one, never part of
+    one, and an interrupted write leaves no file behind. The file gets the mode
+    ``open()`` would give (0o666 less the umask), not ``mkstemp``'s 0o600.
+    ``forbid`` lists files that must never be overwritten (the inputs of the artifact).
+    """
     target = Path(path)
     if target.exists() and target.is_dir():
         raise InputError(f"{target}: is a folder (give a file name for the output)")
@@ -351,32 +361,9 @@ def atomic_write_text(path: str | Path, text: str, *, forbid: list[Path] | None 
         raise InputError(f"{target}: folder {parent} does not exist (create it first)")
     fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=parent)
     try:
-        os.fchmod(fd, _FILE_MODE)  # the mode open() would give, not mkstemp's 0600
-        with open(fd, "w", encoding="utf-8", newline="\n") as fh:
-            fh.write(text)
-        os.replace(tmp, resolved)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
-
-
-def atomic_write_bytes(path: str | Path, payload: bytes, *, forbid: list[Path] | None = None) -> None:
-    """Binary twin of :func:`atomic_write_text` (PNG, GLB, npy, binvox)."""
-    target = Path(path)
-    resolved = target.resolve()
-    for f in forbid or []:
-        if f.exists() and resolved == Path(f).resolve():
-            raise InputError(f"{target}: is one of this run's inputs; refusing to overwrite it (choose another -o)")
-    if not resolved.parent.exists():
-        raise InputError(f"{target}: folder {resolved.parent} does not exist (create it first)")
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=resolved.parent)
-    try:
+        os.fchmod(fd, _FILE_MODE)
         with os.fdopen(fd, "wb") as fh:
             fh.write(payload)
-        os.chmod(tmp, _FILE_MODE)
         os.replace(tmp, resolved)
     except BaseException:
         try:

@@ -161,12 +161,12 @@ class VoxelGrid:
     @classmethod
     def from_artifact(cls, art) -> VoxelGrid:
         """From a ``VoxelMap`` artifact (or its ``data``)."""
-        from maintplan_cli.mapping.codec import decode_fast
+        from maintplan_cli.artifacts.arrays import decode_array
 
         d = getattr(art, "data", art)
         try:
-            lo = decode_fast(d.log_odds)
-            kn = decode_fast(d.known)
+            lo = decode_array(d.log_odds)
+            kn = decode_array(d.known)
         except ValueError as exc:
             raise InputError(f"voxelmap: {exc} (regenerate the map)") from None
         if lo.dtype != np.float32 or kn.dtype != np.bool_:
@@ -185,8 +185,8 @@ class VoxelGrid:
 
     def to_data(self):
         """The ``VoxelMapData`` of this grid (counts filled in)."""
+        from maintplan_cli.artifacts.arrays import encode_arrays
         from maintplan_cli.artifacts.voxelmap import VoxelMapData
-        from maintplan_cli.mapping.codec import encode_arrays
 
         lo, kn = encode_arrays(self.log_odds, self.known)
         return VoxelMapData(origin=[float(x) for x in self.origin], resolution=self.resolution,

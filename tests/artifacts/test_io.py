@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import base64
 import json
+import zlib
 
 import numpy as np
 import pytest
 
-from maintplan_cli.artifacts.arrays import decode_array, encode_array
+from maintplan_cli.artifacts.arrays import decode_array, encode_array, encode_arrays
 from maintplan_cli.artifacts.io import check_inputs, read_artifact, refs, write_artifact
 from maintplan_cli.artifacts.mpset import MPSet
 from maintplan_cli.errors import ArtifactError, InputError
@@ -124,17 +126,21 @@ def test_encoded_arrays_exact(dtype):
 
 def test_incompressible_arrays_are_stored_plain_and_read_back_exactly():
     """Random floats skip zlib (it would cost ~10x the encode time for ~4 %); a grid still compresses."""
-    from maintplan_cli.mapping.codec import decode_fast
-
     noise = np.random.default_rng(1).normal(size=(4000, 3))
     enc = encode_array(noise)
     assert enc.encoding == "base64" and np.array_equal(decode_array(enc), noise)
-    assert np.array_equal(decode_fast(enc), noise)
+    assert np.array_equal(enc.to_numpy(), noise) and enc.to_numpy().flags.writeable
     grid = np.zeros((64, 64, 64), np.uint8)
     grid[10:20] = 1
     enc = encode_array(grid)
     assert enc.encoding == "zlib+base64" and len(enc.data) < grid.size // 10
     assert np.array_equal(decode_array(enc), grid)
+    big = np.zeros((300, 200, 150), np.float64)  # 72 MB: several chunks deflated in parallel, one stream
+    big[::7] = 1.5
+    (par,) = encode_arrays(big)
+    assert np.array_equal(decode_array(par), big) and zlib.decompress(base64.b64decode(par.data)) == big.tobytes()
+    small = np.arange(1000, dtype=np.int32).reshape(10, 100)
+    assert encode_arrays(small)[0] == encode_array(small)  # one chunk: the same bytes as zlib.compress
     bad = enc.model_copy(update={"encoding": "base64"})  # a compressed payload read as plain
     with pytest.raises(ValueError, match="bytes"):
         bad.to_numpy()
