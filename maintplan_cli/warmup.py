@@ -36,9 +36,9 @@ def _robot() -> None:
     import numpy as np
 
     from maintplan_cli.pathplan import smoothing
-    from maintplan_cli.pathplan.collision import CollisionChecker
-    from maintplan_cli.pathplan.model import CARTESIAN, POINT, env_tuple, robot_model
-    from maintplan_cli.pathplan.robots import load_robot
+    from maintplan_cli.robots.collision import CollisionChecker
+    from maintplan_cli.robots.load import load_robot
+    from maintplan_cli.robots.pack import CARTESIAN, POINT, env_tuple, robot_model
 
     pm = _tiny_map()
     E = env_tuple(pm)
@@ -61,7 +61,7 @@ def _planner(name: str) -> None:
 
     from maintplan_cli.errors import NoSolution
     from maintplan_cli.pathplan.planner import PlanOptions, plan_path
-    from maintplan_cli.pathplan.robots import load_robot
+    from maintplan_cli.robots.load import load_robot
 
     try:  # (the point robot's kernel signature is the arms' too: one compilation serves both)
         plan_path(_tiny_map(), load_robot("sphere:0.03"), [0.1, 0.3, 0.3], [0.5, 0.3, 0.3],

@@ -3,8 +3,8 @@
 The one place where the DSL meets the path planner's models: the map is read with
 the mapping stage's :class:`~maintplan_cli.mapping.grid.VoxelGrid`, its clearance
 field and the robot's kinematics and validity check come from ``pathplan``
-(:func:`~maintplan_cli.pathplan.robots.load_robot` and its IK,
-:class:`~maintplan_cli.pathplan.collision.CollisionChecker`: the planners' two-stage
+(:func:`~maintplan_cli.robots.load.load_robot` and its IK,
+:class:`~maintplan_cli.robots.collision.CollisionChecker`: the planners' two-stage
 sphere/box check). A TCP point is *unreachable* when it lies outside the map or no IK
 solution within the joint limits reaches it, in *collision* when the robot (a sphere
 of radius R for ``sphere:R``, the arm's spheres and boxes otherwise) overlaps an
@@ -51,9 +51,9 @@ class Replayer:
     def __init__(self, map_path, robot_spec: str, base: np.ndarray | None = None, unknown: str = "occupied",
                  contact_radius: float = CONTACT_RADIUS) -> None:
         from maintplan_cli.mapping.grid import VoxelGrid
-        from maintplan_cli.pathplan.collision import CollisionChecker
-        from maintplan_cli.pathplan.robots import load_robot
         from maintplan_cli.pathplan.world import build_map
+        from maintplan_cli.robots.collision import CollisionChecker
+        from maintplan_cli.robots.load import load_robot
 
         grid = VoxelGrid.load(map_path)
         self.pmap = build_map(grid.occupied(unknown), grid.origin, grid.resolution, source=str(map_path))

@@ -3,7 +3,7 @@
 The tool centre point must reach the approach point (world frame) with the tool axis
 pointing into the part, i.e. the TCP z axis along ``-direction``; the roll about that
 axis is free, so four rolls are tried. Kinematics come from the pathplan stage
-(``maintplan_cli.pathplan.robots.load_robot``: DH tables, URDF, built-in UR5/Panda).
+(``maintplan_cli.robots.load.load_robot``: DH tables, URDF, built-in UR5/Panda).
 A point robot (``sphere:R``) reaches every point of the scene's workspace box.
 """
 
@@ -63,9 +63,9 @@ def reach_checker(scene) -> Reach:
     if scene is None:
         return Reach(None, None, "not checked (no scene given)")
     ws = (np.asarray(scene.workspace.min, dtype=float), np.asarray(scene.workspace.max, dtype=float))
-    from maintplan_cli.pathplan.robots import load_robot
+    from maintplan_cli.robots.load import load_robot
 
     robot = load_robot(scene.robot, base=scene.base.matrix())
     if getattr(robot, "is_point", False):
         return Reach(robot, ws, f"workspace box only (point robot {scene.robot})")
-    return Reach(robot, ws, f"IK of {robot.name} (pathplan.robots), 4 tool rolls, inside the workspace box")
+    return Reach(robot, ws, f"IK of {robot.name} (maintplan_cli.robots), 4 tool rolls, inside the workspace box")

@@ -35,8 +35,8 @@ import numba
 import numpy as np
 from numba import njit
 
-from maintplan_cli.pathplan.kernels_ik import realize
-from maintplan_cli.pathplan.kernels_robot import _edge_point, clearance_at, edge_ok, step_at
+from maintplan_cli.robots.kernels_ik import realize
+from maintplan_cli.robots.kernels_robot import _edge_point, clearance_at, edge_ok, step_at
 
 _OFF = 1 << 20
 _EMPTY = -1

@@ -14,8 +14,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from maintplan_cli.pathplan.kernels_ik import realize, tcp_of
-from maintplan_cli.pathplan.kernels_robot import _edge_point, clearance_at, edge_ok, fk_frames, step_at
+from maintplan_cli.robots.kernels_ik import realize, tcp_of
+from maintplan_cli.robots.kernels_robot import _edge_point, clearance_at, edge_ok, fk_frames, step_at
 
 TRAPPED, ADVANCED, REACHED = 0, 1, 2
 

@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from maintplan_cli.errors import InputError, NoSolution, UsageError
-from maintplan_cli.pathplan.model import CARTESIAN, JOINT, POINT, env_tuple, robot_model
+from maintplan_cli.robots.pack import CARTESIAN, JOINT, POINT, env_tuple, robot_model
 
 PLANNERS = ("greedy", "astar", "rrt", "birrt")
 
@@ -87,7 +87,7 @@ def resolve_state(robot, pmap, value, which: str, *, q_hint=None, options: PlanO
     lo, hi = pmap.bounds
     if np.any(tcp < lo) or np.any(tcp >= hi):
         raise InputError(f"--{which} {_fmt(tcp)} lies outside the map {_fmt(lo)}..{_fmt(hi)}")
-    from maintplan_cli.pathplan.collision import CollisionChecker
+    from maintplan_cli.robots.collision import CollisionChecker
 
     cc = checker or CollisionChecker(pmap, robot, stage2=options.stage2 if options else True,
                                      self_collision=options.self_collision if options else True)
@@ -171,7 +171,7 @@ def plan_path(pmap, robot, start, goal, options: PlanOptions | None = None, rng:
     mode = POINT if robot.is_point else (JOINT if o.space == "joint" else CARTESIAN)
     if mode == JOINT and o.planner in ("greedy", "astar"):
         raise UsageError("--planner greedy/astar search a Cartesian lattice: use --space cartesian or an RRT")
-    from maintplan_cli.pathplan.collision import CollisionChecker
+    from maintplan_cli.robots.collision import CollisionChecker
 
     cc = CollisionChecker(pm, robot, stage2=o.stage2, self_collision=o.self_collision)  # (one per query)
     xs, qs = resolve_state(robot, pm, start, "start", options=o, checker=cc)
@@ -230,7 +230,7 @@ _COST_CACHE: dict = {}
 def _check_cost(M, E, Q) -> float:
     """Mean wall time of one state check on this map and robot (s), measured once on a
     batch of configurations near the path, to apportion t_c from the check count."""
-    from maintplan_cli.pathplan.kernels_robot import valid_batch
+    from maintplan_cli.robots.kernels_robot import valid_batch
 
     key = (id(E[0]), M[0].shape[0], M[7].shape[0], int(M[14][0]))
     if key not in _COST_CACHE:
@@ -255,13 +255,13 @@ def free_along(robot, pmap, point, direction, options: PlanOptions | None = None
     quat = []
     if not robot.is_point:  # arms: the tool axis (TCP z) along -d, into the part; the arm on the open side
         from maintplan_cli.geometry.poses import Pose
-        from maintplan_cli.pathplan.dh import _basis
+        from maintplan_cli.robots.robot import frame_with_x
 
-        R = _basis(-d)[:, [1, 2, 0]]  # columns y, z, x of a frame whose x is -d -> z along -d
+        R = frame_with_x(-d)[:, [1, 2, 0]]  # columns y, z, x of a frame whose x is -d -> z along -d
         T = np.eye(4)
         T[:3, :3] = R
         quat = Pose.from_matrix(T).quaternion
-    from maintplan_cli.pathplan.collision import CollisionChecker
+    from maintplan_cli.robots.collision import CollisionChecker
 
     cc = CollisionChecker(pmap, robot, stage2=options.stage2 if options else True,
                           self_collision=options.self_collision if options else True)
@@ -282,8 +282,8 @@ def plan_line(pmap, robot, start, goal, options: PlanOptions | None = None, name
 
     ``contact``: the tool touches the part along this motion (a primitive from its
     pre-approach through its approach pose), so only IK is checked, as in the dry run."""
-    from maintplan_cli.pathplan.collision import CollisionChecker
     from maintplan_cli.pathplan.metrics import path_metrics
+    from maintplan_cli.robots.collision import CollisionChecker
 
     o = options or PlanOptions()
     t0 = time.perf_counter()
@@ -306,7 +306,7 @@ def plan_line(pmap, robot, start, goal, options: PlanOptions | None = None, name
     if robot.is_point:
         Q = X.copy()
     else:
-        from maintplan_cli.pathplan.kernels_ik import ik_batch
+        from maintplan_cli.robots.kernels_ik import ik_batch
 
         T = np.tile(robot.fk(qs)[0], (len(X), 1, 1))
         T[:, :3, 3] = X

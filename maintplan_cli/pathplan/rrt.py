@@ -14,7 +14,7 @@ import time
 import numpy as np
 
 from maintplan_cli.pathplan.kernels_rrt import GRID_MIN, birrt_chunk, branch_indices, rrt_chunk
-from maintplan_cli.pathplan.model import JOINT
+from maintplan_cli.robots.pack import JOINT
 
 
 def _trees(cap, D, dof, point: bool):

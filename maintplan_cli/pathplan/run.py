@@ -62,8 +62,8 @@ def run_pathplan(req: PathplanRequest, progress: Callable[[str], None] = lambda 
     from maintplan_cli.artifacts.io import read_artifact, refs, write_artifact
     from maintplan_cli.pathplan import queries as qmod
     from maintplan_cli.pathplan.planner import PlanOptions, plan_line, plan_path
-    from maintplan_cli.pathplan.robots import load_robot
     from maintplan_cli.pathplan.world import load_map, load_reference_problem
+    from maintplan_cli.robots.load import load_robot
 
     if req.png is not None:  # checked before any planning: a bad --png must not cost the run
         png = Path(req.png)
@@ -192,7 +192,8 @@ def run_pathplan(req: PathplanRequest, progress: Callable[[str], None] = lambda 
 def _compile_notice(planner: str, progress) -> None:
     """Say so when this run compiles the planner's kernels (a fresh install: once per machine)."""
     from maintplan_cli.jit import uncached
-    from maintplan_cli.pathplan import kernels_lattice, kernels_robot, kernels_rrt
+    from maintplan_cli.pathplan import kernels_lattice, kernels_rrt
+    from maintplan_cli.robots import kernels_robot
 
     main = {"greedy": kernels_lattice.lattice_search, "astar": kernels_lattice.lattice_search,
             "rrt": kernels_rrt.rrt_chunk, "birrt": kernels_rrt.birrt_chunk}.get(planner)

@@ -24,7 +24,7 @@ def _scratch(M):
 
 
 def shortcut(Q, M, E, res, rng, tries: int = 20) -> np.ndarray:
-    from maintplan_cli.pathplan.kernels_robot import edge_ok
+    from maintplan_cli.robots.kernels_robot import edge_ok
 
     F, P, C = _scratch(M)
     sp = 0.5 * res
@@ -47,7 +47,7 @@ def shortcut(Q, M, E, res, rng, tries: int = 20) -> np.ndarray:
 
 
 def _samples(CP, M, res) -> int:
-    from maintplan_cli.pathplan.kernels_robot import motion_bound
+    from maintplan_cli.robots.kernels_robot import motion_bound
 
     L = sum(motion_bound(CP[i], CP[i + 1], M) for i in range(len(CP) - 1))
     return max(int(np.ceil(L / (0.5 * res))) + 1, 2)
@@ -65,7 +65,7 @@ def bezier(CP, k) -> np.ndarray:
 
 
 def _first_collision(S, M, E, res):
-    from maintplan_cli.pathplan.kernels_robot import edge_ok
+    from maintplan_cli.robots.kernels_robot import edge_ok
 
     F, P, C = _scratch(M)
     for i in range(len(S) - 1):
@@ -92,7 +92,7 @@ def _smooth_span(CP, M, E, res):
 
 def densify(Q, M, res) -> np.ndarray:
     """The polyline through Q sampled at half-voxel motion spacing."""
-    from maintplan_cli.pathplan.kernels_robot import motion_bound
+    from maintplan_cli.robots.kernels_robot import motion_bound
 
     out = [Q[:1]]
     for i in range(len(Q) - 1):

@@ -124,9 +124,9 @@ def _heapq_astar(pm, start, goal, radius):
 
 def run(quick: bool = False) -> dict:
     from maintplan_cli.pathplan.bench import format_table, ompl_log, run_benchmark, to_json
-    from maintplan_cli.pathplan.dh import robot_from_reference
-    from maintplan_cli.pathplan.robots import load_robot
     from maintplan_cli.pathplan.world import load_reference_problem
+    from maintplan_cli.robots.dh import robot_from_reference
+    from maintplan_cli.robots.load import load_robot
 
     OUT.mkdir(exist_ok=True)
     figures = {}

@@ -139,7 +139,7 @@ def run_table(scene: Path, tmp: Path, runs_search: int, runs_sampling: int) -> l
     from maintplan_cli.artifacts.scene import Scene
     from maintplan_cli.errors import MaintplanError
     from maintplan_cli.pathplan.planner import PlanOptions, plan_path
-    from maintplan_cli.pathplan.robots import load_robot
+    from maintplan_cli.robots.load import load_robot
 
     sc = read_artifact(scene, Scene).data
     q = sc.queries[0]

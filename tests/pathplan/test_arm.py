@@ -5,11 +5,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from maintplan_cli.pathplan.collision import CollisionChecker
 from maintplan_cli.pathplan.planner import PlanOptions, plan_path
-from maintplan_cli.pathplan.robots import load_robot
 from maintplan_cli.pathplan.trajectory import time_parameterize
 from maintplan_cli.pathplan.world import build_map
+from maintplan_cli.robots.collision import CollisionChecker
+from maintplan_cli.robots.load import load_robot
 
 
 @pytest.fixture(scope="module")
@@ -103,9 +103,9 @@ def test_ik_branch_test_accepts_wrist_motion_rejects_flips():
     """The Cartesian RRT's IK-branch test (kernels_rrt._jumped): a 1 cm TCP step whose
     lever-arm motion bound is several times 4 cm (the old rule) is a short motion; the
     same TCP reached with the elbow flipped is a jump."""
-    from maintplan_cli.pathplan.kernels_robot import motion_bound
     from maintplan_cli.pathplan.kernels_rrt import _jumped
-    from maintplan_cli.pathplan.model import CARTESIAN, robot_model
+    from maintplan_cli.robots.kernels_robot import motion_bound
+    from maintplan_cli.robots.pack import CARTESIAN, robot_model
 
     r = load_robot("ur5")
     T = np.eye(4)

@@ -4,7 +4,7 @@ text and an OMPL benchmark log whose run count matches."""
 from __future__ import annotations
 
 from maintplan_cli.pathplan.bench import format_table, ompl_log, run_benchmark, to_json
-from maintplan_cli.pathplan.robots import load_robot
+from maintplan_cli.robots.load import load_robot
 from tests.pathplan.helpers import ROOM_GOAL, ROOM_START, room_map
 
 

@@ -103,8 +103,8 @@ def test_pairwise_cost_matrix_and_sequence_legs(tmp_path: Path):
 @pytest.mark.parametrize("name", ["bin", "clutter"])
 def test_reference_problems_birrt(shared_data, name):
     from maintplan_cli.pathplan.planner import PlanOptions, plan_path
-    from maintplan_cli.pathplan.robots import load_robot
     from maintplan_cli.pathplan.world import load_reference_problem
+    from maintplan_cli.robots.load import load_robot
     from tests.pathplan.helpers import independent_point_check
 
     pm, meta = load_reference_problem(shared_data / "scenes" / f"{name}_1cm.json")
@@ -116,10 +116,10 @@ def test_reference_problems_birrt(shared_data, name):
 
 
 def test_reference_ur5_joint_space(shared_data):
-    from maintplan_cli.pathplan.collision import CollisionChecker
-    from maintplan_cli.pathplan.dh import robot_from_reference
     from maintplan_cli.pathplan.planner import PlanOptions, plan_path
     from maintplan_cli.pathplan.world import load_reference_problem
+    from maintplan_cli.robots.collision import CollisionChecker
+    from maintplan_cli.robots.dh import robot_from_reference
 
     pm, meta = load_reference_problem(shared_data / "scenes" / "bin_1cm_ur5_problem.json")
     r = robot_from_reference(meta)
@@ -141,10 +141,10 @@ def test_reference_ur5_cartesian_search_changes_ik_branch_first(shared_data, pla
     stands (a checked joint motion), then searches. Without that change the no-path message
     names the branch as the reason."""
     from maintplan_cli.errors import NoSolution
-    from maintplan_cli.pathplan.collision import CollisionChecker
-    from maintplan_cli.pathplan.dh import robot_from_reference
     from maintplan_cli.pathplan.planner import PlanOptions, plan_path
     from maintplan_cli.pathplan.world import load_reference_problem
+    from maintplan_cli.robots.collision import CollisionChecker
+    from maintplan_cli.robots.dh import robot_from_reference
 
     pm, meta = load_reference_problem(shared_data / "scenes" / "bin_1cm_ur5_problem.json")
     r, pr = robot_from_reference(meta), meta["problem"]
@@ -168,9 +168,9 @@ def test_reference_ur5_cartesian_search_changes_ik_branch_first(shared_data, pla
 def test_tcp_goal_takes_a_free_ik_branch(shared_data):
     """A TCP goal whose IK solution from the start's branch collides takes another, free one."""
     from maintplan_cli.errors import InputError
-    from maintplan_cli.pathplan.dh import robot_from_reference
     from maintplan_cli.pathplan.planner import PlanOptions, plan_path, resolve_state
     from maintplan_cli.pathplan.world import load_reference_problem
+    from maintplan_cli.robots.dh import robot_from_reference
 
     pm, meta = load_reference_problem(shared_data / "scenes" / "bin_1cm_ur5_problem.json")
     r, pr = robot_from_reference(meta), meta["problem"]

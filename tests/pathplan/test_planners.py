@@ -8,7 +8,7 @@ import pytest
 
 from maintplan_cli.errors import InputError, NoSolution, UsageError
 from maintplan_cli.pathplan.planner import PLANNERS, PlanOptions, plan_path
-from maintplan_cli.pathplan.robots import load_robot
+from maintplan_cli.robots.load import load_robot
 from tests.pathplan.helpers import (
     GOAL,
     RES,
@@ -62,8 +62,8 @@ def _lattice_dijkstra(pm, start, goal, step, radius):
     two lattice points, vertices and edges valid under the planners' own exact edge test."""
     import heapq
 
-    from maintplan_cli.pathplan.kernels_robot import _edge_point
-    from maintplan_cli.pathplan.model import env_tuple
+    from maintplan_cli.robots.kernels_robot import _edge_point
+    from maintplan_cli.robots.pack import env_tuple
 
     E = env_tuple(pm)
     offs = [np.array(o) for o in np.ndindex(3, 3, 3) if o != (1, 1, 1)]

@@ -23,7 +23,7 @@ import numpy as np
 import yaml
 
 from maintplan_cli.errors import InputError
-from maintplan_cli.pathplan.robots import Robot, rot_x, rot_z, trans
+from maintplan_cli.robots.robot import Robot, frame_with_x, rot_x, rot_z, trans
 
 _COLS = "a, alpha, d, theta_offset, q_min, q_max"
 
@@ -107,7 +107,7 @@ def add_link_geometry(r: Robot, radii) -> None:
                 mid, u = 0.5 * pa[:3], pa[:3]
                 h = 0.6 * ri
                 T = np.eye(4)
-                T[:3, :3] = _basis(u)
+                T[:3, :3] = frame_with_x(u)
                 T[:3, 3] = mid
                 bpose.append(T)
                 bhalf.append([0.5 * L + h, h, h])
@@ -119,17 +119,6 @@ def add_link_geometry(r: Robot, radii) -> None:
     r.box_half = np.array(bhalf, float).reshape(-1, 3)
     r.box_frame = np.array(bframe, np.int64)
     r.box_link = np.array(blink, np.int64)
-
-
-def _basis(u) -> np.ndarray:
-    """Rotation whose x axis is along u (any x when u is zero)."""
-    u = np.asarray(u, float)
-    nu = np.linalg.norm(u)
-    x = u / nu if nu > 1e-12 else np.array([1.0, 0, 0])
-    t = np.array([0, 0, 1.0]) if abs(x[2]) < 0.9 else np.array([1.0, 0, 0])
-    y = np.cross(t, x)
-    y /= np.linalg.norm(y)
-    return np.column_stack([x, y, np.cross(x, y)])
 
 
 def builtin(name: str) -> Robot:

@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from maintplan_cli.pathplan.kernels_robot import fk_frames, valid_q
+from maintplan_cli.robots.kernels_robot import fk_frames, valid_q
 
 
 @njit(cache=True)

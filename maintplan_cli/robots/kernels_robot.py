@@ -1,7 +1,7 @@
 """Compiled kinematics and validity kernels (numba), shared by every planner.
 
 A robot reaches the kernels as a *model* tuple of arrays, an environment as an *env*
-tuple (built by :mod:`maintplan_cli.pathplan.model`); the planners' inner loops call
+tuple (built by :mod:`maintplan_cli.robots.pack`); the planners' inner loops call
 :func:`realize` (make a planning state concrete: a configuration, IK included),
 :func:`valid_q` (two-stage collision check of one configuration) and
 :func:`edge_valid` (a straight motion at half-voxel spacing).

@@ -26,7 +26,7 @@ def self_collision_pairs(robot) -> np.ndarray:
     if robot.is_point or len(robot.spheres) < 2:
         robot.self_pairs = np.zeros((0, 2), np.int64)
         return robot.self_pairs
-    from maintplan_cli.pathplan.kernels_robot import fk_batch, sphere_centres
+    from maintplan_cli.robots.kernels_robot import fk_batch, sphere_centres
 
     M = robot_model(robot, mode=JOINT, pairs=np.zeros((0, 2), np.int64))
     F = fk_batch(_f(robot.home(), (1, -1)), M)[0]

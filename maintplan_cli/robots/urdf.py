@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from maintplan_cli.errors import InputError
-from maintplan_cli.pathplan.robots import Robot
+from maintplan_cli.robots.robot import Robot
 
 
 def _resolve(filename: str, urdf_dir: Path) -> Path | None:

@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 from maintplan_cli.errors import InputError
-from maintplan_cli.pathplan.robots import load_robot, rot_z
+from maintplan_cli.robots.load import load_robot
+from maintplan_cli.robots.robot import rot_z
 
 
 def test_ur5_and_panda_zero_pose():
@@ -116,7 +117,7 @@ def test_urdf_link_spheres_and_box_contain_its_collision_geometry(name):
     import trimesh
     import yourdfpy
 
-    from maintplan_cli.pathplan.urdf import _fit, _link_points
+    from maintplan_cli.robots.urdf import _fit, _link_points
 
     path = _erd_urdf(name)
     urdf = yourdfpy.URDF.load(str(path), load_meshes=False, build_scene_graph=False)
@@ -142,7 +143,7 @@ def test_urdf_primitives_become_polyhedra_that_contain_them():
     """A cylinder or sphere element is replaced by a polyhedron around it, never inside it."""
     from types import SimpleNamespace as NS
 
-    from maintplan_cli.pathplan.urdf import _primitive
+    from maintplan_cli.robots.urdf import _primitive
 
     cyl = _primitive(NS(box=None, cylinder=NS(radius=0.05, length=0.2), sphere=None))
     sph = _primitive(NS(box=None, cylinder=None, sphere=NS(radius=0.04)))

@@ -6,9 +6,8 @@ standard DH (``A = I``, ``B = Rz(θ0) Tz(d) Tx(a) Rx(α)``), modified DH (``A = 
 (:mod:`kernels_robot`) see only this form. Collision geometry per link: spheres for
 stage 1 and an oriented box for stage 2 (the spheres enclose the box).
 
-Public API (used by fuse, compile-dsl dry runs):
+The loaders live beside it (:mod:`maintplan_cli.robots.load`: ``load_robot(spec)``).
 
-- ``load_robot(spec) -> Robot``: ``sphere:R``, ``ur5``, ``panda``, a DH ``.yaml`` or a ``.urdf``.
 - ``robot.fk(q)``: (k, dof) -> (k, 4, 4) TCP poses in the world.
 - ``robot.ik(T, q0)``: DLS IK warm-started at q0 -> (dof,) or raises InputError.
 - ``robot.attach(length=..., pose=...)``: mount a tool / held part at the flange.
@@ -101,8 +100,8 @@ class Robot:
     # ------------------------------------------------------------------ kinematics
     def frames(self, q) -> np.ndarray:
         """(k, n) -> (k, n+2, 4, 4): base, every joint frame, TCP (vectorised, compiled)."""
-        from maintplan_cli.pathplan.kernels_robot import fk_batch
-        from maintplan_cli.pathplan.model import robot_model
+        from maintplan_cli.robots.kernels_robot import fk_batch
+        from maintplan_cli.robots.pack import robot_model
 
         Q = np.atleast_2d(np.asarray(q, dtype=float))
         if self.is_point:
@@ -120,8 +119,8 @@ class Robot:
 
         Raises InputError when no solution within the joint limits is found.
         """
-        from maintplan_cli.pathplan.kernels_ik import ik_batch
-        from maintplan_cli.pathplan.model import robot_model
+        from maintplan_cli.robots.kernels_ik import ik_batch
+        from maintplan_cli.robots.pack import robot_model
 
         T = np.asarray(target, dtype=float).reshape(1, 4, 4)
         if self.is_point:
@@ -182,26 +181,12 @@ def point_robot(radius: float) -> Robot:
                  spheres=np.zeros((1, 7)))
 
 
-def load_robot(spec: str, *, base: np.ndarray | None = None) -> Robot:
-    """``sphere:R`` | ``ur5`` | ``panda`` | a DH table (.yaml/.yml) | a URDF (.urdf)."""
-    s = str(spec).strip()
-    if s.startswith("sphere:"):
-        try:
-            return point_robot(float(s.split(":", 1)[1]))
-        except ValueError:
-            raise InputError(f"--robot {s}: expected sphere:R with R a radius in m, e.g. sphere:0.03") from None
-    from maintplan_cli.pathplan import dh
-
-    if s.lower() in dh.BUILTIN:
-        r = dh.builtin(s.lower())
-    elif s.lower().endswith((".yaml", ".yml")):
-        r = dh.load_dh_yaml(s)
-    elif s.lower().endswith(".urdf"):
-        from maintplan_cli.pathplan.urdf import load_urdf
-
-        r = load_urdf(s)
-    else:
-        raise InputError(f"--robot {s}: use sphere:R, ur5, panda, a DH table .yaml or a .urdf file")
-    if base is not None:
-        r.base = np.asarray(base, dtype=float)
-    return r
+def frame_with_x(u) -> np.ndarray:
+    """Rotation whose x axis is along u (any x when u is zero)."""
+    u = np.asarray(u, float)
+    nu = np.linalg.norm(u)
+    x = u / nu if nu > 1e-12 else np.array([1.0, 0, 0])
+    t = np.array([0, 0, 1.0]) if abs(x[2]) < 0.9 else np.array([1.0, 0, 0])
+    y = np.cross(t, x)
+    y /= np.linalg.norm(y)
+    return np.column_stack([x, y, np.cross(x, y)])

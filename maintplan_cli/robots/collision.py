@@ -5,31 +5,28 @@ checks the planners use: stage 1, each sphere against the Euclidean distance fie
 (free iff ``edt[voxel(c)] - 0.5 res > r``); stage 2, for links stage 1 could not
 clear, the link's oriented box against the occupied voxels (exact separating axes);
 then joint limits and self-collision (links two or more apart).
-``pmap`` may be a PlanningMap or anything :func:`world.load_map` reads.
+``pmap``: a :class:`maintplan_cli.pathplan.world.PlanningMap` (or any object with its
+``clear``, ``occ_u8``, ``origin``, ``resolution`` and ``step`` fields).
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from maintplan_cli.pathplan.model import JOINT, env_tuple, robot_model
+from maintplan_cli.robots.pack import JOINT, env_tuple, robot_model
 
 
 class CollisionChecker:
     """Batched validity of configurations (arms) or centres (point robot)."""
 
     def __init__(self, pmap, robot, *, stage2: bool = True, self_collision: bool = True):
-        if not hasattr(pmap, "clear"):
-            from maintplan_cli.pathplan.world import load_map
-
-            pmap = load_map(pmap)
         self.map, self.robot = pmap, robot
         self.M = robot_model(robot, JOINT, stage2=stage2, self_collision=self_collision)
         self.E = env_tuple(pmap)
 
     def check(self, qs) -> np.ndarray:
         """(n, dof) -> (n,) bool, True where collision-free."""
-        from maintplan_cli.pathplan.kernels_robot import valid_batch
+        from maintplan_cli.robots.kernels_robot import valid_batch
 
         Q = np.ascontiguousarray(np.atleast_2d(np.asarray(qs, float)))
         return valid_batch(Q, self.M, self.E)
@@ -37,7 +34,7 @@ class CollisionChecker:
     def check_motion(self, qs, spacing: float | None = None) -> bool:
         """Is the polyline through the (n, dof) configurations collision-free, sampled so
         that no robot point moves more than ``spacing`` (default half a voxel)?"""
-        from maintplan_cli.pathplan.kernels_robot import edge_ok
+        from maintplan_cli.robots.kernels_robot import edge_ok
 
         Q = np.ascontiguousarray(np.atleast_2d(np.asarray(qs, float)))
         if not self.check(Q[:1])[0]:
@@ -49,7 +46,7 @@ class CollisionChecker:
 
     def clearance(self, qs) -> np.ndarray:
         """(n,) smallest sphere clearance beyond its radius (m); negative in collision."""
-        from maintplan_cli.pathplan.kernels_robot import margin
+        from maintplan_cli.robots.kernels_robot import margin
 
         Q = np.atleast_2d(np.asarray(qs, float))
         n = self.M[0].shape[0]

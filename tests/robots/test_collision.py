@@ -5,10 +5,10 @@ from __future__ import annotations
 import numpy as np
 from scipy import ndimage
 
-from maintplan_cli.pathplan.collision import CollisionChecker
-from maintplan_cli.pathplan.dh import chain_from_dh
-from maintplan_cli.pathplan.robots import load_robot
 from maintplan_cli.pathplan.world import build_map
+from maintplan_cli.robots.collision import CollisionChecker
+from maintplan_cli.robots.dh import chain_from_dh
+from maintplan_cli.robots.load import load_robot
 from tests.pathplan.helpers import ORIGIN, RES, independent_point_check, wall_grid
 
 
@@ -48,8 +48,8 @@ def test_stage2_box_rescues_a_sphere_that_stage1_rejects():
 
 
 def test_self_collision_matches_sphere_pairs():
-    from maintplan_cli.pathplan.kernels_robot import sphere_centres
-    from maintplan_cli.pathplan.model import robot_model, self_collision_pairs
+    from maintplan_cli.robots.kernels_robot import sphere_centres
+    from maintplan_cli.robots.pack import robot_model, self_collision_pairs
 
     r = load_robot("ur5").attach(length=0.15)
     pm = build_map(np.zeros((40, 40, 40), bool), [-1.0, -1.0, -0.5], 0.05)

@@ -1,0 +1,26 @@
+"""robots: robot models, kinematics, collision bodies and exact validity against voxel maps.
+
+Used by pathplan (planning), fuse (reachability) and dsl (dry runs); it imports no other
+stage. Modules and their public API:
+
+- :mod:`.robot`: ``Robot`` (a point sphere or a serial chain in the form
+  ``T_i = A_i J(q_i) B_i``, with collision spheres / boxes per link), ``point_robot(r)``,
+  ``rot_x``, ``rot_z``, ``trans``, ``frame_with_x``. ``robot.fk(Q (k, dof)) -> (k, 4, 4)``
+  TCP poses, ``robot.frames(Q)`` every frame, ``robot.ik(T (4, 4), q0) -> (dof,)`` (raises
+  InputError when unreachable), ``robot.attach(length=..., part_radius=...)`` a tool / a
+  held part at the flange, ``robot.home()``, ``robot.lever_arms()``.
+- :mod:`.load`: ``load_robot(spec, base=None)``: ``sphere:R`` | ``ur5`` | ``panda`` | a DH
+  ``.yaml`` | a ``.urdf``.
+- :mod:`.dh`: DH tables (standard / modified), ``chain_from_dh``, ``builtin(name)``,
+  ``load_dh_yaml(path)``, ``robot_from_reference(meta)`` (the shared UR5 problem's model).
+- :mod:`.urdf`: ``load_urdf(path, tip=None)`` (yourdfpy, the ``urdf`` extra).
+- :mod:`.pack`: ``robot_model(robot, mode, ...)`` and ``env_tuple(pmap)``, the records the
+  compiled kernels read; modes ``POINT``, ``JOINT``, ``CARTESIAN``.
+- :mod:`.collision`: ``CollisionChecker(pmap, robot)``: ``.check(Q) -> (n,) bool`` (True =
+  free), ``.check_motion(Q)`` (a polyline), ``.clearance(Q)`` (m).
+- :mod:`.kernels_robot`, :mod:`.kernels_ik`: the numba kernels (FK, validity, motion
+  checks, IK and the planners' state realisation).
+
+The map argument ``pmap`` is a :class:`maintplan_cli.pathplan.world.PlanningMap` (occupancy,
+distance field, local stepsize), or any object with those fields.
+"""
