@@ -63,6 +63,7 @@ def resolve_state(robot, pmap, value, which: str, *, q_hint=None, options: PlanO
     solution nearest to it from IK_SEEDS seeded restarts instead (another IK branch).
     """
     v = np.asarray(value, dtype=float).reshape(-1)
+    T = None  # the TCP pose of a TCP end (a joint vector has none: no other IK branch to try)
     if robot.is_point:
         if v.size != 3:
             raise InputError(f"--{which}: a sphere robot needs x,y,z (m), got {v.size} numbers")
@@ -92,7 +93,7 @@ def resolve_state(robot, pmap, value, which: str, *, q_hint=None, options: PlanO
     cc = checker or CollisionChecker(pmap, robot, stage2=options.stage2 if options else True,
                                      self_collision=options.self_collision if options else True)
     free = cc.check(q[None])[0]
-    if not free and branches and not robot.is_point and v.size in (3, 7):
+    if not free and branches and T is not None:
         alt = _free_branch(robot, T, cc, q, orientation=v.size == 7)
         if alt is not None:  # (checked free by _free_branch)
             q, tcp, free = alt, robot.fk(alt)[0, :3, 3], True
