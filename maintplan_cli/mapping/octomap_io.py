@@ -5,6 +5,11 @@ A ``.bt`` keeps each known voxel as occupied or free only; importing gives a gri
 clamping bounds (what OctoMap itself reads back). A ``.ot`` keeps every node's float32
 log-odds, so it round-trips the map exactly. The grid's origin must lie on the
 resolution lattice, as OctoMap's keys do, for an export to keep voxels one to one.
+
+Round trips are exact (tests/mapping/test_octomap.py): a fully known map (an ``.npy``
+import, a scene's CAD map) comes back from ``.bt`` with the same shape, origin, occupancy
+and log-odds bit for bit; from ``.ot`` any map whose known voxels span its box does. The
+tree gets the map's sensor model (clamping bounds, threshold), so nothing is re-clamped.
 """
 
 from __future__ import annotations
@@ -40,29 +45,36 @@ def read_bt(path: str | Path, sensor: Sensor | None = None) -> VoxelGrid:
     elif not tree.readBinary(str(p)):
         raise InputError(f"{p}: not a readable OctoMap binary tree (.bt)")
     res = float(tree.getResolution())
-    leaves = [(np.asarray(lf.getCoordinate(), float), float(lf.getSize()),
-               np.float32(lf.current_node.getLogOdds()) if full else bool(tree.isNodeOccupied(lf.current_node)))
-              for lf in tree.begin_leafs()]
-    if not leaves:
+    # a leaf's lower corner lies on the resolution lattice (OctoMap's keys); its float32
+    # coordinates are off by up to ~1e-7 relative, so round to the lattice, never floor/ceil
+    # (at 0.01 m a corner at 0.8 m is 80.000005 voxels: ceil gave one voxel too many)
+    cells, sizes, values = [], [], []
+    for lf in tree.begin_leafs():
+        cells.append(lf.getCoordinate())
+        sizes.append(lf.getSize())
+        values.append(lf.current_node.getLogOdds() if full else tree.isNodeOccupied(lf.current_node))
+    if not cells:
         raise InputError(f"{p}: the tree has no nodes (an empty map)")
-    lo = np.min([c - s / 2 for c, s, _ in leaves], axis=0)
-    hi = np.max([c + s / 2 for c, s, _ in leaves], axis=0)
-    k_lo = np.floor(lo / res + 1e-6).astype(np.int64)
-    k_hi = np.ceil(hi / res - 1e-6).astype(np.int64)
-    grid = VoxelGrid.empty(k_lo * res, k_hi * res, res, sensor)
-    occ = np.zeros(grid.shape, bool)
-    free = np.zeros(grid.shape, bool)
-    for c, s, value in leaves:
-        a = np.floor((c - s / 2) / res + 1e-6).astype(np.int64) - k_lo
-        b = a + max(1, int(round(s / res)))
-        if full:
-            grid.log_odds[a[0]:b[0], a[1]:b[1], a[2]:b[2]] = value
-            grid.known[a[0]:b[0], a[1]:b[1], a[2]:b[2]] = True
-        else:
-            (occ if value else free)[a[0]:b[0], a[1]:b[1], a[2]:b[2]] = True
-    if not full:
-        grid.set_free(free)
-        grid.set_occupied(occ)
+    size = np.rint(np.asarray(sizes, float) / res).astype(np.int64)  # voxels per edge, a power of 2
+    a = np.rint(np.asarray(cells, float) / res - size[:, None] / 2).astype(np.int64)
+    k_lo = a.min(axis=0)
+    b = a + size[:, None]
+    grid = VoxelGrid.empty(k_lo * res, b.max(axis=0) * res, res, sensor)
+    a, b = a - k_lo, b - k_lo
+    if full:
+        vals = np.asarray(values, np.float32)
+    else:
+        occ = np.asarray(values, bool)
+        s = grid.sensor
+        vals = np.where(occ, s.max_log, s.min_log).astype(np.float32)  # what OctoMap reads back
+    one = size == 1
+    idx = a[one]
+    grid.log_odds[idx[:, 0], idx[:, 1], idx[:, 2]] = vals[one]
+    grid.known[idx[:, 0], idx[:, 1], idx[:, 2]] = True
+    for i in np.flatnonzero(~one):  # pruned inner nodes: a cube of identical voxels
+        (x0, y0, z0), (x1, y1, z1) = a[i], b[i]
+        grid.log_odds[x0:x1, y0:y1, z0:z1] = vals[i]
+        grid.known[x0:x1, y0:y1, z0:z1] = True
     return grid
 
 
@@ -78,6 +90,14 @@ def bt_bytes(grid: VoxelGrid, full: bool = False) -> bytes:
         raise InputError(f"--export-bt: the map's origin {grid.origin.tolist()} is not a multiple of the resolution "
                          f"{grid.resolution} (OctoMap's voxels are; choose an aligned workspace box)")
     tree = oc.OcTree(grid.resolution)
+    # the map's own sensor model: OctoMap clamps every update to the tree's bounds and reads
+    # occupancy by its threshold (its defaults are ours, but a map may have its own)
+    s = grid.sensor
+    tree.setClampingThresMin(s.clamp_min)
+    tree.setClampingThresMax(s.clamp_max)
+    tree.setOccupancyThres(s.occupied)
+    tree.setProbHit(s.p_hit)
+    tree.setProbMiss(s.p_miss)
     if full:
         # a new node starts at log-odds 0, so one update of L sets it to L exactly (float32)
         idx = np.argwhere(grid.known)
