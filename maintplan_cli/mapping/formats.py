@@ -48,6 +48,9 @@ def write_npy_grid(path: str | Path, occupied: np.ndarray) -> bytes:
 
 
 # --------------------------------------------------------------------------- binvox
+# trimesh parses the header and run-length codes (tests/bench: as fast as our own reader,
+# 3x faster writing a 256^3 grid); the geometry follows the binvox spec, not trimesh's
+# VoxelGrid (which spans ``scale`` over dim - 1 voxel centres and refuses a non-cubic grid).
 def read_binvox(path: str | Path) -> tuple[np.ndarray, np.ndarray, float]:
     """Read a ``.binvox`` file.
 
@@ -57,76 +60,50 @@ def read_binvox(path: str | Path) -> tuple[np.ndarray, np.ndarray, float]:
     origin : (3,) float, m (the header's translate)
     resolution : float, m (scale / max(dim))
     """
+    from trimesh.exchange.binvox import parse_binvox
+    from trimesh.voxel.runlength import rle_to_dense
+
     p = Path(path)
     if not p.is_file():
         raise InputError(f"{p}: no such file (check the --binvox path)")
-    raw = p.read_bytes()
-    where = str(p)
-    pos = 0
-
-    def line() -> str:
-        nonlocal pos
-        end = raw.find(b"\n", pos)
-        if end < 0:
-            raise InputError(f"{where}: truncated binvox header (no 'data' line)")
-        text = raw[pos:end].decode("ascii", "replace").strip()
-        pos = end + 1
-        return text
-
-    if not line().startswith("#binvox"):
-        raise InputError(f"{where}: not a binvox file (first line must be '#binvox 1')")
-    dims = translate = scale = None
-    while True:
-        text = line()
-        if text == "data":
-            break
-        key, *vals = text.split()
+    with p.open("rb") as f:
+        if not f.read(7).startswith(b"#binvox"):
+            raise InputError(f"{p}: not a binvox file (first line must be '#binvox 1')")
+        f.seek(0)
         try:
-            if key == "dim":
-                dims = [int(v) for v in vals]
-            elif key == "translate":
-                translate = [float(v) for v in vals]
-            elif key == "scale":
-                scale = float(vals[0])
-        except (ValueError, IndexError):
-            raise InputError(f"{where}: bad binvox header line {text!r}") from None
-    if dims is None or len(dims) != 3 or min(dims) <= 0:
-        raise InputError(f"{where}: binvox header needs 'dim nx ny nz' with positive sizes")
-    translate = translate or [0.0, 0.0, 0.0]
-    scale = 1.0 if scale is None else scale
-    if len(translate) != 3 or not scale > 0:
-        raise InputError(f"{where}: binvox header needs 'translate tx ty tz' and a positive 'scale'")
-    pairs = np.frombuffer(raw[pos:], dtype=np.uint8)
+            bv = parse_binvox(f)
+        except (OSError, ValueError, IndexError) as exc:
+            raise InputError(f"{p}: bad binvox header ({exc}; it needs 'dim nx ny nz', 'translate', 'scale', "
+                             "'data')") from None
+    dims = [int(v) for v in np.atleast_1d(bv.shape)]
+    if len(dims) != 3 or min(dims) <= 0:
+        raise InputError(f"{p}: binvox header needs 'dim nx ny nz' with positive sizes")
+    translate = np.asarray(bv.translate, float).reshape(-1)
+    scale = float(bv.scale)
+    if translate.size != 3 or not scale > 0:
+        raise InputError(f"{p}: binvox header needs 'translate tx ty tz' and a positive 'scale'")
+    pairs = bv.rle_data
     if pairs.size % 2:
-        raise InputError(f"{where}: binvox data has an odd number of bytes (truncated file?)")
-    values, counts = pairs[0::2], pairs[1::2].astype(np.int64)
-    n = int(np.prod(dims))
-    if int(counts.sum()) != n:
-        raise InputError(f"{where}: binvox data holds {int(counts.sum())} voxels, dim needs {n}")
-    flat = np.repeat(values != 0, counts)
+        raise InputError(f"{p}: binvox data has an odd number of bytes (truncated file?)")
+    n, held = int(np.prod(dims)), int(pairs[1::2].sum(dtype=np.int64))
+    if held != n:
+        raise InputError(f"{p}: binvox data holds {held} voxels, dim needs {n}")
+    flat = rle_to_dense(pairs, dtype=bool)
     nx, ny, nz = dims
     occ = flat.reshape(nx, nz, ny).transpose(0, 2, 1)  # stored x, z, y (y fastest)
-    return np.ascontiguousarray(occ), np.asarray(translate, float), float(scale) / max(dims)
+    return np.ascontiguousarray(occ), translate, scale / max(dims)
 
 
 def binvox_bytes(occupied: np.ndarray, origin, resolution: float) -> bytes:
-    """Encode a (nx, ny, nz) occupancy as ``.binvox`` bytes (lossless for a cubic voxel size)."""
-    occ = np.ascontiguousarray(np.asarray(occupied, dtype=bool))
+    """Encode a (nx, ny, nz) occupancy as ``.binvox`` bytes (lossless for a cubic voxel size):
+    ``translate`` the lower corner, ``scale`` the longest edge, as the spec says."""
+    from trimesh.exchange.binvox import binvox_header
+    from trimesh.voxel.runlength import dense_to_rle
+
+    occ = np.asarray(occupied, dtype=bool)
     nx, ny, nz = occ.shape
-    flat = occ.transpose(0, 2, 1).reshape(-1).astype(np.uint8)
-    # run-length encode with runs of at most 255
-    change = np.flatnonzero(np.diff(flat)) + 1
-    starts = np.concatenate([[0], change])
-    lengths = np.diff(np.concatenate([starts, [flat.size]]))
-    vals = flat[starts]
-    reps = (lengths + 254) // 255
-    v = np.repeat(vals, reps)
-    c = np.full(v.size, 255, dtype=np.int64)
-    last = np.cumsum(reps) - 1
-    c[last] = lengths - 255 * (reps - 1)
-    body = np.empty(2 * v.size, dtype=np.uint8)
-    body[0::2], body[1::2] = v, c
+    flat = np.ascontiguousarray(occ.transpose(0, 2, 1)).reshape(-1).view(np.uint8)
+    rle = dense_to_rle(flat, dtype=np.uint8)  # runs of at most 255
     o = [repr(float(x)) for x in origin]
-    header = (f"#binvox 1\ndim {nx} {ny} {nz}\ntranslate {o[0]} {o[1]} {o[2]}\n"
-              f"scale {float(resolution) * max(nx, ny, nz)!r}\ndata\n").encode("ascii")
-    return header + body.tobytes()
+    header = binvox_header((nx, ny, nz), o, repr(float(resolution) * max(nx, ny, nz)))
+    return header.encode("ascii") + rle.tobytes()

@@ -117,3 +117,54 @@ def test_octomap_ot_round_trip_keeps_log_odds(tmp_path):
     back = read_bt(tmp_path / "m.ot")
     assert back.shape == g.shape and np.array_equal(back.known, g.known)
     assert np.array_equal(back.log_odds, g.log_odds)
+
+
+def _pcd_binary_compressed(fields: dict[str, np.ndarray], width: int, height: int) -> bytes:
+    """A PCL binary_compressed PCD built from the format's definition (independent of the reader):
+    the fields column after column, LZF-compressed, after <uint32 compressed, uint32 raw> sizes."""
+    import struct
+
+    import lzf
+
+    names, cols = list(fields), [np.ascontiguousarray(a) for a in fields.values()]
+    kind = {"f": "F", "i": "I", "u": "U"}
+    header = (f"# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS {' '.join(names)}\n"
+              f"SIZE {' '.join(str(a.dtype.itemsize) for a in cols)}\nTYPE {' '.join(kind[a.dtype.kind] for a in cols)}\n"
+              f"COUNT {' '.join('1' for _ in cols)}\nWIDTH {width}\nHEIGHT {height}\nVIEWPOINT 0 0 0 1 0 0 0\n"
+              f"POINTS {width * height}\nDATA binary_compressed\n")
+    raw = b"".join(a.tobytes() for a in cols)
+    packed = lzf.compress(raw)
+    assert packed is not None  # (compressible: NaN rows and constant fields)
+    return header.encode("ascii") + struct.pack("<II", len(packed), len(raw)) + packed
+
+
+def test_pcd_binary_compressed_organised_cloud(tmp_path):
+    rng = np.random.default_rng(11)
+    w, h = 16, 12
+    xyz = rng.random((w * h, 3)).astype(np.float32)
+    xyz[rng.random(w * h) < 0.4] = np.nan  # no return
+    fields = {"x": xyz[:, 0], "y": xyz[:, 1], "z": xyz[:, 2], "intensity": np.zeros(w * h, np.float32),
+              "rgb": np.full(w * h, 0x00FF8000, np.uint32)}
+    (tmp_path / "c.pcd").write_bytes(_pcd_binary_compressed(fields, w, h))
+    got = read_cloud(tmp_path / "c.pcd")
+    assert got.shape == (w * h, 3) and np.array_equal(got, xyz.astype(np.float64), equal_nan=True)
+
+
+def test_ply_variants_through_trimesh(tmp_path):
+    pts = np.random.default_rng(12).random((20, 3))
+    be = pts.astype(">f8")
+    (tmp_path / "be.ply").write_bytes(b"ply\nformat binary_big_endian 1.0\nelement vertex 20\nproperty double x\n"
+                                      b"property double y\nproperty double z\nend_header\n" + be.tobytes())
+    assert np.array_equal(read_cloud(tmp_path / "be.ply"), pts)
+    import trimesh
+
+    box = trimesh.creation.box()
+    (tmp_path / "mesh.ply").write_bytes(box.export(file_type="ply"))  # a mesh: its vertices are the cloud
+    assert np.allclose(np.sort(read_cloud(tmp_path / "mesh.ply"), axis=0), np.sort(box.vertices, axis=0))
+    (tmp_path / "bad.ply").write_bytes(b"ply\nformat binary_little_endian 1.0\nelement vertex 9\nproperty float x\n"
+                                       b"property float y\nproperty float z\nend_header\n\x00\x00")
+    with pytest.raises(InputError, match="bad.ply"):
+        read_cloud(tmp_path / "bad.ply")
+    (tmp_path / "bad.pcd").write_bytes(b"VERSION 0.7\nFIELDS x y z\nDATA ascii\n")
+    with pytest.raises(InputError, match="bad.pcd: not a readable PCD"):
+        read_cloud(tmp_path / "bad.pcd")
