@@ -127,7 +127,25 @@ def build_voxel_map(spec: MapSpec, rng: np.random.Generator | None = None) -> tu
         simulate_cameras(grid, scene.data.cameras, meshes, rep, noise=spec.noise, rng=rng)
     for scan in spec.scans:
         fuse_scan_file(grid, scan, spec.max_range, rep)
+    warning = unknown_warning(grid)
+    if warning:
+        rep.warnings.append(warning)
     return grid, rep
+
+
+MOSTLY_UNKNOWN = 0.5  # the share of unknown voxels above which a written map is worth a warning
+
+
+def unknown_warning(grid: VoxelGrid) -> str | None:
+    """A one-line warning when most of the map is unknown (planners count unknown voxels as
+    occupied by default, so every query in it would be in collision), else None."""
+    c = grid.counts()
+    n = sum(c.values())
+    if c["unknown"] <= MOSTLY_UNKNOWN * n:
+        return None
+    share = "all" if c["unknown"] == n else f"{100.0 * c['unknown'] / n:.0f}%"
+    return (f"the map is {share} unknown ({c['unknown']} of {n} voxels): pathplan and asd count unknown voxels as "
+            "occupied; add CAD (--scene, --mesh), clouds (--cloud) or --simulate-cameras, or plan with --unknown free")
 
 
 def fuse_scan_file(grid: VoxelGrid, scan: Scan, max_range: float | None, rep: MapReport) -> None:
