@@ -99,8 +99,12 @@ def resolve_state(robot, pmap, value, which: str, *, q_hint=None, options: PlanO
             q, tcp, free = alt, robot.fk(alt)[0, :3, 3], True
     if not free:
         clear = cc.clearance(q[None])[0]
+        from maintplan_cli.pathplan.world import unknown_collision_hint
+
+        hint = unknown_collision_hint(pmap, robot, q, stage2=options.stage2 if options else True,
+                                      self_collision=options.self_collision if options else True)
         raise InputError(f"--{which} {_fmt(tcp)} is in collision: clearance {clear:.4f} m "
-                         f"(needs > 0 beyond the robot's radius; move it or use a smaller robot)")
+                         f"(needs > 0 beyond the robot's radius; move it or use a smaller robot){hint}")
     return tcp, q
 
 

@@ -46,6 +46,7 @@ class PlanningMap:
     source: str = ""
     leaves: object = field(repr=False, default=None)
     adaptive: np.ndarray = field(repr=False, default=None)
+    unknown: np.ndarray | None = field(repr=False, default=None)  # unknown voxels counted as occupied, if any
 
     @property
     def shape(self) -> tuple[int, int, int]:
@@ -181,7 +182,9 @@ def load_map(path: str | Path, *, unknown: str = "occupied", **kw) -> PlanningMa
         from maintplan_cli.mapping.grid import VoxelGrid
 
         g = VoxelGrid.load(p)
-        return build_map(g.occupied(unknown), g.origin, g.resolution, source=str(p), **kw)
+        pm = build_map(g.occupied(unknown), g.origin, g.resolution, source=str(p), **kw)
+        pm.unknown = _unknown_as_occupied(g, unknown)
+        return pm
     if kind == "maintplan.asdmap":
         from maintplan_cli.artifacts.asdmap import ASDMap
         from maintplan_cli.artifacts.io import read_artifact, resolve_input
@@ -198,6 +201,35 @@ def load_map(path: str | Path, *, unknown: str = "occupied", **kw) -> PlanningMa
         g = VoxelGrid.load(vm_path)
         leaves = ASDResult.from_artifact(art, g)
         kw.pop("s_max", None), kw.pop("rho_limit", None), kw.pop("max_depth", None)
-        return build_map(g.occupied(leaves.unknown if unknown == "occupied" else unknown), g.origin, g.resolution,
-                         leaves=leaves, source=str(p))
+        how = leaves.unknown if unknown == "occupied" else unknown
+        pm = build_map(g.occupied(how), g.origin, g.resolution, leaves=leaves, source=str(p))
+        pm.unknown = _unknown_as_occupied(g, how)
+        return pm
     raise InputError(f"{p}: expected a maintplan.asdmap or maintplan.voxelmap artifact (got kind {kind!r})")
+
+
+def _unknown_as_occupied(grid, unknown: str) -> np.ndarray | None:
+    """The voxels a map counts as occupied only because they are unknown (None when none are)."""
+    if unknown != "occupied" or grid.known.all():
+        return None
+    return ~grid.known
+
+
+def unknown_collision_hint(pmap: PlanningMap, robot, q, *, stage2: bool = True, self_collision: bool = True) -> str:
+    """A hint for an 'in collision' message when the unknown voxels are why: the state is free
+    in the same map with its unknown voxels free. Empty when they are not (or there are none).
+
+    Only on the error path: it builds a second distance field (a fraction of a second at 1M voxels).
+    """
+    if pmap.unknown is None or not pmap.unknown.any():
+        return ""
+    from maintplan_cli.robots.collision import CollisionChecker
+
+    known_only = build_map(pmap.occupied & ~pmap.unknown, pmap.origin, pmap.resolution, leaves=pmap.leaves,
+                           source=pmap.source)
+    cc = CollisionChecker(known_only, robot, stage2=stage2, self_collision=self_collision)
+    if not cc.check(np.asarray(q, float)[None])[0]:
+        return ""
+    share = 100.0 * pmap.unknown.mean()
+    return (f"; the voxels in the way are unknown ({share:.0f}% of the map is), counted as occupied "
+            "(--unknown occupied): map them (voxelize --cloud / --simulate-cameras) or plan with --unknown free")

@@ -169,3 +169,12 @@ def test_import_into_a_scene_grid_is_resampled(tmp_path):
     assert r.exit_code == 0, r.stderr
     c = json.loads(r.stdout)["counts"]
     assert c == {"occupied": 125, "free": 20 * 15 * 15 - 125, "unknown": 0}
+
+
+def test_mostly_unknown_map_is_written_with_a_warning(tmp_path):
+    out = tmp_path / "u.json"
+    r = runner.invoke(app, ["voxelize", "--box", "0,0,0,0.3,0.3,0.3", "--resolution", "0.02", "-o", str(out)])
+    assert r.exit_code == 0 and out.exists()
+    assert "warning: the map is all unknown (3375 of 3375 voxels)" in r.stderr and "--unknown free" in r.stderr
+    r = runner.invoke(app, ["voxelize", "--scene", str(small_scene(tmp_path)), "-o", str(out)])
+    assert r.exit_code == 0 and "warning" not in r.stderr
