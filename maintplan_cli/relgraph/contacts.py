@@ -2,18 +2,26 @@
 
 Pipeline (:func:`extract_assembly`):
 
+0. **Scale**: every length is relative to the parts' size. The size of a part is the
+   largest extent along its principal axes (pose-invariant, unlike a bounding box);
+   the assembly's scale ``L`` is the median part size, and the tolerances (given for
+   ``REF_SIZE``) are scaled by ``L / REF_SIZE`` (:func:`scaled_tolerances`). A user's
+   ``clearance`` (m) overrides the scaled radial clearance.
 1. **Broad phase**: axis-aligned bounding boxes inflated by the contact gap; only
    overlapping pairs go on (a sort-and-sweep over x, then a vectorised y/z test),
-   never all pairs of faces.
+   never all pairs of faces. The boxes only prune: the result does not depend on them.
 2. **Contact samples**: every part is sampled once (``surface.sample_part``); a sample
    of part A touches B when one of B's nearest samples lies within reach, faces it
    (``n_A . n_B <= -cos 30 deg``), is near along the surface and its point-to-plane
-   distance is at most the radial clearance tolerance (the shared peg-in-hole has
-   0.056 mm).
+   distance is at most the radial clearance (the shared peg-in-hole has 0.056 mm).
+   Only a coaxial fit (step 4) may use that clearance; every other contact needs the
+   surfaces to coincide within the *contact gap* (``CONTACT_GAP_REL`` x L), so that a
+   rounded edge passing 0.05 mm from a face is not a contact.
 3. **Planar congruent contacts**: touching samples on locally flat surface (no
    neighbouring sample's normal turns by 3-40 deg), grouped by normal;
    a group whose area (samples x area per sample) reaches ``Tolerances.contact_area``
-   is a ``congruent plane`` with ``axis = -n_A`` (A leaves away from B).
+   is a ``congruent plane`` with ``axis = -n_A`` (A leaves away from B), ``n_A`` the
+   normal of the plane fitted to the group's points (not one triangle's).
 4. **Curved contacts**: touching samples on curved faces, split into spatially
    connected patches, each fitted with a rotation axis. A patch that wraps the axis
    (largest angular gap < 120 deg) is ``concentric`` when its normals are radial
@@ -22,6 +30,9 @@ Pipeline (:func:`extract_assembly`):
    seat). Other curved patches become ``congruent point`` contacts per normal bin.
 5. **Screwed by name**: for a part named or typed screw/bolt, its coaxial concentric
    contact nearest its tip becomes ``screwed``; a nut's concentric contact too.
+6. **Directions of the assembly**: nearly parallel normals and axes of the whole model
+   are made exactly parallel (``screws.merge_directions``), in place of snapping to the
+   coordinate axes, which a rotation breaks.
 """
 
 from __future__ import annotations
@@ -32,19 +43,24 @@ import numpy as np
 
 from maintplan_cli.artifacts.assembly import AssemblyData
 from maintplan_cli.geometry.tol import DEFAULT, Tolerances
-from maintplan_cli.relgraph.screws import mark_screwed, merge_axes, part_type
+from maintplan_cli.relgraph.screws import mark_screwed, merge_axes, merge_directions, oriented_axis, part_type
 from maintplan_cli.relgraph.surface import (
     PartSurface,
-    canonical_axis,
     fit_rotation_axis,
+    part_size,
     refine_cylinder,
     sample_part,
-    snap_direction,
+    unit,
 )
 
 #: default sample spacing = median part size / this: 0.8 mm on 40 mm plates, 0.5 mm
 #: on an M16 nut (its 2 mm thread pitch still gets samples on both flanks).
 SPACING_DIVISOR = 50.0
+#: the part size (m) at which ``Tolerances``' lengths are meant; they scale with L.
+REF_SIZE = 0.04
+#: contact gap of non-coaxial contacts, x L: faces in contact coincide (measured on the
+#: shared meshes: 0-0.3 um), rounded edges that only pass by lie 10-100 um off.
+CONTACT_GAP_REL = 1e-4
 #: curved faces (holes, pins, threads) are sampled this much finer than flat ones.
 FINE_RATIO = 3.0
 #: opposed normals: faces in contact point at each other within 30 deg.
@@ -93,12 +109,24 @@ def broad_phase(bounds: np.ndarray, margin: float) -> list[tuple[int, int]]:
     return sorted(pairs)
 
 
-def _touching(A: PartSurface, B: PartSurface, gap: float) -> np.ndarray:
-    """Indices of A's samples in contact with B (see module step 2)."""
+def scaled_tolerances(tol: Tolerances, size: float, clearance: float | None = None) -> Tolerances:
+    """``tol``'s lengths scaled from ``REF_SIZE`` to the assembly scale ``size`` (m).
+
+    ``clearance`` (m, the user's) replaces the scaled radial clearance.
+    """
+    from dataclasses import replace
+
+    k = size / REF_SIZE
+    rc = tol.radial_clearance * k if clearance is None else clearance
+    return replace(tol, distance=tol.distance * k, radial_clearance=rc, contact_area=tol.contact_area * k * k)
+
+
+def _touching(A: PartSurface, B: PartSurface, gap: float) -> tuple[np.ndarray, np.ndarray]:
+    """Indices of A's samples in contact with B (module step 2) and their distance to B's surface."""
     lo, hi = B.bounds[0] - gap - B.spacing, B.bounds[1] + gap + B.spacing
     cand = np.flatnonzero(np.all((A.points >= lo) & (A.points <= hi), axis=1))
     if len(cand) == 0:
-        return cand
+        return cand, np.zeros(0)
     reach = 2.0 * max(A.spacing, B.spacing) + gap
     # search in (position, normal) space with A's normal flipped, so that B's samples
     # facing A come first even next to a densely sampled wall that does not face it
@@ -107,6 +135,7 @@ def _touching(A: PartSurface, B: PartSurface, gap: float) -> np.ndarray:
     bound = math.hypot(reach, lam * 2.0 * math.sin(math.radians(15.0)))
     dist, j = B.tree6.query(q, k=3, distance_upper_bound=bound)
     keep = np.zeros(len(cand), dtype=bool)
+    best = np.full(len(cand), np.inf)
     for col in range(j.shape[1]):
         jj = j[:, col]
         valid = np.isfinite(dist[:, col])
@@ -120,8 +149,10 @@ def _touching(A: PartSurface, B: PartSurface, gap: float) -> np.ndarray:
         tangential = np.linalg.norm(diff - normal_part[:, None] * nb, axis=1)
         # the tangent plane of B's sample stands for B's surface only near that sample
         near = tangential <= 1.5 * np.maximum(A.local[cand], B.local[jv])
-        keep |= valid & opposed & near & (np.abs(normal_part) <= gap)
-    return cand[keep]
+        ok = valid & opposed & near & (np.abs(normal_part) <= gap)
+        keep |= ok
+        best = np.where(ok, np.minimum(best, np.abs(normal_part)), best)
+    return cand[keep], best[keep]
 
 
 def _locally_curved(A: PartSurface, idx: np.ndarray) -> np.ndarray:
@@ -175,48 +206,55 @@ def _greedy_bins(normals: np.ndarray, cos_t: float) -> np.ndarray:
 
 
 def _patches(points: np.ndarray, radius: float) -> np.ndarray:
-    """Labels of spatially connected groups: points in the same or touching cubic cells
-    of edge ``radius`` belong together (a voxel-grid radius graph, O(n))."""
+    """Labels of spatially connected groups: points closer than ``radius`` belong
+    together (a radius graph from a KD-tree: the same groups in any pose)."""
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import connected_components
+    from scipy.spatial import cKDTree
 
-    cells = np.floor((points - points.min(axis=0)) / radius).astype(np.int64)
-    uniq, inv = np.unique(cells, axis=0, return_inverse=True)
-    inv = inv.reshape(-1)
-    span = uniq.max(axis=0) + 3
-    code = ((uniq[:, 0] + 1) * span[1] + (uniq[:, 1] + 1)) * span[2] + (uniq[:, 2] + 1)
-    order = np.argsort(code)
-    sorted_code = code[order]
-    rows, cols = [], []
-    for dx in (-1, 0, 1):
-        for dy in (-1, 0, 1):
-            for dz in (-1, 0, 1):
-                if (dx, dy, dz) <= (0, 0, 0):
-                    continue  # each neighbouring pair once
-                other = ((uniq[:, 0] + 1 + dx) * span[1] + (uniq[:, 1] + 1 + dy)) * span[2] + (uniq[:, 2] + 1 + dz)
-                pos = np.searchsorted(sorted_code, other)
-                pos = np.minimum(pos, len(sorted_code) - 1)
-                hit = sorted_code[pos] == other
-                rows.append(np.flatnonzero(hit))
-                cols.append(order[pos[hit]])
-    r = np.concatenate(rows)
-    c = np.concatenate(cols)
-    n = len(uniq)
-    g = coo_matrix((np.ones(len(r)), (r, c)), shape=(n, n))
-    return connected_components(g, directed=False)[1][inv]
+    n = len(points)
+    pairs = cKDTree(points).query_pairs(radius, output_type="ndarray")
+    g = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n))
+    return connected_components(g, directed=False)[1]
+
+
+def _plane_normal(points: np.ndarray, normals: np.ndarray) -> np.ndarray:
+    """Normal of the plane fitted to a planar group (least squares over its points),
+    signed like the mean sample normal; the mean normal when the points are too few or
+    do not span a plane."""
+    mean = unit(normals.mean(axis=0))
+    if len(points) < 6:
+        return mean
+    q = points - points.mean(axis=0)
+    lam, vec = np.linalg.eigh(q.T @ q)
+    if lam[1] <= 1e-6 * max(lam[2], 1e-300):
+        return mean  # a line of points: the plane is not determined
+    n = vec[:, 0]
+    return n if float(n @ mean) >= 0 else -n
 
 
 def _r(v) -> list[float]:
     return [round(float(x), 9) + 0.0 for x in v]
 
 
-def pair_features(A: PartSurface, B: PartSurface, tol: Tolerances = DEFAULT) -> list[dict]:
-    """Features of the connection (a = A, b = B), as dicts of the ``Feature`` model."""
+def pair_features(
+    A: PartSurface, B: PartSurface, tol: Tolerances = DEFAULT, contact_gap: float | None = None
+) -> list[dict]:
+    """Features of the connection (a = A, b = B), as dicts of the ``Feature`` model.
+
+    ``tol`` is already scaled to the assembly (:func:`scaled_tolerances`); ``contact_gap``
+    (m, default ``CONTACT_GAP_REL`` x ``REF_SIZE`` scaled like ``tol``) bounds every
+    contact but a coaxial one.
+    """
+    if contact_gap is None:
+        contact_gap = CONTACT_GAP_REL * REF_SIZE * tol.distance / DEFAULT.distance
     gap = tol.radial_clearance + 2 * tol.distance
-    idx = _touching(A, B, gap)
+    idx, dist = _touching(A, B, gap)
     feats: list[dict] = []
     if len(idx) == 0:
         return feats
+    # only a coaxial fit may bridge the radial clearance (module step 2)
+    close = dist <= contact_gap
     def enough(sel: np.ndarray) -> bool:
         return len(sel) >= 3 and float(A.area[sel].sum()) >= tol.contact_area
 
@@ -224,7 +262,10 @@ def pair_features(A: PartSurface, B: PartSurface, tol: Tolerances = DEFAULT) -> 
         return _width(A.points[sel], A.normals[sel]) >= EDGE_WIDTH * float(np.median(A.local[sel]))
 
     bent = _locally_curved(A, idx)
-    flat, curved = idx[~bent], idx[bent]
+    flat, curved = idx[~bent & close], idx[bent]
+    apart = idx[~bent & ~close]  # flat but across a clearance: only an axis fit may use it
+    near_ok = np.zeros(len(A.points), dtype=bool)
+    near_ok[idx[close]] = True
     labels = _greedy_bins(A.normals[flat], PLANE_COS)
     clusters = [flat[labels == k] for k in range(labels.max() + 1 if len(flat) else 0)]
     good = [enough(c) and face_like(c) for c in clusters]
@@ -234,11 +275,11 @@ def pair_features(A: PartSurface, B: PartSurface, tol: Tolerances = DEFAULT) -> 
     # small planes around an axis: offer the small ones to the axis fit as well.
     biggest = max((len(c) for c in clusters), default=0)
     facet_like = [k for k, c in enumerate(clusters) if len(clusters) >= FACETED_MIN and len(c) < 0.25 * biggest]
-    pool = np.concatenate([curved, *small, *[clusters[k] for k in facet_like]]).astype(np.int64)
+    pool = np.concatenate([curved, apart, *small, *[clusters[k] for k in facet_like]]).astype(np.int64)
     consumed: set[int] = set()
     if enough(pool):
         owner = np.full(len(A.points), -1, dtype=np.int64)
-        for c in small:
+        for c in [*small, apart]:
             owner[c] = -2  # flat but tiny or a mere edge band: never a contact on its own
         for k in facet_like:
             owner[clusters[k]] = k
@@ -247,25 +288,25 @@ def pair_features(A: PartSurface, B: PartSurface, tol: Tolerances = DEFAULT) -> 
             sel = pool[comp == k]
             if not enough(sel):
                 continue
-            got = _axis_feature(A, sel, tol)
+            got = _axis_feature(A, B, sel, tol)
             if got is not None:
                 feats.append(got)
                 consumed |= {int(o) for o in np.unique(owner[sel]) if o >= 0}
                 continue
-            rest = sel[owner[sel] == -1]
+            rest = sel[(owner[sel] == -1) & near_ok[sel]]
             if enough(rest):
                 feats += _point_features(A, rest, tol)
     for k, sel in enumerate(clusters):
         if k in consumed:
             continue
-        n = snap_direction(A.normals[sel].mean(axis=0))
+        n = _plane_normal(A.points[sel], A.normals[sel])
         area = float(A.area[sel].sum())
         o = A.points[sel].mean(axis=0)
         feats.append({"ssr": "congruent", "fg": "plane", "origin": _r(o), "axis": _r(-n), "extent": math.sqrt(area)})
     return feats
 
 
-def _axis_feature(A: PartSurface, sel: np.ndarray, tol: Tolerances) -> dict | None:
+def _axis_feature(A: PartSurface, B: PartSurface, sel: np.ndarray, tol: Tolerances) -> dict | None:
     """A concentric / screwed feature when the patch wraps a rotation axis (module step 4)."""
     pts, nrm = A.points[sel], A.normals[sel]
     fit = fit_rotation_axis(pts, nrm)
@@ -276,7 +317,7 @@ def _axis_feature(A: PartSurface, sel: np.ndarray, tol: Tolerances) -> dict | No
         return None  # no axis, not wrapped round it, or a fillet too small to hold anything
     if np.percentile(np.abs(fit.axial), 90) <= RADIAL_SIN:
         fit = refine_cylinder(pts, nrm, fit)
-    axis = canonical_axis(fit.axis)
+    axis = oriented_axis(fit.axis, A.centre - B.centre)
     t = nrm @ axis
     along = (pts - fit.point) @ axis
     origin = fit.point + axis * float(np.median(along))
@@ -300,7 +341,7 @@ def _point_features(A: PartSurface, sel: np.ndarray, tol: Tolerances) -> list[di
         m = labels == k
         if m.sum() < 3 or float(A.area[sel][m].sum()) < tol.contact_area:
             continue
-        n = snap_direction(nrm[m].mean(axis=0))
+        n = unit(nrm[m].mean(axis=0))
         out.append({"ssr": "congruent", "fg": "point", "origin": _r(pts[m].mean(axis=0)), "axis": _r(-n)})
     return out
 
@@ -312,8 +353,10 @@ def extract_assembly(
     unit_to_m: float = 1.0,
     mesh_paths: dict | None = None,
     tol: Tolerances = DEFAULT,
+    clearance: float | None = None,
     spacing: float | None = None,
     rng: np.random.Generator | None = None,
+    types: dict | None = None,
 ) -> AssemblyData:
     """Derive the relational model from part meshes in assembled pose (module notes).
 
@@ -322,36 +365,43 @@ def extract_assembly(
     meshes : id -> trimesh.Trimesh, m, assembly frame
     unit_to_m : recorded in the model (the meshes are already scaled)
     mesh_paths : id -> path written as the component's ``mesh`` (relative to the model)
-    spacing : sample spacing, m (default: 1/``SPACING_DIVISOR`` of the median part size, 0.25-2 mm)
+    tol : tolerances meant for parts of ``REF_SIZE``; scaled to the assembly (step 0)
+    clearance : radial clearance accepted between coaxial surfaces, m (default: scaled)
+    spacing : sample spacing, m (default: 1/``SPACING_DIVISOR`` of the median part size)
     rng : generator of the surface samples (default seeded 0: the result is repeatable)
+    types : id -> component type (default: from the id, ``screws.part_type``)
     """
     rng = rng if rng is not None else np.random.default_rng(0)
     ids = sorted(meshes)
     bounds = np.array([np.asarray(meshes[i].bounds, dtype=float) for i in ids]).reshape(-1, 2, 3)
+    sizes = {i: part_size(meshes[i]) for i in ids}
+    scale = float(np.median([sizes[i][0] for i in ids])) if ids else REF_SIZE
+    tol = scaled_tolerances(tol, scale, clearance)
     if spacing is None:
-        size = float(np.median(np.max(bounds[:, 1] - bounds[:, 0], axis=1))) if len(ids) else 0.01
-        spacing = min(2e-3, max(2.5e-4, size / SPACING_DIVISOR))
-    fine = max(2e-4, spacing / FINE_RATIO)
+        spacing = scale / SPACING_DIVISOR
+    fine = spacing / FINE_RATIO
     gap = tol.radial_clearance + 2 * tol.distance
     pairs = broad_phase(bounds, gap)
     surf = {}
     used = sorted({i for p in pairs for i in p})
     for i in used:
         surf[ids[i]] = sample_part(meshes[ids[i]], spacing, rng, fine=fine)
-    vol = {i: float(np.prod(np.maximum(bounds[k, 1] - bounds[k, 0], 1e-12))) for k, i in enumerate(ids)}
-    components = [{"id": i, "type": part_type(i)} for i in ids]
+    # the smaller part of a pair is ``a``: volume of the principal box (pose-invariant)
+    vol = {i: float(np.prod(np.maximum(sizes[i], 1e-12 * scale))) for i in ids}
+    components = [{"id": i, "type": (types or {}).get(i) or part_type(i)} for i in ids]
     for c in components:
         if mesh_paths and c["id"] in mesh_paths:
             c["mesh"] = mesh_paths[c["id"]]
     connections = []
     for i, j in pairs:
         a, b = ids[i], ids[j]
-        if (vol[b], b) < (vol[a], a):  # the smaller part is ``a`` (the one taken away)
+        if (round(vol[b] / scale**3, 9), b) < (round(vol[a] / scale**3, 9), a):
             a, b = b, a
-        feats = pair_features(surf[a], surf[b], tol)
+        feats = pair_features(surf[a], surf[b], tol, contact_gap=CONTACT_GAP_REL * scale)
         if feats:
             connections.append({"a": a, "b": b, "features": feats})
-    merge_axes(connections)
+    merge_directions(connections)
+    merge_axes(connections, dist=tol.radial_clearance * 2.5)
     mark_screwed(components, connections, meshes)
     return AssemblyData.model_validate(
         {"name": name, "unit_to_m": unit_to_m, "components": components, "connections": connections}

@@ -35,7 +35,8 @@ class PartSurface:
     local : (k,) float, sample spacing around each sample, m (fine on curved faces)
     on_curved : (k,) bool, the sample's face meets a neighbour at a small angle
     spacing : the coarsest spacing, m (search radii)
-    bounds : (2, 3) float, axis-aligned bounding box
+    bounds : (2, 3) float, axis-aligned bounding box (a prefilter only)
+    centre : (3,) float, area-weighted centroid of the surface, m
     """
 
     points: np.ndarray
@@ -45,6 +46,7 @@ class PartSurface:
     on_curved: np.ndarray
     spacing: float
     bounds: np.ndarray
+    centre: np.ndarray = None
     _tree: object = None
     _tree6: object = None
 
@@ -127,7 +129,35 @@ def sample_part(mesh, spacing: float, rng: np.random.Generator, fine: float | No
         on_curved=np.concatenate(flag),
         spacing=float(local_all.max()),
         bounds=np.asarray(mesh.bounds, dtype=np.float64),
+        centre=_area_centroid(mesh),
     )
+
+
+def _area_centroid(mesh) -> np.ndarray:
+    a = np.asarray(mesh.area_faces, dtype=np.float64)
+    c = np.asarray(mesh.triangles_center, dtype=np.float64)
+    return (a[:, None] * c).sum(axis=0) / max(float(a.sum()), 1e-300)
+
+
+def part_size(mesh) -> np.ndarray:
+    """(3,) extents of the part along its principal axes, largest first, m.
+
+    The axes are the eigenvectors of the area-weighted scatter of the surface, so the
+    sizes are the same in any pose (an axis-aligned box of a rotated beam is not).
+    """
+    a = np.asarray(mesh.area_faces, dtype=np.float64)
+    c = np.asarray(mesh.triangles_center, dtype=np.float64)
+    m = (a[:, None] * c).sum(axis=0) / max(float(a.sum()), 1e-300)
+    q = c - m
+    _, vec = np.linalg.eigh((a[:, None] * q).T @ q)
+    proj = (np.asarray(mesh.vertices, dtype=np.float64) - m) @ vec
+    return np.sort(np.ptp(proj, axis=0))[::-1]
+
+
+def unit(v) -> np.ndarray:
+    """``v`` / |v| (float64)."""
+    v = np.asarray(v, dtype=np.float64)
+    return v / np.linalg.norm(v)
 
 
 @dataclass
@@ -231,37 +261,3 @@ def refine_cylinder(points: np.ndarray, normals: np.ndarray, fit: AxisFit) -> Ax
     r = np.linalg.norm(rel - np.outer(rel @ a, a), axis=1)
     return AxisFit(axis=a, point=c, radius=float(np.median(r)), residual=fit.residual,
                    axial=normals @ a, max_gap=fit.max_gap)
-
-
-#: directions within this angle (rad, 0.11 deg) of a coordinate axis or plane are put
-#: on it: mesh normals carry float noise and axis fits on faceted, chamfered bores
-#: ~1e-3 rad of scatter, while parts designed tilted are tilted by whole degrees.
-SNAP_ANGLE = 2e-3
-
-
-def snap_direction(e: np.ndarray, angle: float = SNAP_ANGLE) -> np.ndarray:
-    """``e`` (unit) snapped onto a coordinate axis or plane when within ``angle`` rad of it.
-
-    Mesh normals carry float noise of ~1e-6; snapping makes exactly axis-aligned (or
-    axis-parallel, such as a gear tooth's horizontal normal) contacts exact, so the
-    half-space tests, cross products and free axes stay exact too.
-    """
-    e = np.asarray(e, dtype=np.float64)
-    e = e / np.linalg.norm(e)
-    small = np.abs(e) < math.sin(angle)
-    if small.any() and not small.all():
-        e = np.where(small, 0.0, e)
-        e = e / np.linalg.norm(e)
-    k = int(np.argmax(np.abs(e)))
-    if abs(e[k]) >= math.cos(angle):
-        out = np.zeros(3)
-        out[k] = math.copysign(1.0, e[k])
-        return out
-    return e
-
-
-def canonical_axis(a: np.ndarray) -> np.ndarray:
-    """Sign-normalised axis (largest component positive), snapped to coordinate axes."""
-    a = snap_direction(a)
-    k = int(np.argmax(np.abs(a)))
-    return a if a[k] > 0 else -a

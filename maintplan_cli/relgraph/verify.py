@@ -11,8 +11,13 @@ Notes
 -----
 * Touching faces would always "collide", so the moving part is eroded by
   ``EROSION`` (vertices moved inward along their normals) before the sweep.
-* Threads are not in the meshes: for the comparison a ``screwed`` feature is read as
-  ``concentric`` on the same axis (what the geometry alone can show).
+* Threads may or may not be in the meshes: for the comparison a ``screwed`` feature is
+  read as ``concentric`` on the same axis (what the geometry alone can show), and the
+  directions along a screwed axis are not judged (a modelled thread blocks them, a
+  plain cylinder does not).
+* Lengths are relative to the parts' size (``REF_SIZE`` as in ``relgraph.contacts``):
+  the erosion and the short move scale with it, and the move is long enough that a
+  direction ``MARGIN`` off an axis leaves the radial clearance (``clearance``).
 * A direction is compared only when the model is clear about it: allowed with the
   strict angular tolerance, or forbidden even with the relaxed ``MARGIN``. Directions
   within ``MARGIN`` of the boundary of the allowed set are skipped (a move of
@@ -70,9 +75,10 @@ def verify_relation_graph(
     data: RelGraphData,
     meshes: dict,
     *,
-    delta: float = DELTA,
+    delta: float | None = None,
     tol: Tolerances = DEFAULT,
     rng: np.random.Generator | None = None,
+    clearance: float | None = None,
 ) -> list[VerifyComponent]:
     """Short-translation and far sweeps of every component that has a mesh.
 
@@ -80,7 +86,10 @@ def verify_relation_graph(
     ----------
     data : the relation graph (its assembly and direction set)
     meshes : id -> trimesh.Trimesh in the assembly frame, m
-    delta : short move, m
+    delta : short move, m (default: ``DELTA`` scaled to the parts, at least long
+        enough to cross ``clearance`` at ``MARGIN`` off an axis)
+    clearance : radial clearance of the model's coaxial contacts, m (default: the
+        scaled default of ``relgraph.contacts``)
 
     Returns
     -------
@@ -88,19 +97,37 @@ def verify_relation_graph(
     ``delta``, clearly forbidden ones that are free, the axes free in the sweep, and
     ``passed`` (no disagreement and the same ``free_axes`` as the relation graph).
     """
+    import math
+
     import fcl
 
     from maintplan_cli.relgraph.constraints import _constraints, membership
+    from maintplan_cli.relgraph.contacts import REF_SIZE
+    from maintplan_cli.relgraph.surface import part_size
 
     geo = _geometric_assembly(data)
     cons = _constraints(geo)
+    present = [c.id for c in data.assembly.components if c.id in meshes]
+    scale = float(np.median([part_size(meshes[c])[0] for c in present])) / REF_SIZE if present else 1.0
+    erosion = EROSION * scale
+    if clearance is None:
+        clearance = tol.radial_clearance * scale
+    if delta is None:
+        delta = max(DELTA * scale, 1.5 * (clearance + erosion) / math.sin(MARGIN))
+    screw_axes: dict[str, list[np.ndarray]] = {}
+    for con in data.assembly.connections:
+        for f in con.features:
+            if f.ssr == "screwed":
+                e = np.asarray(f.axis, dtype=float) / np.linalg.norm(f.axis)
+                screw_axes.setdefault(con.a, []).append(e)
+                screw_axes.setdefault(con.b, []).append(e)
     relaxed = Tolerances(angular=MARGIN, distance=tol.distance)
     dirs_all = data.directions.to_numpy()
     samples = dirs_all[: data.n_samples]
     pick = samples[: min(N_TEST_SAMPLES, len(samples))]
     ids = [c.id for c in data.assembly.components if c.id in meshes]
     models = {cid: _fcl_model(meshes[cid].vertices, meshes[cid].faces) for cid in ids}
-    moving = {cid: _fcl_model(eroded(meshes[cid]), meshes[cid].faces) for cid in ids}
+    moving = {cid: _fcl_model(eroded(meshes[cid], erosion), meshes[cid].faces) for cid in ids}
     lo = np.min([meshes[c].bounds[0] for c in ids], axis=0) if ids else np.zeros(3)
     hi = np.max([meshes[c].bounds[1] for c in ids], axis=0) if ids else np.zeros(3)
     reach = float(np.linalg.norm(hi - lo)) * 1.2
@@ -124,12 +151,15 @@ def verify_relation_graph(
         test = np.concatenate([AXIS_RAYS, np.array(own_rays).reshape(-1, 3), pick])
         strict = membership(c, test, tol)
         loose = membership(c, test, relaxed)
+        judged = strict | ~loose  # clear either way (module notes)
+        for e in screw_axes.get(cid, []):
+            judged &= np.abs(test @ e) < math.cos(MARGIN)
         start_hit = hits(np.zeros(3))
         allowed_colliding = forbidden_free = blocked_far = n_tested = 0
         free_axes = []
         for k, d in enumerate(test):
-            if not strict[k] and loose[k]:
-                continue  # too close to the boundary to judge
+            if not judged[k]:
+                continue  # too close to the boundary, or along a thread
             n_tested += 1
             collide = start_hit or hits(d * delta)
             if k < 6 and not collide:
@@ -142,7 +172,7 @@ def verify_relation_graph(
                 steps = np.linspace(2 * delta, reach, FAR_STEPS)
                 if any(hits(d * s) for s in steps):
                     blocked_far += 1
-        model_axes = [a for a, m in zip(AXES, strict[:6]) if m]
+        model_axes = [a for a, m, j in zip(AXES, strict[:6], judged[:6]) if m and j]
         ok = allowed_colliding == 0 and forbidden_free == 0 and model_axes == free_axes
         out.append(
             VerifyComponent(
