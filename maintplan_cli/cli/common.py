@@ -97,3 +97,38 @@ def progress(quiet: bool = False):
         disable=quiet,
         transient=True,
     )
+
+
+def cli_log():
+    """The runner log of a command: notes and warnings on stderr (none with --quiet), plain text."""
+    from rich.markup import escape
+
+    from maintplan_cli.runner import Log
+
+    class CliLog(Log):
+        def info(self, msg: str) -> None:
+            info(escape(msg))
+
+        def warn(self, msg: str) -> None:
+            warn(escape(msg))
+
+        def done(self, label: str, msg: str) -> None:
+            info(f"[green]{escape(label)}[/] {escape(msg)}")
+
+    return CliLog()
+
+
+def call_stage(runner: Any, request: Any, options: dict[str, Any], formats: tuple[str, ...] = ("json", "yaml")) -> None:
+    """The body of a stage command: options -> the stage's request -> one runner call -> --json summary.
+
+    ``options`` are the command's parameters (``locals()``), named as the request's
+    fields; ``quiet`` and ``json_`` are the command's own.
+    """
+    opts = dict(options)
+    quiet, json_ = bool(opts.pop("quiet", False)), bool(opts.pop("json_", False))
+    with user_errors(quiet):
+        from maintplan_cli.runner import make_request
+
+        check_format(opts.get("fmt"), formats)
+        res = runner(make_request(request, opts), log=cli_log())
+        emit_summary(json_, res.summary, res.output)

@@ -7,7 +7,16 @@ from typing import Annotated, Optional
 
 import typer
 
-from maintplan_cli.cli.common import JsonOpt, QuietOpt, SeedOpt, emit_summary, info, user_errors
+from maintplan_cli.cli.common import (
+    JsonOpt,
+    QuietOpt,
+    SeedOpt,
+    check_format,
+    cli_log,
+    emit_summary,
+    err_console,
+    user_errors,
+)
 
 PathOpt = Optional[Path]
 
@@ -44,48 +53,18 @@ def register(app: typer.Typer) -> None:
         json_: JsonOpt = False,
     ) -> None:
         """Compile a sequence (+ paths) into a manipulation program, or check / reformat / run one (paper §IV)."""
+        opts = dict(locals())
         with user_errors(quiet):
-            from maintplan_cli.cli.common import check_format
-            from maintplan_cli.errors import UsageError
+            from maintplan_cli.dsl.run import CompileDslRequest, run_compile_dsl
+            from maintplan_cli.dsl.service import ProgramError
+            from maintplan_cli.runner import make_request
 
             check_format(fmt)
-            modes = [m for m in (sequence, check, reformat, run) if m is not None]
-            if len(modes) != 1:
-                raise UsageError("give exactly one of SEQUENCE, --check FILE, --reformat FILE or --run FILE")
-            from maintplan_cli.dsl import service
-
+            req = make_request(CompileDslRequest, {k: v for k, v in opts.items() if k not in ("quiet", "json_")})
             try:
-                summary = _dispatch(service, sequence, output, paths, mpset, beliefs, scene, robot, guard, retry,
-                                    reformat, check, run, trace, dry_run, skills, fmt, seed, quiet)
-            except service.ProgramError as exc:
+                res = run_compile_dsl(req, log=cli_log())
+            except ProgramError as exc:
                 # file:line:col lines with the source line and a caret: several lines, not one
-                from maintplan_cli.cli.common import err_console
-
                 err_console.print(exc.rendered, markup=False, highlight=False, emoji=False)
                 raise typer.Exit(1) from None
-            emit_summary(json_, summary, output if sequence is not None else None)
-
-
-def _dispatch(service, sequence, output, paths, mpset, beliefs, scene, robot, guard, retry, reformat, check, run,
-              trace, dry_run, skills, fmt, seed, quiet) -> dict:
-    from maintplan_cli.errors import UsageError
-
-    if sequence is not None:
-        if output is None:
-            raise UsageError("compile-dsl SEQUENCE needs -o program.mpl")
-        summary = service.compile_command(sequence, output, paths=paths, mpset=mpset, beliefs=beliefs,
-                                          scene=scene, robot=robot, guard=None if guard < 0 else guard,
-                                          retry=retry, seed=seed)
-        info(f"[green]wrote[/] {output} ({summary['statements']} statements)")
-    elif reformat is not None:
-        summary = service.reformat_command(reformat, output)
-        info(f"[green]{'reformatted' if summary['changed'] else 'unchanged'}[/] {summary['file']}")
-    else:
-        program = check if check is not None else run
-        summary = service.check_command(program, quiet=quiet)
-        if run is not None or dry_run is not None:
-            summary.update(service.run_command(program, trace_out=trace or output, map_path=dry_run,
-                                               robot=robot, skills=skills, fmt=fmt, quiet=quiet))
-        else:
-            info(f"[green]ok[/] {summary['file']} ({summary['statements']} statements)")
-    return summary
+            emit_summary(json_, res.summary, res.output)

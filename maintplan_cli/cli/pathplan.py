@@ -7,7 +7,7 @@ from typing import Annotated, Optional
 
 import typer
 
-from maintplan_cli.cli.common import FormatOpt, JsonOpt, OutputOpt, QuietOpt, SeedOpt, emit_summary, info, user_errors
+from maintplan_cli.cli.common import FormatOpt, JsonOpt, OutputOpt, QuietOpt, SeedOpt, call_stage
 
 
 def register(app: typer.Typer) -> None:
@@ -39,27 +39,8 @@ def register(app: typer.Typer) -> None:
         json_: JsonOpt = False,
     ) -> None:
         """Plan collision-free motions in the voxel map, step adapted by ASD (paper §III.D.2-3)."""
-        with user_errors(quiet):
-            from maintplan_cli.cli.common import check_format
-            from maintplan_cli.errors import UsageError
-            from maintplan_cli.pathplan.run import PathplanRequest, run_pathplan
+        opts = dict(locals())
+        from maintplan_cli.pathplan.run import PathplanRequest, run_pathplan
 
-            check_format(fmt)
-            if unknown not in ("occupied", "free"):
-                raise UsageError(f"--unknown {unknown}: use occupied or free")
-            if (start is None) != (goal is None):
-                raise UsageError("--start and --goal go together")
-            sources = sum(x is not None for x in (start, queries, sequence))
-            if sources > 1:
-                raise UsageError("give one query source: --start/--goal, --queries or --sequence")
-            if pairwise and png is not None:
-                raise UsageError("--png draws planned paths; --pairwise writes a cost matrix (leave one out)")
-            if pairwise and mpset is None and sequence is None:
-                raise UsageError("--pairwise needs --mpset (or a --sequence whose inputs name it)")
-            req = PathplanRequest(map=map_, output=output, robot=robot, start=start, goal=goal, queries=queries,
-                                  sequence=sequence, mpset=mpset, scene=scene, planner=planner, step=step,
-                                  space=space, time_limit=time_limit, goal_bias=goal_bias, unknown=unknown,
-                                  tool_length=tool_length, part_radius=part_radius, pairwise=pairwise,
-                                  smooth=smooth, seed=seed, fmt=fmt, png=png)
-            summary = run_pathplan(req, progress=info)
-            emit_summary(json_, summary, output)
+        opts["map"] = opts.pop("map_")
+        call_stage(run_pathplan, PathplanRequest, opts)

@@ -35,7 +35,8 @@ class Geometry:
         return [c.id for c in self.assembly.components]
 
 
-def _kind_of(path: Path) -> str | None:
+def kind_of(path: Path) -> str | None:
+    """The ``kind`` of a JSON/YAML artifact file; None for other files or ones that do not parse."""
     if path.suffix.lower() not in (".json", ".yaml", ".yml") or not path.is_file():
         return None
     from maintplan_cli.artifacts.io import load_document
@@ -59,7 +60,7 @@ def find_assembly(artifact_path: str | Path, inputs) -> Path | None:
                 if ref.path == "-":
                     continue
                 p = resolve_input(owner, ref)
-                kind = _kind_of(p)
+                kind = kind_of(p)
                 if kind == "maintplan.assembly":
                     return p
                 if kind is not None and kind.startswith("maintplan."):

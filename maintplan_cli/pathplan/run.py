@@ -7,40 +7,57 @@ same inputs and seed give a byte-identical artifact.
 
 from __future__ import annotations
 
-from collections.abc import Callable
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Optional
 
 import numpy as np
+from pydantic import Field
 
-from maintplan_cli.errors import InputError, NoSolution
+from maintplan_cli.errors import InputError, NoSolution, UsageError
+from maintplan_cli.runner import SILENT, Log, StageRequest, StageResult
 
 
-@dataclass
-class PathplanRequest:
-    map: Path
+class PathplanRequest(StageRequest):
+    """Options of ``maintplan pathplan`` (paper §III.D.2-3); lengths in m, times in s."""
+
+    positional = ("map",)
+
+    map: Path = Field(description="maintplan.asdmap or .voxelmap, or a reference problem .json/.npy")
     output: Path
-    robot: Optional[str] = None
-    start: Optional[str] = None
+    robot: Optional[str] = Field(None, description="sphere:R | ur5 | panda | DH .yaml | .urdf")
+    start: Optional[str] = Field(None, description="TCP x,y,z (m) [+ quaternion x,y,z,w] or a joint vector (rad)")
     goal: Optional[str] = None
     queries: Optional[Path] = None
     sequence: Optional[Path] = None
     mpset: Optional[Path] = None
     scene: Optional[Path] = None
-    planner: str = "birrt"
-    step: str = "adaptive"
-    space: str = "cartesian"
-    time_limit: float = 5.0
-    goal_bias: float = 0.05
-    unknown: str = "occupied"
-    tool_length: float = 0.0
-    part_radius: float = 0.0
+    planner: str = Field("birrt", description="greedy | astar | rrt | birrt")
+    step: str = Field("adaptive", description="min | max | adaptive | a fixed step in m")
+    space: str = Field("cartesian", description="cartesian | joint")
+    time_limit: float = Field(5.0, description="per query, s")
+    goal_bias: float = Field(0.05, description="RRT goal sampling probability")
+    unknown: str = Field("occupied", description="unknown voxels: occupied | free")
+    tool_length: float = Field(0.0, description="tool along the flange z axis, m (arms)")
+    part_radius: float = Field(0.0, description="held part: a sphere at the TCP, m (arms)")
     pairwise: bool = False
     smooth: bool = True
+    png: Optional[Path] = None
     seed: int = 0
     fmt: Optional[str] = None
-    png: Optional[Path] = None
+
+
+def check_request(req: PathplanRequest) -> None:
+    """Options that do not fit together (UsageError)."""
+    if req.unknown not in ("occupied", "free"):
+        raise UsageError(f"--unknown {req.unknown}: use occupied or free")
+    if (req.start is None) != (req.goal is None):
+        raise UsageError("--start and --goal go together")
+    if sum(x is not None for x in (req.start, req.queries, req.sequence)) > 1:
+        raise UsageError("give one query source: --start/--goal, --queries or --sequence")
+    if req.pairwise and req.png is not None:
+        raise UsageError("--png draws planned paths; --pairwise writes a cost matrix (leave one out)")
+    if req.pairwise and req.mpset is None and req.sequence is None:
+        raise UsageError("--pairwise needs --mpset (or a --sequence whose inputs name it)")
 
 
 def _r(a, nd: int = 6) -> list:
@@ -58,7 +75,10 @@ def _mpset_path(req: PathplanRequest, seq_art) -> Path:
     raise InputError(f"{req.sequence}: its inputs name no MP set; pass --mpset")
 
 
-def run_pathplan(req: PathplanRequest, progress: Callable[[str], None] = lambda s: None) -> dict:
+def run_pathplan(req: PathplanRequest, log: Log = SILENT) -> StageResult:
+    """Plan every query of the request and write the paths (or, ``pairwise``, a cost matrix)."""
+    check_request(req)
+    progress = log.info
     from maintplan_cli.artifacts.io import read_artifact, refs, write_artifact
     from maintplan_cli.pathplan import queries as qmod
     from maintplan_cli.pathplan.planner import PlanOptions, plan_line, plan_path
@@ -186,7 +206,7 @@ def run_pathplan(req: PathplanRequest, progress: Callable[[str], None] = lambda 
 
         write_paths_png(req.png, pm, out_paths, forbid=[Path(x) for x in inputs if x is not None])
         summary["png"] = str(req.png)
-    return summary
+    return StageResult(Path(req.output), art, summary)
 
 
 def _compile_notice(planner: str, progress) -> None:
@@ -250,4 +270,5 @@ def _pairwise(req, pm, robot, mp, placement, seq, opts, rng, inputs, roles, para
     art = CostMatrix(data={"ids": ids, "costs": C, "unit": "m"}, inputs=refs(req.output, *inputs, roles=roles),
                      params=params, timing=timing)
     write_artifact(req.output, art, fmt=req.fmt)
-    return {"output": str(req.output), "ids": len(ids), "unreachable": sum(c is None for r in C for c in r)}
+    return StageResult(Path(req.output), art,
+                       {"output": str(req.output), "ids": len(ids), "unreachable": sum(c is None for r in C for c in r)})

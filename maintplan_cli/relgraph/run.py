@@ -1,0 +1,101 @@
+"""The relgraph stage between files: read a model or mesh folder, run Algorithm 1, write G_sdof.
+
+``run_relgraph(request)`` is what ``maintplan relgraph``, ``maintplan run`` and
+``maintplan batch`` call.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import replace
+from pathlib import Path
+from typing import Optional
+
+import numpy as np
+from pydantic import Field
+
+from maintplan_cli.artifacts.io import refs, write_artifact
+from maintplan_cli.artifacts.relgraph import RelGraph
+from maintplan_cli.errors import InputError, UsageError
+from maintplan_cli.geometry.tol import DEFAULT
+from maintplan_cli.relgraph.io import load_model, write_model
+from maintplan_cli.relgraph.sda import build_relation_graph
+from maintplan_cli.runner import SILENT, Log, StageRequest, StageResult
+
+
+class RelgraphRequest(StageRequest):
+    """Options of ``maintplan relgraph`` (paper §III.A.1, Algorithm 1)."""
+
+    positional = ("model",)
+
+    model: Path = Field(description="relational model (assembly.yaml/.json) or a folder of part meshes")
+    output: Path = Field(description="the maintplan.relgraph to write ('-' for stdout)")
+    samples: int = Field(10_000, ge=1, description="Marsaglia sphere samples n")
+    seed: int = 0
+    unit: Optional[str] = Field(None, description="mesh-folder unit: mm|cm|m (default: guessed, with a warning)")
+    clearance: Optional[float] = Field(None, description="mesh folder: radial clearance accepted in contacts, mm")
+    emit_model: Optional[Path] = Field(None, description="mesh folder: also write the derived assembly model")
+    verify: bool = False
+    plot: Optional[Path] = Field(None, description="folder for one PNG per component")
+    fmt: Optional[str] = None
+
+
+def run_relgraph(req: RelgraphRequest, log: Log = SILENT) -> StageResult:
+    """Compute every component's disassembly space and sdof; write the relation graph."""
+    if req.unit is not None and req.unit not in ("mm", "cm", "m"):
+        raise UsageError(f"--unit: {req.unit!r} is not one of mm, cm, m")
+    if req.clearance is not None and not req.clearance > 0:
+        raise UsageError("--clearance: must be > 0 (mm)")
+    timing = {}
+    t0 = time.perf_counter()
+    tol = DEFAULT if req.clearance is None else replace(DEFAULT, radial_clearance=req.clearance * 1e-3)
+    # one generator from --seed: the contact samples of a mesh folder, then the sphere
+    rng = np.random.default_rng(req.seed)
+    loaded = load_model(req.model, unit=req.unit, warn=log.warn, tol=tol, rng=rng)
+    timing["load_s"] = time.perf_counter() - t0
+    if req.emit_model is not None:
+        if not loaded.from_meshes:
+            raise UsageError("--emit-model needs a mesh folder as input (the model is already given)")
+        write_model(req.emit_model, loaded, fmt=req.fmt)
+        log.info(f"wrote derived model {req.emit_model}")
+    t1 = time.perf_counter()
+    data = build_relation_graph(loaded.assembly, n_samples=req.samples, rng=rng, tol=tol)
+    timing["sda_s"] = time.perf_counter() - t1
+    if req.verify:
+        from maintplan_cli.relgraph.verify import verify_relation_graph  # python-fcl: only when asked
+
+        if not loaded.meshes:
+            raise InputError(f"{req.model}: --verify needs meshes, and no component names one (add mesh: files)")
+        t2 = time.perf_counter()
+        data = data.model_copy(update={"verify": verify_relation_graph(data, loaded.meshes)})
+        timing["verify_s"] = time.perf_counter() - t2
+    params = {"seed": req.seed, "n_samples": req.samples, "verify": req.verify}
+    if loaded.from_meshes:
+        params["unit"] = loaded.unit
+        params["unit_to_m"] = loaded.assembly.unit_to_m
+        params["radial_clearance_m"] = tol.radial_clearance
+    art = RelGraph(data=data, inputs=refs(req.output, *loaded.input_files), params=params, timing=timing)
+    write_artifact(req.output, art, fmt=req.fmt)
+    if req.plot is not None:
+        from maintplan_cli.relgraph.plots import plot_spaces  # matplotlib: only when asked
+
+        written = plot_spaces(data, req.plot)
+        log.info(f"wrote {len(written)} plots to {req.plot}")
+    counts: dict[str, int] = {}
+    for c in data.components:
+        counts[c.sdof] = counts.get(c.sdof, 0) + 1
+    summary = {
+        "output": str(req.output),
+        "components": {c.id: c.sdof for c in data.components},
+        "connections": len(data.connections),
+    }
+    log.done("ok", f"{len(data.components)} components, {len(data.connections)} connections: "
+             + ", ".join(f"{k} {v}" for k, v in sorted(counts.items())))
+    if data.verify is not None:
+        failed = [v.id for v in data.verify if not v.passed]
+        summary["verify_passed"] = not failed
+        if failed:
+            log.warn(f"verify: {len(failed)} component(s) disagree with the collision sweep: {', '.join(failed)}")
+        else:
+            log.info(f"verify: all {len(data.verify)} meshed components agree with the collision sweep")
+    return StageResult(Path(req.output), art, summary)
