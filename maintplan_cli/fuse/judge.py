@@ -161,8 +161,10 @@ def judge_all(mpset, plan: PlanStates, *, states, final, table, meshes, kb, reac
         if world is not None:
             if pid not in collide_cache:
                 tool = tool_model(p.tool, kb)
+                # the pose already starts where the earlier primitives left the part (mp-plan
+                # chains them); its CAD mesh is carried there by the same travel
                 shift = own_travel(plan, pid, poses)
-                approach = np.asarray(pose.approach, dtype=float) + shift
+                approach = np.asarray(pose.approach, dtype=float)
                 verts = [np.asarray(meshes[c].vertices) + shift for c in own if c in meshes]
                 ext = part_extent(np.vstack(verts) if verts else np.zeros((0, 3)), approach, pose.direction)
                 collide_cache[pid] = world.colliding(tool, approach, pose.direction, pose.distance,

@@ -38,10 +38,19 @@ def _vec(v) -> list[float]:
     return [float(round(x, 12)) + 0.0 for x in v]
 
 
-def _pose(step: Step, q: RelationQuery, geom: Geometry, kb: KnowledgeBase) -> tuple[SymbolicPose, str]:
+def _pose(step: Step, q: RelationQuery, geom: Geometry, kb: KnowledgeBase,
+          moved: dict[str, np.ndarray] | None = None) -> tuple[SymbolicPose, str]:
+    """The primitive's pose, starting where the earlier primitives left its parts.
+
+    ``moved``: component -> (3,) m its earlier primitives have carried it from its CAD
+    pose (a twist lifts a screw by the engaged thread length, so the pull after it
+    starts at the twisted-out pose); the clearance and the fcl sweep start there too.
+    """
     cids = step.members or [step.component]
+    moved = moved or {}
     present = [c for c in q.comps if c not in step.removed_before]
-    approach = np.mean([geom.center(c) for c in cids], axis=0)
+    shift = np.mean([moved.get(c, np.zeros(3)) for c in cids], axis=0)
+    approach = np.mean([geom.center(c) for c in cids], axis=0) + shift
     motion = kb.data.motion
     if step.op == "twist":
         ans = step.answer
@@ -56,10 +65,26 @@ def _pose(step: Step, q: RelationQuery, geom: Geometry, kb: KnowledgeBase) -> tu
                             target=_vec(approach + length * axis), rotation=2 * math.pi * length / pitch)
         return pose, "axis"
     d, dist, check = choose_motion(geom, q, cids, step.answer, present,
-                                   prefer_axis=motion.prefer_axis_aligned, margin=motion.margin)
+                                   prefer_axis=motion.prefer_axis_aligned, margin=motion.margin, shift=shift)
     pose = SymbolicPose(approach=_vec(approach), direction=_vec(d), distance=float(dist),
                         target=_vec(approach + dist * np.asarray(d)))
     return pose, check
+
+
+def chain_poses(steps: list[Step], q: RelationQuery, geom: Geometry, kb: KnowledgeBase
+                ) -> tuple[list[SymbolicPose], list[str]]:
+    """Poses of the steps in plan order, each starting where the previous ones left its parts
+    (p_{i+1} of one primitive is p_i of the next on the same component)."""
+    moved: dict[str, np.ndarray] = {}
+    poses, checks = [], []
+    for st in steps:
+        pose, check = _pose(st, q, geom, kb, moved)
+        travel = np.asarray(pose.target, dtype=float) - np.asarray(pose.approach, dtype=float)
+        for c in st.members or [st.component]:
+            moved[c] = moved.get(c, np.zeros(3)) + travel
+        poses.append(pose)
+        checks.append(check)
+    return poses, checks
 
 
 def _requires(steps: list[Step], poses: list[SymbolicPose], q: RelationQuery, isolated: set[str]) -> list[list[str]]:
@@ -162,7 +187,7 @@ def plan_primitives(
     fixed, extra = anchors_of(relgraph.assembly, kb, geom.box, base=base, meshes=meshes)
     planner = Planner(q, kb, target, anchors=frozenset([extra]) if extra else frozenset())
     steps = planner.plan()
-    poses, checks = zip(*[_pose(s, q, geom, kb) for s in steps]) if steps else ((), ())
+    poses, checks = chain_poses(steps, q, geom, kb)
     isolated = set(q.comps) - set(planner.isolated) if planner.isolated else set()
     reqs = _requires(steps, list(poses), q, isolated)
     prims = []

@@ -92,11 +92,13 @@ class Geometry:
             self._corner_cache[cid] = got
         return got
 
-    def clearance(self, cids: list[str], d: np.ndarray, others: list[str]) -> float:
-        """Travel along unit ``d`` until the boxes of ``cids`` pass every box of ``others``, m."""
+    def clearance(self, cids: list[str], d: np.ndarray, others: list[str], shift=None) -> float:
+        """Travel along unit ``d`` until the boxes of ``cids`` (moved by ``shift``, m) pass every box of ``others``, m."""
         if not others:
             return 0.0
         own = np.concatenate([self._corners(c) for c in cids]) @ d
+        if shift is not None:
+            own = own + float(np.asarray(shift, dtype=float) @ d)
         far = float((np.concatenate([self._corners(o) for o in others]) @ d).max())
         return max(0.0, far - float(own.min()))
 
@@ -122,14 +124,16 @@ class Geometry:
     def can_check(self, cids: list[str]) -> bool:
         return all(c in self.meshes for c in cids)
 
-    def sweep_free(self, cids: list[str], d: np.ndarray, present: list[str]) -> bool:
-        """True when moving ``cids`` along ``d`` to infinity hits no mesh of ``present``."""
+    def sweep_free(self, cids: list[str], d: np.ndarray, present: list[str], shift=None) -> bool:
+        """True when moving ``cids`` (from their CAD pose moved by ``shift``, m) along ``d`` to
+        infinity hits no mesh of ``present``."""
         import fcl
 
         others = [o for o in present if o in self.meshes and o not in cids]
         if not others:
             return True
-        length = self.clearance(cids, d, others) + 1e-3
+        start = np.zeros(3) if shift is None else np.asarray(shift, dtype=float)
+        length = self.clearance(cids, d, others, start) + 1e-3
         ext = min(float(np.min(self.box(c)[1] - self.box(c)[0])) for c in cids)
         n = int(min(400, max(8, math.ceil(length / max(ext / 4, 1e-4)))))
         manager = fcl.DynamicAABBTreeCollisionManager()
@@ -139,7 +143,7 @@ class Geometry:
         moving = [fcl.CollisionObject(self._object(c, True), fcl.Transform()) for c in cids]
         for s in np.linspace(length / n, length, n):
             for mo in moving:
-                mo.setTransform(fcl.Transform(np.asarray(d * s, dtype=float)))
+                mo.setTransform(fcl.Transform(np.asarray(start + d * s, dtype=float)))
                 req = fcl.CollisionRequest()
                 data = fcl.CollisionData(request=req)
                 manager.collide(mo, data, fcl.defaultCollisionCallback)
@@ -189,8 +193,10 @@ def candidate_directions(query: RelationQuery, ans, *, prefer_axis: bool) -> lis
 
 
 def choose_motion(geom: Geometry, query: RelationQuery, cids: list[str], ans, present: list[str], *,
-                  prefer_axis: bool, margin: float) -> tuple[np.ndarray, float, str]:
+                  prefer_axis: bool, margin: float, shift=None) -> tuple[np.ndarray, float, str]:
     """Direction, distance (m) and how it was checked (``fcl``, ``fcl-colliding``, ``bounds``).
+
+    ``shift``: (3,) m the parts already stand off their CAD pose (earlier primitives moved them).
 
     The candidate that clears soonest among the preferred ones is taken for exact
     rays (``lin``/``fits``: both ways of an axis compete on distance); for a cone its
@@ -198,13 +204,13 @@ def choose_motion(geom: Geometry, query: RelationQuery, cids: list[str], ans, pr
     """
     cands = candidate_directions(query, ans, prefer_axis=prefer_axis)
     neigh = sorted({p for c in cids for p in query.neighbours[c]} & set(present) - set(cids))
-    dist = [geom.clearance(cids, d, neigh) for d in cands]
+    dist = [geom.clearance(cids, d, neigh, shift) for d in cands]
     if ans.sdof != "agpp":  # an axis: of its two ways, the one that leaves soonest
         order = sorted(range(len(cands)), key=lambda i: (round(dist[i], 9), i))
         cands, dist = [cands[i] for i in order], [dist[i] for i in order]
     if geom.can_check(cids):
         for d, s in zip(cands, dist):
-            if geom.sweep_free(cids, d, present):
+            if geom.sweep_free(cids, d, present, shift):
                 return d, s + margin, "fcl"
         return cands[0], dist[0] + margin, "fcl-colliding"
     return cands[0], dist[0] + margin, "bounds"
