@@ -42,7 +42,10 @@ class ComponentBelief(Strict):
 
 class Exclusion(Strict):
     primitive: str
-    reason: Literal["not_accepted", "occluded", "unreachable", "tool_collision"]
+    reason: Literal["not_accepted", "unseen", "occluded", "unreachable", "tool_collision"] = Field(
+        description="not_accepted: seen but below p_trust or rejected; unseen: no frame saw the component "
+        "(its belief stayed at the prior); occluded, unreachable, tool_collision: MP_vis / MP_acc"
+    )
     blockers: list[str] = Field(default_factory=list, description="components that hide or block it")
     detail: str = ""
     resolved: bool = Field(
@@ -51,6 +54,17 @@ class Exclusion(Strict):
     removed: list[str] = Field(
         default_factory=list, description="components taken away in the disassembly state where it was judged"
     )
+
+
+class UnseenPart(Strict):
+    """A component that no frame saw, and what of the plan needs it."""
+
+    component: str
+    belief: float = Field(description="its belief, still the prior")
+    primitives: list[str] = Field(description="the primitives on it")
+    dependents: list[str] = Field(
+        default_factory=list, description="primitives that require those (transitively): sequence drops them too")
+    admitted: bool = Field(default=False, description="judged on its CAD pose anyway (--admit-unseen)")
 
 
 class Precedence(Strict):
@@ -66,8 +80,13 @@ class BeliefsData(Strict):
     excluded: list[Exclusion] = Field(default_factory=list, description="primitives the plan cannot free as it stands")
     freed: list[Exclusion] = Field(
         default_factory=list,
-        description="hidden or blocked at first and freed by the extra precedences, or (not_accepted) never in "
-        "view yet and judged on the CAD pose; these primitives are in visible/accessible",
+        description="hidden or blocked at first and freed by the extra precedences, or (unseen, with "
+        "--admit-unseen) never in view yet and judged on the CAD pose; these primitives are in visible/accessible",
+    )
+    unseen: list[UnseenPart] = Field(
+        default_factory=list,
+        description="components no frame saw, with the primitives that need them; not admitted to visible / "
+        "accessible (excluded, reason unseen) unless fuse ran with --admit-unseen",
     )
     precedences: list[Precedence] = Field(default_factory=list, description="extra precedences for sequence")
     times: list[float] = Field(default_factory=list, description="time stamp of every frame, s")

@@ -30,6 +30,7 @@ def register(app: typer.Typer) -> None:
         pose_tol: Annotated[float, typer.Option("--pose-tol", help="Fused pose replaces CAD beyond this distance, m.")] = 2e-3,
         angle_tol_deg: Annotated[float, typer.Option("--angle-tol-deg", help="... or beyond this angle, degrees.")] = 2.0,
         camera: Annotated[Optional[str], typer.Option("--camera", help="Scene camera name (default: the detections' camera, else the scene's first).")] = None,
+        admit_unseen: Annotated[bool, typer.Option("--admit-unseen", help="Judge a component no frame saw on its CAD pose (default: excluded as unseen).")] = False,
         allow_excluded: Annotated[bool, typer.Option("--allow-excluded", help="Write the beliefs (exit 0) even when a primitive stays excluded.")] = False,
         seed: SeedOpt = 0,
         fmt: FormatOpt = None,

@@ -4,8 +4,10 @@ Each primitive MP_k[tau_j, sdof_k(C_i)] of the sequenced set becomes one stateme
 (rule 3 read left to right), preceded by a ``move`` to its approach pose p_i; with a
 paths artifact the move follows the planned leg and the primitive its planned path,
 without one the motions stay symbolic (poses only). When the beliefs of the fused
-scene are known, the program is guarded by the target's belief bel(C_da) (Eq. 6), and
-screw twists may be wrapped in a bounded ``retry``.
+scene are known, the program is guarded by the target's belief bel(C_da) (Eq. 6), every
+primitive whose component's belief is still below its P_trust (a part no frame saw, admitted
+on its CAD pose) by that component's belief, and screw twists may be wrapped in a bounded
+``retry``.
 """
 
 from __future__ import annotations
@@ -71,7 +73,9 @@ def compile_program(sequence, mpset, *, paths=None, beliefs=None, files: dict[st
         primitive motions (``kind == "primitive"``); without it motions stay symbolic.
     beliefs : BeliefsData, optional
         When given and the target has a belief, the body is guarded by
-        ``if belief(target) >= guard`` (``guard=None`` disables it).
+        ``if belief(target) >= guard`` (``guard=None`` disables it); each primitive on a
+        component whose belief is below its ``p_trust`` is guarded by
+        ``if belief(component) >= p_trust``, with an ``abort`` otherwise.
     files : dict
         Header file items, ``key -> path relative to the program file``
         (assembly, relgraph, mpset, beliefs, paths, scene).
@@ -134,6 +138,8 @@ def compile_program(sequence, mpset, *, paths=None, beliefs=None, files: dict[st
         path_names[("tail", k)] = f"leg.{k + 1}"
         decls.append(ast.PathDecl(name=_n(f"leg.{k + 1}"), ref=_n(ref)))
 
+    known = {c.id: c for c in beliefs.components} if beliefs is not None else {}
+    unsure = _unconfirmed(known)
     body: list = []
     for k, prim in enumerate(prims, start=1):
         a, b = _pose_names(prim)
@@ -150,21 +156,33 @@ def compile_program(sequence, mpset, *, paths=None, beliefs=None, files: dict[st
             rotate=_s(prim.pose.rotation),
             transition=ast.Transition(_n(prim.pre), _n(prim.component), _n(prim.post), _n(prim.component)),
         )
-        body.append(move)
-        if retry > 0 and prim.op in retry_ops:
-            body.append(ast.Retry(count=int(retry), body=[stmt]))
-        else:
-            body.append(stmt)
+        step = [move, ast.Retry(count=int(retry), body=[stmt]) if retry > 0 and prim.op in retry_ops else stmt]
+        for c in sorted({prim.component, *(prim.members or [])} & set(unsure)):
+            bel, trust = unsure[c]
+            g = ast.Guard(component=_n(c), comparator=">=", threshold=trust, then=step, orelse=[ast.Abort(
+                message=f"{c} not confirmed by vision before {prim.id} (belief below {trust:g})")])
+            g.comments = [f"// {c}: belief {bel:.3f} below P_trust {trust:g} when fused: act only once vision confirms it"]
+            step = [g]
+        body.extend(step)
     for k in range(len(tail)):
         body.append(ast.Primitive(op="move", via=_n(path_names[("tail", k)])))
 
-    known = {c.id: c for c in beliefs.components} if beliefs is not None else {}
     if guard is not None and mpset.target in known:
         g = ast.Guard(component=_n(mpset.target), comparator=">=", threshold=float(guard), then=body,
                       orelse=[ast.Abort(message=f"{mpset.target} not confirmed by vision (belief below {guard:g})")])
         g.comments = [f"// act only if vision confirms {mpset.target}"]
         body = [g]
     return ast.Program(header=header, declarations=decls, body=body)
+
+
+def _unconfirmed(known: dict) -> dict[str, tuple[float, float]]:
+    """component -> (final belief, P_trust) of the components whose belief is below their P_trust."""
+    out = {}
+    for c, b in known.items():
+        bel = float(b.probability[-1]) if b.probability else float(b.prior)
+        if bel < float(b.p_trust):
+            out[c] = (bel, round(float(b.p_trust), POSITION_DIGITS))
+    return out
 
 
 def compile_text(sequence, mpset, **kwargs) -> str:

@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from maintplan_cli.artifacts.beliefs import BeliefsData, ComponentBelief, Exclusion, Precedence
+from maintplan_cli.artifacts.beliefs import BeliefsData, ComponentBelief, Exclusion, Precedence, UnseenPart
 from maintplan_cli.artifacts.detections import DetectionsData
 from maintplan_cli.artifacts.mpset import MPSetData
 from maintplan_cli.errors import InputError
@@ -44,6 +44,9 @@ class FuseOptions:
     #: a component counts as visible when 10 % of its camera-facing samples are unhidden.
     min_visible: float = 0.1
     samples: int = SAMPLES
+    #: judge a component no frame saw on its CAD pose (the behaviour before the paper's
+    #: visibility test was applied to it); default: excluded as unseen
+    admit_unseen: bool = False
 
 
 @dataclass
@@ -108,6 +111,30 @@ def _priors_and_trust(ids, components, det: DetectionsData, opts: FuseOptions, w
                     f"component {c}: p_trust {trust[i]:g} is above the clamping maximum {hi:.4g} (it could never be accepted)"
                 )
     return prior, trust
+
+
+def unseen_parts(mpset: MPSetData, plan: PlanStates, ids, states, updates, final, admitted: bool) -> list[UnseenPart]:
+    """Components no frame saw (belief at its prior, state uncertain) that primitives of the plan
+    act on: the primitives on each and, transitively, those that require them."""
+    out = []
+    for i, c in enumerate(ids):
+        if states[i] != "uncertain" or updates[i]:
+            continue
+        own = [p.id for p in mpset.primitives if p.component == c or c in (p.members or [])]
+        if not own:
+            continue
+        need = set(own)
+        changed = True
+        while changed:
+            changed = False
+            for p in mpset.primitives:
+                if p.id not in need and plan.edges[p.id] & need:
+                    need.add(p.id)
+                    changed = True
+        dependents = [p.id for p in mpset.primitives if p.id in need and p.id not in own]
+        out.append(UnseenPart(component=c, belief=float(final[i]), primitives=own, dependents=dependents,
+                              admitted=admitted))
+    return out
 
 
 def fuse_beliefs(
@@ -233,7 +260,7 @@ def fuse_beliefs(
     )
     data = BeliefsData(
         components=beliefs, visible=verdict.visible, accessible=verdict.accessible, excluded=verdict.excluded,
-        freed=verdict.freed,
+        freed=verdict.freed, unseen=unseen_parts(mpset, plan, ids, states, updates, final, opts.admit_unseen),
         precedences=[Precedence(before=b, after=a, reason=r) for b, a, r in verdict.precedences],
         times=frames.times.tolist(), unknown_components=frames.unknown, primitive_poses=primitive_poses, checks=checks,
     )

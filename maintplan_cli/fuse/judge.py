@@ -82,9 +82,10 @@ def judge_all(mpset, plan: PlanStates, *, states, final, table, meshes, kb, reac
 
     ``obstacles``: static scene meshes (always present, never removed by the plan);
     ``observed``: component -> number of frames that updated its belief. A component
-    that no frame has seen yet (hidden by others, out of view) is judged on its CAD
-    pose and listed in ``freed`` with that note; one seen but still uncertain, or
-    rejected, is excluded.
+    that no frame has seen (hidden by others, out of view) is excluded as ``unseen``
+    (the paper's visibility test: only what vision confirmed is manipulated); with
+    ``opts.admit_unseen`` it is judged on its CAD pose instead and listed in ``freed``
+    with that note. One seen but still uncertain, or rejected, is excluded.
     """
     obstacles = obstacles or {}
     world = CollisionWorld({**obstacles, **meshes}) if meshes else None
@@ -112,9 +113,17 @@ def judge_all(mpset, plan: PlanStates, *, states, final, table, meshes, kb, reac
                 + ("vision says it is not where CAD puts it: re-plan" if state == "rejected" else "needs more frames"),
             ))
             continue
-        if unseen:  # hidden in every frame so far: the CAD model stands until the camera sees it
+        if unseen and not getattr(opts, "admit_unseen", False):
+            out.excluded.append(Exclusion(
+                primitive=pid, reason="unseen",
+                detail=f"{p.component} was never in view (belief stays at its prior "
+                f"{final.get(p.component, 0.5):.3f}); show it to the camera, or --admit-unseen to judge it on its "
+                "CAD pose",
+            ))
+            continue
+        if unseen:  # admitted: the CAD model stands until the camera sees it
             added.setdefault(pid, []).append(Exclusion(
-                primitive=pid, reason="not_accepted", resolved=True,
+                primitive=pid, reason="unseen", resolved=True,
                 detail=f"{p.component} was never in view (belief stays at its prior); its CAD pose is used, "
                 "confirm it with the camera once the parts before it are removed",
             ))

@@ -157,6 +157,8 @@ class FuseRequest(StageRequest):
     pose_tol: float = Field(2e-3, description="fused pose replaces CAD beyond this distance, m")
     angle_tol_deg: float = Field(2.0, description="... or beyond this angle, degrees")
     camera: Optional[str] = Field(None, description="scene camera name")
+    admit_unseen: bool = Field(False, description="judge a component no frame saw on its CAD pose (default: "
+                               "excluded as unseen, reported with the primitives that need it)")
     allow_excluded: bool = Field(False, description="write the beliefs (exit 0) even when a primitive stays excluded")
     seed: int = 0
     fmt: Optional[str] = None
@@ -197,7 +199,7 @@ def run_fuse(req: FuseRequest, log: Log = SILENT) -> StageResult:
     opts = FuseOptions(
         filter=FilterOptions(p_trust=req.p_trust, p_reject=req.p_reject, clamp=bounds, latch=req.latch),
         p_miss=req.p_miss, prior=req.prior, min_visible=req.min_visible, pose_tol_position=req.pose_tol,
-        pose_tol_angle=math.radians(req.angle_tol_deg),
+        pose_tol_angle=math.radians(req.angle_tol_deg), admit_unseen=req.admit_unseen,
     )
     t1 = time.perf_counter()
     res = fuse_beliefs(
@@ -221,7 +223,7 @@ def run_fuse(req: FuseRequest, log: Log = SILENT) -> StageResult:
         "latch": req.latch, "p_miss": det.data.p_miss if det.data.p_miss is not None else req.p_miss,
         "prior": req.prior, "min_visible": req.min_visible, "pose_tol": req.pose_tol,
         "angle_tol_deg": req.angle_tol_deg, "camera": req.camera, "kb": display(kb) if kb else "default",
-        "allow_excluded": req.allow_excluded,
+        "allow_excluded": req.allow_excluded, "admit_unseen": req.admit_unseen,
     }
     art = Beliefs(
         data=res.data,
@@ -243,5 +245,6 @@ def run_fuse(req: FuseRequest, log: Log = SILENT) -> StageResult:
         "precedences": [[p.before, p.after] for p in d.precedences],
         "excluded": [e.primitive for e in d.excluded], "freed": [e.primitive for e in d.freed],
         "unknown_detections": sum(d.unknown_components.values()),
+        "unseen": {u.component: u.primitives + u.dependents for u in d.unseen},
     }
     return StageResult(Path(output), art, summary)

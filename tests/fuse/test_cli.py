@@ -233,3 +233,27 @@ def test_table_form_gives_the_same_beliefs_and_names_frame_and_component(tmp_pat
     bad.write_text(json.dumps(doc))
     r, _ = fuse(tmp_path, mp, bad, "c.json")
     assert r.exit_code == 1 and "frame 2 (t=0.1 s) comes after t=0.2 s" in r.output
+
+
+def test_a_part_no_frame_saw_exits_3_unless_admitted(tmp_path, mp):
+    det = simulate(tmp_path)
+    doc = json.loads(det.read_text())
+    frames = doc["data"]["frames"]
+    for f in frames:  # screw_1 never in any frame: no detection, not listed as visible
+        f["detections"] = [d for d in f["detections"] if d["component"] != "screw_1"]
+        if "visible" in f and f["visible"] is not None:
+            f["visible"] = [c for c in f["visible"] if c != "screw_1"]
+    det.write_text(json.dumps(doc))
+    r, out = fuse(tmp_path, mp, det)
+    assert r.exit_code == 3 and not out.exists()
+    assert "twist:screw_1: unseen" in r.output and "--admit-unseen" in r.output
+    r, out = fuse(tmp_path, mp, det, "bel.json", "--allow-excluded")
+    data = json.loads(out.read_text())["data"]
+    assert [(u["component"], u["primitives"], u["dependents"], u["admitted"]) for u in data["unseen"]] == [
+        ("screw_1", ["twist:screw_1", "pull:screw_1"], ["pull:block"], False)]
+    assert "twist:screw_1" not in data["visible"] and "pull:screw_2" in data["accessible"]
+    r, out = fuse(tmp_path, mp, det, "bel2.json", "--admit-unseen")
+    assert r.exit_code == 0, r.output
+    data = json.loads(out.read_text())["data"]
+    assert "twist:screw_1" in data["accessible"] and data["unseen"][0]["admitted"]
+    assert json.loads(out.read_text())["params"]["admit_unseen"] is True

@@ -117,7 +117,7 @@ def test_plan_states_disassembly_reassembly_and_cycles():
     assert plan.fix_for("put:screw", "block") is None
 
 
-def test_component_never_in_view_is_judged_on_its_cad_pose():
+def test_component_never_in_view_is_excluded_unless_admitted():
     """The cover hides the block in every frame; the plan removes the cover first."""
     from maintplan_cli.artifacts.detections import DetectionsData
 
@@ -125,16 +125,38 @@ def test_component_never_in_view_is_judged_on_its_cad_pose():
     frames = [{"t": 0.1 * k, "visible": ["base", "cover"],
                "detections": [{"component": "base", "p": 0.9}, {"component": "cover", "p": 0.9}]} for k in range(5)]
     det = DetectionsData.model_validate({"frames": frames})
-    mp = S.mpset(S.prim("cover", approach=(0, 0, 0.09)), S.prim("block", requires=["pull:cover"]))
+    twist = S.prim("block", op="twist", requires=["pull:cover"])
+    mp = S.mpset(S.prim("cover", approach=(0, 0, 0.09)), twist, S.prim("block", requires=["twist:block"]))
+    # default: the paper's visibility test; no frame saw the block, so nothing acts on it
     res = fuse_beliefs(mp, det, components=list(meshes), meshes=meshes, camera=S.TOP)
     block = next(b for b in res.data.components if b.id == "block")
     assert block.state == "uncertain" and block.updates == 0
-    assert res.data.accessible == ["pull:cover", "pull:block"] and res.unresolved == []
-    (note,) = res.data.freed
-    assert note.primitive == "pull:block" and note.reason == "not_accepted" and "never in view" in note.detail
+    assert res.data.accessible == ["pull:cover"] and res.data.visible == ["pull:cover"]
+    assert [(e.primitive, e.reason) for e in res.unresolved] == [("twist:block", "unseen"), ("pull:block", "unseen")]
+    assert "never in view" in res.unresolved[0].detail and "--admit-unseen" in res.unresolved[0].detail
+    (part,) = res.data.unseen
+    assert part.component == "block" and part.primitives == ["twist:block", "pull:block"] and not part.admitted
+    assert part.belief == 0.5  # the prior, untouched
+    # --admit-unseen: judged on its CAD pose, as before
+    res = fuse_beliefs(mp, det, components=list(meshes), meshes=meshes, camera=S.TOP,
+                       options=FuseOptions(admit_unseen=True))
+    assert res.data.accessible == ["pull:cover", "twist:block", "pull:block"] and res.unresolved == []
+    assert [n.primitive for n in res.data.freed] == ["twist:block", "pull:block"]
+    note = res.data.freed[0]
+    assert note.reason == "unseen" and note.resolved and "never in view" in note.detail
+    assert res.data.unseen[0].admitted
+    # a primitive on another part that needs the unseen one is reported with it
+    after = {**S.prim("base", op="move"), "requires": ["pull:block"]}
+    res = fuse_beliefs(S.mpset(*mp_prims(mp), after), det, components=list(meshes), meshes=meshes, camera=S.TOP)
+    assert res.data.unseen[0].dependents == ["move:base"]
     # seen but inconclusive is another matter: excluded
     frames = [{"t": 0.1 * k, "detections": [{"component": c, "p": 0.9 if c != "block" else 0.5}
                                             for c in meshes]} for k in range(5)]
     res = fuse_beliefs(mp, DetectionsData.model_validate({"frames": frames}), components=list(meshes),
                        meshes=meshes, camera=S.TOP)
-    assert [e.primitive for e in res.unresolved] == ["pull:block"]
+    assert [(e.primitive, e.reason) for e in res.unresolved] == [("twist:block", "not_accepted"), ("pull:block", "not_accepted")]
+    assert res.data.unseen == []
+
+
+def mp_prims(mp):
+    return [p.model_dump() for p in mp.primitives]
