@@ -9,13 +9,29 @@ from pydantic import Field
 from maintplan_cli.artifacts.envelope import Envelope, Strict
 
 
+class Duration(Strict):
+    """ROS 2 ``builtin_interfaces/Duration``."""
+
+    sec: int = Field(ge=0)
+    nanosec: int = Field(ge=0, lt=1_000_000_000)
+
+
+class TrajectoryPoint(Strict):
+    """ROS ``trajectory_msgs/JointTrajectoryPoint`` (rad, rad/s, rad/s^2; m for a sphere robot's x, y, z)."""
+
+    positions: list[float]
+    velocities: list[float] = Field(default_factory=list)
+    accelerations: list[float] = Field(default_factory=list)
+    effort: list[float] = Field(default_factory=list)
+    time_from_start: Duration
+
+
 class Trajectory(Strict):
-    """Shaped like ROS trajectory_msgs/JointTrajectory (positions per point, time_from_start in s)."""
+    """ROS ``trajectory_msgs/JointTrajectory`` without its header: sampled at the rate in the
+    artifact's ``params.trajectory_rate_hz`` (and the end), see pathplan/trajectory.py."""
 
     joint_names: list[str]
-    positions: list[list[float]]
-    velocities: list[list[float]] = Field(default_factory=list)
-    time_from_start: list[float]
+    points: list[TrajectoryPoint]
 
 
 class PathMetrics(Strict):

@@ -82,6 +82,7 @@ def run_pathplan(req: PathplanRequest, log: Log = SILENT) -> StageResult:
     from maintplan_cli.artifacts.io import read_artifact, refs, write_artifact
     from maintplan_cli.pathplan import queries as qmod
     from maintplan_cli.pathplan.planner import PlanOptions, plan_line, plan_path
+    from maintplan_cli.pathplan.trajectory import TRAJECTORY_RATE_HZ
     from maintplan_cli.pathplan.world import load_map, load_reference_problem
     from maintplan_cli.robots.load import load_robot
 
@@ -114,7 +115,8 @@ def run_pathplan(req: PathplanRequest, log: Log = SILENT) -> StageResult:
     roles = ["map", "scene", "queries", "sequence"]
     params = {"robot": spec, "planner": req.planner, "step": req.step, "space": req.space, "seed": req.seed,
               "time_limit": req.time_limit, "goal_bias": req.goal_bias, "unknown": req.unknown,
-              "tool_length": req.tool_length, "part_radius": req.part_radius, "smooth": req.smooth}
+              "tool_length": req.tool_length, "part_radius": req.part_radius, "smooth": req.smooth,
+              "trajectory_rate_hz": TRAJECTORY_RATE_HZ}
 
     mp = None
     if req.sequence is not None:

@@ -30,7 +30,7 @@ def test_plans_a_reference_problem_and_repeats(tmp_path: Path):
 
     art = read_artifact(a, Paths)
     p = art.data.paths[0]
-    assert p.metrics.success and p.metrics.length > 0.6 and p.trajectory.time_from_start[-1] > 0
+    assert p.metrics.success and p.metrics.length > 0.6 and p.trajectory.points[-1].time_from_start.sec + p.trajectory.points[-1].time_from_start.nanosec > 0
     assert f"{p.name}.t_p" in art.timing and art.params["seed"] == 0
     da, db = json.loads(a.read_text()), json.loads(b.read_text())
     da.pop("timing"), db.pop("timing")
