@@ -275,7 +275,7 @@ def cases(stage: str, rng: np.random.Generator, n: int, corpus: Path) -> list[Ca
     result: list[Case] = [Case(stage, "unmutated", base, outputs=outs)]
     files = spec["files"]
     options = list(spec.get("options", []))
-    for i in range(n - 1):
+    for _ in range(n - 1):
         r = rng.random()
         if r < 0.72 or not options:
             # a mutant of one input file, given in its place
