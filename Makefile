@@ -11,7 +11,7 @@ OUT ?= demo_out
 $(STAMP): pyproject.toml
 	@test -x $(BIN)/python || $(PY) -m venv $(VENV)
 	$(BIN)/python -m pip install -q --upgrade pip
-	$(BIN)/python -m pip install -q -e '.[dev,urdf,dask,octomap]'
+	$(BIN)/python -m pip install -q -e '.[dev,urdf,dask,octomap,step,corpus]'
 	@touch $(STAMP)
 
 install: $(STAMP)
@@ -19,7 +19,7 @@ install: $(STAMP)
 # the benchmarks' peers (OMPL, OR-Tools, elkai/LKH): only `make bench` needs them
 BENCH_STAMP := $(VENV)/.bench-installed
 $(BENCH_STAMP): $(STAMP)
-	$(BIN)/python -m pip install -q -e '.[dev,urdf,dask,octomap,bench]'
+	$(BIN)/python -m pip install -q -e '.[dev,urdf,dask,octomap,step,corpus,bench]'
 	@touch $(BENCH_STAMP)
 
 demo: $(STAMP)

@@ -20,11 +20,14 @@ def register(app: typer.Typer) -> None:
         samples: Annotated[int, typer.Option("--samples", "-n", min=1, help="Marsaglia sphere samples n.")] = 10_000,
         seed: Annotated[int, typer.Option("--seed", help="Random seed (recorded in params).")] = 0,
         unit: Annotated[
-            Optional[str], typer.Option("--unit", help="Mesh-folder unit: mm|cm|m (default: guessed, with a warning).")
+            Optional[str],
+            typer.Option("--unit", help="Mesh-folder unit mm|cm|m where the files and assembly.json state none "
+                         "(default: guessed, with a warning)."),
         ] = None,
         clearance: Annotated[
             Optional[float],
-            typer.Option("--clearance", help="Mesh folder: radial clearance accepted in contacts, mm (default 0.2)."),
+            typer.Option("--clearance", help="Mesh folder: radial clearance accepted between coaxial surfaces, m "
+                         "(default 0.5 % of the median part size)."),
         ] = None,
         emit_model: Annotated[
             Optional[Path], typer.Option("--emit-model", help="Mesh folder: also write the derived assembly model.")

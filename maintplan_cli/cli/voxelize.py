@@ -18,7 +18,8 @@ def register(app: typer.Typer) -> None:
                                                       "static meshes, placed assembly, cameras.")] = None,
         mesh: Annotated[Optional[list[Path]], typer.Option("--mesh", help="Extra CAD mesh in the world frame "
                                                            "(repeatable).")] = None,
-        unit: Annotated[float, typer.Option("--unit", help="Factor from --mesh units to metres.")] = 1.0,
+        unit: Annotated[Optional[str], typer.Option("--unit", help="Unit mm|cm|m of --mesh files that state none "
+                                                    "(default: guessed, with a warning).")] = None,
         box: Annotated[Optional[str], typer.Option("--box", help="Workspace without a scene: "
                                                    "xmin,ymin,zmin,xmax,ymax,zmax (m).")] = None,
         resolution: Annotated[Optional[float], typer.Option("--resolution", help="Voxel edge (m) for --box/--npy.")] = None,

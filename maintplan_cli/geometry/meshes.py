@@ -11,22 +11,26 @@ from pathlib import Path
 import numpy as np
 
 from maintplan_cli.errors import InputError
+from maintplan_cli.geometry.units import UNITS, guess_unit  # noqa: F401  (re-exported: stable API)
 
 #: facets of a cylinder: 48 keeps the chord error of a 4 mm screw under 2 µm (well
 #: under the 10 µm distance tolerance) while a whole sample assembly stays small.
 CYLINDER_SECTIONS = 48
 
-UNITS = {"mm": 1e-3, "cm": 1e-2, "m": 1.0}
 
 MESH_SUFFIXES = (".stl", ".obj", ".glb", ".gltf", ".ply", ".off")
 STEP_SUFFIXES = (".step", ".stp")
 
 
 def step_supported() -> bool:
-    """STEP files load through trimesh when the optional ``cascadio`` (``maintplan[step]``) is installed."""
+    """STEP files load through OpenCASCADE (``OCP``) when the ``step`` extra is installed."""
     import importlib.util
 
-    return importlib.util.find_spec("cascadio") is not None
+    return importlib.util.find_spec("OCP") is not None
+
+
+#: what to do when a STEP file is met without the ``step`` extra
+STEP_FIX = "install the step extra (pip install 'maintplan[step]') or export the part as STL/OBJ/GLB"
 
 
 def box(lo, hi):
@@ -102,14 +106,3 @@ def posed(mesh, pose_matrix: np.ndarray | None):
     m = mesh.copy()
     m.apply_transform(pose_matrix)
     return m
-
-
-def guess_unit(extent: float) -> str:
-    """The unit a largest-extent value most likely uses: > 5 -> mm, else m.
-
-    A part whose bounding box spans 25 units is ~25 mm, not 25 m (robot cells hold
-    parts from 1 mm to ~2 m).
-    """
-    if extent > 5.0:
-        return "mm"
-    return "m"

@@ -16,7 +16,7 @@ import numpy as np
 
 from maintplan_cli.errors import InputError
 from maintplan_cli.mapping.grid import Sensor, VoxelGrid
-from maintplan_cli.mapping.scene_map import MapReport
+from maintplan_cli.mapping.scene_map import MapReport, load_mesh_in_unit
 
 
 @dataclass
@@ -35,7 +35,7 @@ class Scan:
 class MapSpec:
     scene: Path | None = None
     meshes: list[Path] = field(default_factory=list)
-    mesh_unit: float = 1.0
+    mesh_unit: str | None = None  # --unit mm|cm|m of --mesh files that state none (None: guessed, warned)
     box: tuple[list[float], list[float]] | None = None
     resolution: float | None = None
     npy: Path | None = None
@@ -75,7 +75,7 @@ def build_voxel_map(spec: MapSpec, rng: np.random.Generator | None = None) -> tu
     """Build the map the spec describes (pure: reads files, prints nothing)."""
     from maintplan_cli.mapping.formats import read_binvox, read_npy_grid
     from maintplan_cli.mapping.grid import check_resolution
-    from maintplan_cli.mapping.scene_map import load_mesh, rasterise, scene_meshes, simulate_cameras
+    from maintplan_cli.mapping.scene_map import rasterise, scene_meshes, simulate_cameras
 
     rep = MapReport()
     imports = []
@@ -112,7 +112,7 @@ def build_voxel_map(spec: MapSpec, rng: np.random.Generator | None = None) -> tu
         raise InputError("no map to build: give --scene, --box with --resolution, --npy, --binvox or --bt")
     meshes = scene_meshes(scene, spec.scene, rep, assembly=spec.assembly) if scene is not None else []
     for p in spec.meshes:
-        meshes.append((p.stem, load_mesh(p, spec.mesh_unit)))
+        meshes.append((p.stem, load_mesh_in_unit(p, spec.mesh_unit, rep)))
         rep.files.append(p)
     # imports are kept where they are known; CAD occupies its voxels over them
     for occ, org, res in imports:

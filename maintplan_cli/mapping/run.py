@@ -33,7 +33,7 @@ class VoxelizeRequest(StageRequest):
     output: Path
     scene: Optional[Path] = Field(None, description="workspace box, resolution, static meshes, assembly, cameras")
     mesh: Optional[list[Path]] = Field(None, description="extra CAD meshes in the world frame")
-    unit: float = Field(1.0, description="factor from --mesh units to metres")
+    unit: Optional[str] = Field(None, description="unit mm|cm|m of --mesh files that state none (default: guessed)")
     box: Optional[str] = Field(None, description="workspace without a scene: xmin,ymin,zmin,xmax,ymax,zmax, m")
     resolution: Optional[float] = Field(None, description="voxel edge, m, for --box/--npy")
     cloud: Optional[list[Path]] = Field(None, description="point clouds or depth frames, fused by ray casting")
@@ -94,6 +94,9 @@ def run_voxelize(req: VoxelizeRequest, log: Log = SILENT) -> StageResult:
     t0 = time.perf_counter()
     if req.unknown not in ("occupied", "free"):
         raise UsageError(f"--unknown: {req.unknown!r} is not one of occupied, free")
+    from maintplan_cli.geometry.units import check_unit_option
+
+    check_unit_option(req.unit)
     if req.resolution is not None:
         check_resolution(req.resolution, "--resolution")
     b = parse_floats(req.box, (6,), "--box")

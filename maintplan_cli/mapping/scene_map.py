@@ -45,6 +45,22 @@ def load_mesh(path: Path, unit_to_m: float = 1.0):
     return mesh
 
 
+def load_mesh_in_unit(path: Path, unit: str | None, rep: MapReport | None = None, folder: Path | None = None):
+    """A mesh file scaled to metres in the unit the file (or ``folder``'s assembly.json)
+    states, else ``unit`` (mm|cm|m), else a guess, which goes to ``rep.warnings``."""
+    import numpy as np
+
+    from maintplan_cli.geometry.units import resolve_unit
+
+    mesh = load_mesh(path, 1.0)
+    choice = resolve_unit([Path(path)], folder, unit, lambda: float(np.max(mesh.extents)))
+    if choice.source == "guess" and rep is not None:
+        rep.warnings.append(f"{path}: {choice.reason}")
+    if choice.to_m != 1.0:
+        mesh.apply_scale(choice.to_m)
+    return mesh
+
+
 def scene_meshes(scene, scene_path: str | Path, report: MapReport | None = None, *,
                  assembly: bool = True) -> list[tuple[str, object]]:
     """World-frame meshes of a scene: ``[(name, trimesh.Trimesh)]``, static first, then assembly
@@ -77,7 +93,7 @@ def scene_meshes(scene, scene_path: str | Path, report: MapReport | None = None,
             files = sorted(f for f in model.iterdir() if f.suffix.lower() in MESH_SUFFIXES)
             if not files:
                 raise InputError(f"{model}: assembly folder holds no mesh files ({', '.join(MESH_SUFFIXES)})")
-            parts = [(f.stem, f, 1.0, np.eye(4)) for f in files]
+            parts = [(f.stem, f, None, np.eye(4)) for f in files]
         else:
             from maintplan_cli.artifacts.assembly import Assembly
 
@@ -86,7 +102,8 @@ def scene_meshes(scene, scene_path: str | Path, report: MapReport | None = None,
             parts = [(c.id, model.parent / c.mesh, asm.data.unit_to_m, c.pose.matrix() if c.pose else np.eye(4))
                      for c in asm.data.components if c.mesh]
         for name, f, unit, T in parts:
-            mesh = load_mesh(f, unit)
+            # a mesh folder: the unit its files or assembly.json state, else a guess
+            mesh = load_mesh(f, unit) if unit is not None else load_mesh_in_unit(f, None, rep, folder=model)
             rep.files.append(f)
             mesh.apply_transform(place @ T)
             out.append((f"assembly:{name}", mesh))

@@ -346,6 +346,13 @@ def _point_features(A: PartSurface, sel: np.ndarray, tol: Tolerances) -> list[di
     return out
 
 
+def assembly_scale(meshes: dict) -> float:
+    """The assembly's scale L, m: the median of the parts' largest principal extents."""
+    if not meshes:
+        return REF_SIZE
+    return float(np.median([part_size(m)[0] for m in meshes.values()]))
+
+
 def extract_assembly(
     meshes: dict,
     *,
@@ -375,7 +382,7 @@ def extract_assembly(
     ids = sorted(meshes)
     bounds = np.array([np.asarray(meshes[i].bounds, dtype=float) for i in ids]).reshape(-1, 2, 3)
     sizes = {i: part_size(meshes[i]) for i in ids}
-    scale = float(np.median([sizes[i][0] for i in ids])) if ids else REF_SIZE
+    scale = float(np.median([sizes[i][0] for i in ids])) if ids else REF_SIZE  # = assembly_scale
     tol = scaled_tolerances(tol, scale, clearance)
     if spacing is None:
         spacing = scale / SPACING_DIVISOR

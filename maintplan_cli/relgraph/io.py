@@ -25,7 +25,9 @@ class LoadedModel:
     assembly : the relational model (derived from contacts for a mesh folder)
     base_dir : folder that mesh paths are relative to
     from_meshes : the model was derived from a mesh folder
-    unit : unit of the mesh files (``mm``, ``cm``, ``m``)
+    unit : unit of the mesh files (``mm``, ``cm``, ``m``, ...)
+    unit_reason : where the unit came from (``geometry.units.UnitChoice.reason``)
+    clearance : radial clearance accepted between coaxial surfaces, m (mesh folders)
     input_files : files recorded as the artifact's inputs
     """
 
@@ -33,6 +35,8 @@ class LoadedModel:
     base_dir: Path
     from_meshes: bool = False
     unit: str = "m"
+    unit_reason: str = ""
+    clearance: float | None = None
     input_files: list[Path] = field(default_factory=list)
     _meshes: dict | None = None
 
@@ -58,15 +62,24 @@ def component_meshes(assembly: AssemblyData, base_dir: Path) -> dict:
 
 
 def load_model(
-    path: Path, *, unit: str | None = None, warn: Callable[[str], None] | None = None, tol=None, rng=None
+    path: Path,
+    *,
+    unit: str | None = None,
+    warn: Callable[[str], None] | None = None,
+    tol=None,
+    rng=None,
+    clearance: float | None = None,
 ) -> LoadedModel:
-    """Read a ``maintplan.assembly`` model (YAML or JSON), or derive one from a mesh folder."""
+    """Read a ``maintplan.assembly`` model (YAML or JSON), or derive one from a mesh folder.
+
+    ``unit`` (mm|cm|m) and ``clearance`` (m) apply to a mesh folder only.
+    """
     from maintplan_cli.artifacts.assembly import Assembly
     from maintplan_cli.artifacts.io import read_artifact
 
     p = Path(path)
     if p.is_dir():
-        return load_mesh_folder(p, unit=unit, warn=warn, tol=tol, rng=rng)
+        return load_mesh_folder(p, unit=unit, warn=warn, tol=tol, rng=rng, clearance=clearance)
     art = read_artifact(p, Assembly)
     files = [p]
     for i, c in enumerate(art.data.components):
@@ -81,53 +94,86 @@ def load_model(
 
 
 def mesh_files(folder: Path) -> list[Path]:
-    """The folder's top-level part meshes, sorted by name (STEP too when cascadio is installed)."""
-    from maintplan_cli.geometry.meshes import MESH_SUFFIXES, STEP_SUFFIXES, step_supported
+    """The folder's top-level part files (meshes and STEP), sorted by name.
 
-    ok = MESH_SUFFIXES + (STEP_SUFFIXES if step_supported() else ())
+    Every file with a part suffix is a part: one that cannot be read stops the run
+    (a STEP file without the ``step`` extra included), it is never skipped.
+    """
+    from maintplan_cli.geometry.meshes import MESH_SUFFIXES, STEP_SUFFIXES
+
+    ok = MESH_SUFFIXES + STEP_SUFFIXES
     return sorted(f for f in folder.iterdir() if f.is_file() and f.suffix.lower() in ok)
 
 
+def load_part(path: Path, where: str | None = None):
+    """One part file as a ``trimesh.Trimesh`` in its own units (STEP through OCP)."""
+    from maintplan_cli.geometry.meshes import STEP_FIX, STEP_SUFFIXES, load_mesh, step_supported
+
+    if path.suffix.lower() in STEP_SUFFIXES:
+        if not step_supported():
+            raise InputError(f"{where or path}: a STEP part, and reading STEP needs OpenCASCADE: {STEP_FIX}")
+        from maintplan_cli.cad.step import step_part_mesh
+
+        return step_part_mesh(path)
+    return load_mesh(path, 1.0, where=where or str(path))
+
+
 def load_mesh_folder(
-    folder: Path, *, unit: str | None = None, warn: Callable[[str], None] | None = None, rng=None, tol=None
+    folder: Path,
+    *,
+    unit: str | None = None,
+    warn: Callable[[str], None] | None = None,
+    rng=None,
+    tol=None,
+    clearance: float | None = None,
 ) -> LoadedModel:
-    """Load every part mesh of ``folder`` and derive the relational model from contacts."""
+    """Load every part file of ``folder`` and derive the relational model from contacts.
+
+    The unit comes from the files, an ``assembly.json``, ``unit`` or a guess, in that
+    order (``geometry.units``); a guess and implausible part sizes are reported
+    through ``warn``, parts kilometres long stop the run.
+    """
     import numpy as np
 
-    from maintplan_cli.geometry.meshes import UNITS, guess_unit, load_mesh
-    from maintplan_cli.relgraph.contacts import extract_assembly
+    from maintplan_cli.geometry.tol import DEFAULT
+    from maintplan_cli.geometry.units import check_sizes, check_unit_option, resolve_unit
+    from maintplan_cli.relgraph.contacts import REF_SIZE, assembly_scale, extract_assembly
 
+    check_unit_option(unit)
     files = mesh_files(folder)
-    steps = [f for f in folder.iterdir() if f.suffix.lower() in (".step", ".stp")]
     if not files:
-        hint = " (STEP files need `pip install maintplan[step]`, or convert them to STL/OBJ/GLB)" if steps else ""
-        raise InputError(f"{folder}: no STL/OBJ/GLB/PLY part meshes at the top level{hint}")
+        raise InputError(f"{folder}: no STL/OBJ/GLB/PLY/STEP part files at the top level")
     stems = [f.stem for f in files]
     dup = sorted({s for s in stems if stems.count(s) > 1})
     if dup:
-        raise InputError(f"{folder}: two mesh files share the part id {dup[0]!r} (rename one)")
-    raw = {f.stem: load_mesh(f, 1.0, where=str(f)) for f in files}
-    extent = max(float(np.max(m.extents)) for m in raw.values())
-    if unit is None:
-        unit = guess_unit(extent)
-        if warn is not None and (extent > 5.0 or 0.5 < extent <= 5.0):
-            warn(
-                f"{folder}: no --unit given; the largest part spans {extent:.4g} units, "
-                f"read as {unit} (pass --unit mm|cm|m to be sure)"
-            )
-    scale = UNITS[unit]
+        raise InputError(f"{folder}: two part files share the part id {dup[0]!r} (rename one)")
+    raw = {f.stem: load_part(f) for f in files}
+    choice = resolve_unit(files, folder, unit, lambda: max(float(np.max(m.extents)) for m in raw.values()))
+    if choice.source == "guess" and warn is not None:
+        warn(f"{folder}: {choice.reason}")
+    scale = choice.to_m
     meshes = {k: m.copy() for k, m in raw.items()}
     for m in meshes.values():
         m.apply_scale(scale)
+    from maintplan_cli.relgraph.surface import part_size
+
+    for w in check_sizes({k: float(part_size(m)[0]) for k, m in meshes.items()}, str(folder), choice):
+        if warn is not None:
+            warn(w)
+    tol = tol if tol is not None else DEFAULT
+    if clearance is None:
+        clearance = tol.radial_clearance * assembly_scale(meshes) / REF_SIZE
     asm = extract_assembly(
         meshes,
         name=folder.resolve().name,
         unit_to_m=scale,
         mesh_paths={f.stem: f.name for f in files},
         rng=rng,
-        **({"tol": tol} if tol is not None else {}),
+        tol=tol,
+        clearance=clearance,
     )
-    loaded = LoadedModel(assembly=asm, base_dir=folder, from_meshes=True, unit=unit, input_files=list(files))
+    loaded = LoadedModel(assembly=asm, base_dir=folder, from_meshes=True, unit=choice.unit,
+                         unit_reason=choice.reason, clearance=clearance, input_files=list(files))
     loaded._meshes = meshes
     return loaded
 

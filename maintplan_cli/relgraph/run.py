@@ -7,7 +7,6 @@
 from __future__ import annotations
 
 import time
-from dataclasses import replace
 from pathlib import Path
 from typing import Optional
 
@@ -18,6 +17,7 @@ from maintplan_cli.artifacts.io import refs, write_artifact
 from maintplan_cli.artifacts.relgraph import RelGraph
 from maintplan_cli.errors import InputError, UsageError
 from maintplan_cli.geometry.tol import DEFAULT
+from maintplan_cli.geometry.units import check_unit_option
 from maintplan_cli.relgraph.io import load_model, write_model
 from maintplan_cli.relgraph.sda import build_relation_graph
 from maintplan_cli.runner import SILENT, Log, StageRequest, StageResult
@@ -32,8 +32,10 @@ class RelgraphRequest(StageRequest):
     output: Path = Field(description="the maintplan.relgraph to write ('-' for stdout)")
     samples: int = Field(10_000, ge=1, description="Marsaglia sphere samples n")
     seed: int = 0
-    unit: Optional[str] = Field(None, description="mesh-folder unit: mm|cm|m (default: guessed, with a warning)")
-    clearance: Optional[float] = Field(None, description="mesh folder: radial clearance accepted in contacts, mm")
+    unit: Optional[str] = Field(None, description="mesh-folder unit mm|cm|m where the files state none "
+                                "(default: guessed, with a warning)")
+    clearance: Optional[float] = Field(None, description="mesh folder: radial clearance accepted between coaxial "
+                                       "surfaces, m (default: 0.5 % of the median part size)")
     emit_model: Optional[Path] = Field(None, description="mesh folder: also write the derived assembly model")
     verify: bool = False
     plot: Optional[Path] = Field(None, description="folder for one PNG per component")
@@ -42,16 +44,15 @@ class RelgraphRequest(StageRequest):
 
 def run_relgraph(req: RelgraphRequest, log: Log = SILENT) -> StageResult:
     """Compute every component's disassembly space and sdof; write the relation graph."""
-    if req.unit is not None and req.unit not in ("mm", "cm", "m"):
-        raise UsageError(f"--unit: {req.unit!r} is not one of mm, cm, m")
-    if req.clearance is not None and not req.clearance > 0:
-        raise UsageError("--clearance: must be > 0 (mm)")
+    check_unit_option(req.unit)
+    if req.clearance is not None and not 0 < req.clearance < 0.1:
+        raise UsageError("--clearance: must be > 0 and < 0.1 (metres)")
     timing = {}
     t0 = time.perf_counter()
-    tol = DEFAULT if req.clearance is None else replace(DEFAULT, radial_clearance=req.clearance * 1e-3)
+    tol = DEFAULT
     # one generator from --seed: the contact samples of a mesh folder, then the sphere
     rng = np.random.default_rng(req.seed)
-    loaded = load_model(req.model, unit=req.unit, warn=log.warn, tol=tol, rng=rng)
+    loaded = load_model(req.model, unit=req.unit, warn=log.warn, tol=tol, rng=rng, clearance=req.clearance)
     timing["load_s"] = time.perf_counter() - t0
     if req.emit_model is not None:
         if not loaded.from_meshes:
@@ -67,13 +68,15 @@ def run_relgraph(req: RelgraphRequest, log: Log = SILENT) -> StageResult:
         if not loaded.meshes:
             raise InputError(f"{req.model}: --verify needs meshes, and no component names one (add mesh: files)")
         t2 = time.perf_counter()
-        data = data.model_copy(update={"verify": verify_relation_graph(data, loaded.meshes)})
+        got = verify_relation_graph(data, loaded.meshes, clearance=loaded.clearance)
+        data = data.model_copy(update={"verify": got})
         timing["verify_s"] = time.perf_counter() - t2
     params = {"seed": req.seed, "n_samples": req.samples, "verify": req.verify}
     if loaded.from_meshes:
         params["unit"] = loaded.unit
+        params["unit_source"] = loaded.unit_reason
         params["unit_to_m"] = loaded.assembly.unit_to_m
-        params["radial_clearance_m"] = tol.radial_clearance
+        params["radial_clearance_m"] = loaded.clearance
     art = RelGraph(data=data, inputs=refs(req.output, *loaded.input_files), params=params, timing=timing)
     write_artifact(req.output, art, fmt=req.fmt)
     if req.plot is not None:
