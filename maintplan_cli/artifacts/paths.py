@@ -38,6 +38,9 @@ class PathMetrics(Strict):
     length: float | None = Field(description="|p| of the smoothed path, m")
     deviation: float | None = Field(description="|dp*| = length / straight-line distance")
     smoothness: float | None = Field(description="kappa: total turning angle of the smoothed path, rad")
+    raw_length: float | None = Field(default=None, description="|p| of the planner's raw path (before smoothing), m")
+    raw_deviation: float | None = Field(default=None, description="|dp*| of the raw path")
+    raw_smoothness: float | None = Field(default=None, description="kappa of the raw path, rad")
     vertices: int = Field(description="|V|: expanded nodes (Greedy/A*) or tree nodes (RRTs)")
     success: bool
     checks: int = Field(default=0, description="state checks made (validity tests and advancement steps); "

@@ -164,7 +164,7 @@ def plan_path(pmap, robot, start, goal, options: PlanOptions | None = None, rng:
     reported, not counted in t_p); ``start``/``goal`` TCP positions or joint vectors.
     """
     from maintplan_cli.pathplan import lattice, rrt, smoothing
-    from maintplan_cli.pathplan.metrics import path_metrics
+    from maintplan_cli.pathplan.metrics import raw_and_smoothed
 
     o = options or PlanOptions()
     rng = rng if rng is not None else np.random.default_rng(0)
@@ -206,6 +206,9 @@ def plan_path(pmap, robot, start, goal, options: PlanOptions | None = None, rng:
         X, Q = np.vstack((X[:1], X)), np.vstack((qs[None], Q))
     t_p = time.perf_counter() - t0
     checks = int(E[5][0])
+    from maintplan_cli.robots.kernels_robot import checker_seconds
+
+    t_c = checker_seconds(E)  # measured inside the checker (both stages), not estimated
     if len(X) == 0:
         why = stats.get("stop") or f"the time limit ({o.time_limit:g} s) was reached"
         hint = ("; in the start's IK branch the arm collides at the goal, Cartesian search keeps that branch, and no "
@@ -222,30 +225,10 @@ def plan_path(pmap, robot, start, goal, options: PlanOptions | None = None, rng:
         SQ = smoothing.densify(Q, M, pm.resolution)
     t_smooth = time.perf_counter() - t1
     S_tcp = SQ[:, :3].copy() if mode == POINT else robot.fk(SQ)[:, :3, 3]
-    per_check = _check_cost(M, E, Q)
-    m = path_metrics(S_tcp, xs, xg)
-    m.update(t_p=t_p, t_c=min(checks * per_check, t_p), t_smooth=t_smooth, t_pre=pm.t_pre,
-             vertices=int(stats["vertices"]), success=True, checks=checks, raw_length=path_metrics(raw_tcp, xs, xg)["length"])
+    m = raw_and_smoothed(raw_tcp, S_tcp, xs, xg)
+    m.update(t_p=t_p, t_c=t_c, t_smooth=t_smooth, t_pre=pm.t_pre, vertices=int(stats["vertices"]), success=True,
+             checks=checks)
     return PlanResult(raw=raw_tcp, raw_q=np.asarray(Q, float), smoothed=S_tcp, smoothed_q=SQ, metrics=m)
-
-
-_COST_CACHE: dict = {}
-
-
-def _check_cost(M, E, Q) -> float:
-    """Mean wall time of one state check on this map and robot (s), measured once on a
-    batch of configurations near the path, to apportion t_c from the check count."""
-    from maintplan_cli.robots.kernels_robot import valid_batch
-
-    key = (id(E[0]), M[0].shape[0], M[7].shape[0], int(M[14][0]))
-    if key not in _COST_CACHE:
-        rng = np.random.default_rng(1)
-        B = Q[rng.integers(0, len(Q), 2000)] + rng.normal(0, 1e-3, (2000, Q.shape[1]))
-        valid_batch(B[:10], M, E)
-        t = time.perf_counter()
-        valid_batch(B, M, E)
-        _COST_CACHE[key] = (time.perf_counter() - t) / len(B)
-    return _COST_CACHE[key]
 
 
 def free_along(robot, pmap, point, direction, options: PlanOptions | None = None, reach: float = 0.3):
@@ -287,7 +270,7 @@ def plan_line(pmap, robot, start, goal, options: PlanOptions | None = None, name
 
     ``contact``: the tool touches the part along this motion (a primitive from its
     pre-approach through its approach pose), so only IK is checked, as in the dry run."""
-    from maintplan_cli.pathplan.metrics import path_metrics
+    from maintplan_cli.pathplan.metrics import raw_and_smoothed
     from maintplan_cli.robots.collision import CollisionChecker
 
     o = options or PlanOptions()
@@ -325,9 +308,9 @@ def plan_line(pmap, robot, start, goal, options: PlanOptions | None = None, name
         bad = X[int(np.argmin(free))] if not free.all() else X[-1]
         raise NoSolution(f"{name}: the straight motion collides near {_fmt(bad)} (closest distance reached "
                          f"{np.linalg.norm(bad - xg):.4f} m)")
-    m = path_metrics(X, xs, xg)
+    m = raw_and_smoothed(X, X, xs, xg)
     m.update(t_p=time.perf_counter() - t0, t_c=0.0, t_smooth=0.0, t_pre=pmap.t_pre, vertices=len(X), success=True,
-             checks=len(X), raw_length=m["length"])
+             checks=len(X))
     return PlanResult(raw=X, raw_q=Q, smoothed=X, smoothed_q=Q, metrics=m)
 
 

@@ -192,6 +192,8 @@ def run_pathplan(req: PathplanRequest, log: Log = SILENT) -> StageResult:
             "raw": _r(res.raw), "smoothed": _r(res.smoothed),
             "trajectory": trajectory_for(robot, res.smoothed_q),
             "metrics": {"length": m["length"], "deviation": m["deviation"], "smoothness": m["smoothness"],
+                        "raw_length": m["raw_length"], "raw_deviation": m["raw_deviation"],
+                        "raw_smoothness": m["raw_smoothness"],
                         "vertices": m["vertices"], "success": True, "checks": m["checks"]},
         }
         if not robot.is_point:
@@ -225,13 +227,13 @@ def _compile_notice(planner: str, progress) -> None:
 
 def _join(a, b, q):
     """Two straight contact motions a then b as one path (b starts where a ends)."""
-    from maintplan_cli.pathplan.metrics import path_metrics
+    from maintplan_cli.pathplan.metrics import raw_and_smoothed
     from maintplan_cli.pathplan.planner import PlanResult
 
     raw, raw_q = np.concatenate((a.raw, b.raw[1:])), np.concatenate((a.raw_q, b.raw_q[1:]))
-    m = path_metrics(raw, raw[0], raw[-1])
+    m = raw_and_smoothed(raw, raw, raw[0], raw[-1])
     m.update({k: a.metrics[k] + b.metrics[k] for k in ("t_p", "t_c", "t_smooth", "vertices", "checks")})
-    m.update(t_pre=a.metrics["t_pre"], success=True, raw_length=m["length"])
+    m.update(t_pre=a.metrics["t_pre"], success=True)
     return PlanResult(raw=raw, raw_q=raw_q, smoothed=raw, smoothed_q=raw_q, metrics=m)
 
 

@@ -32,13 +32,60 @@ Model tuple ``M`` (index: content)::
 
 Env tuple ``E``: ``(clear (nx,ny,nz) f4, occ (nx,ny,nz) u1, origin (3,), res (1,),
 step (nx,ny,nz) f4, counters (4,) i8)`` where ``clear = edt_m - 0.5 res`` (the validity rule of
-../shared/data/scenes/README.md) and ``step`` is the local ASD stepsize per voxel.
+../shared/data/scenes/README.md) and ``step`` is the local ASD stepsize per voxel. Counters:
+``[0]`` checks, ``[1]`` cycles spent inside :func:`valid_q` and :func:`edge_ok` (t_c, see
+:func:`checker_seconds`; the point robot's inlined distance-field reads in the planners are
+counted in ``[0]`` but not timed: a timer pair costs as much as the read).
 """
 
 from __future__ import annotations
 
+import time
+
 import numpy as np
-from numba import njit
+from llvmlite import ir
+from numba import njit, types
+from numba.core import cgutils
+from numba.extending import intrinsic
+
+
+@intrinsic
+def _cycles(typingctx):
+    """The CPU's cycle counter (LLVM ``readcyclecounter``: rdtsc on x86, about 40 ns a pair on
+    this kind of VM), for t_c: the time spent inside the collision checker, measured."""
+
+    def codegen(context, builder, sig, args):
+        fn = cgutils.get_or_insert_function(builder.module, ir.FunctionType(ir.IntType(64), []),
+                                            "llvm.readcyclecounter")
+        return builder.call(fn, [])
+
+    return types.int64(), codegen
+
+
+@njit(cache=True)
+def cycles_now():
+    return _cycles()
+
+
+_CYCLES_PER_S: list[float] = []
+
+
+def cycles_per_second() -> float:
+    """Cycle-counter rate, measured once per process against ``time.perf_counter`` (50 ms)."""
+    if not _CYCLES_PER_S:
+        cycles_now()
+        c0, t0 = cycles_now(), time.perf_counter()
+        while time.perf_counter() - t0 < 0.05:
+            pass
+        c1, t1 = cycles_now(), time.perf_counter()
+        _CYCLES_PER_S.append((c1 - c0) / (t1 - t0))
+    return _CYCLES_PER_S[0]
+
+
+def checker_seconds(E) -> float:
+    """Seconds spent inside the collision checker (``valid_q`` and ``edge_ok``, both stages)
+    since ``E``'s counters were zeroed: ``E[5][1]`` cycles over the counter's rate."""
+    return float(E[5][1]) / cycles_per_second()
 
 
 @njit(cache=True)
@@ -231,8 +278,18 @@ def valid_q(q, M, E, F, P, C):
     """Two-stage validity of one configuration (point robot: q is the centre).
 
     The point robot's test is inlined into the planners (one distance-field read);
-    arms go through :func:`valid_arm`. ``E[5][0]`` counts the checks (for t_c).
+    arms go through :func:`valid_arm`. ``E[5][0]`` counts the checks, ``E[5][1]`` the cycles
+    spent here (t_c).
     """
+    t0 = _cycles()
+    ok = _valid_q(q, M, E, F, P, C)
+    E[5][1] += _cycles() - t0
+    return ok
+
+
+@njit(cache=True)
+def _valid_q(q, M, E, F, P, C):
+    """:func:`valid_q` untimed (inside a timed edge check)."""
     E[5][0] += 1
     if M[14][0] == 0.0:
         return clearance_at(q[0], q[1], q[2], E) > M[8][0]
@@ -417,10 +474,10 @@ def edge_valid(qa, qb, M, E, F, P, C, spacing):
             continue
         t += ds
         if t >= 1.0:
-            return valid_q(qb, M, E, F, P, C)
+            return _valid_q(qb, M, E, F, P, C)
         for r in range(dof):
             q[r] = qa[r] + t * (qb[r] - qa[r])
-        if not valid_q(q, M, E, F, P, C):
+        if not _valid_q(q, M, E, F, P, C):
             return False
 
 
@@ -494,10 +551,14 @@ def _dda_axis(p, ur, o, res, idx, t):
 
 @njit(cache=True)
 def edge_ok(qa, qb, M, E, F, P, C, spacing):
-    """The planners' edge test: inlined point-robot path, else :func:`edge_valid`."""
+    """The planners' edge test: inlined point-robot path, else :func:`edge_valid` (timed in ``E[5][1]``)."""
+    t0 = _cycles()
     if M[14][0] == 0.0:
-        return _edge_point(qa, qb, E, M[8][0], spacing)
-    return edge_valid(qa, qb, M, E, F, P, C, spacing)
+        ok = _edge_point(qa, qb, E, M[8][0], spacing)
+    else:
+        ok = edge_valid(qa, qb, M, E, F, P, C, spacing)
+    E[5][1] += _cycles() - t0
+    return ok
 
 
 @njit(cache=True)
