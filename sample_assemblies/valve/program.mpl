@@ -1,5 +1,5 @@
 // maintplan program for target valve: 10 manipulation primitives
-// compiled from sequence.json (solver dp, cost 21.624 s)
+// compiled from sequence.json (solver dp, cost 21.531 s)
 // The header names the outputs of `make demo` in demo_out/: run it first, then
 // `maintplan compile-dsl --check sample_assemblies/valve/program.mpl` (or --run --dry-run demo_out/voxelmap.json).
 // Regenerate: `maintplan compile-dsl demo_out/sequence.json [--paths demo_out/paths.json] -o sample_assemblies/valve/program.mpl`.
@@ -28,11 +28,11 @@ pose screw_3.twist.approach = [0, -0.012, 0.0274];
 pose screw_3.twist.target = [0, -0.012, 0.0354];
 pose screw_2.twist.approach = [0.022, -0.012, 0.0274];
 pose screw_2.twist.target = [0.022, -0.012, 0.0354];
-pose screw_2.pull.approach = [0.022, -0.012, 0.0274];
+pose screw_2.pull.approach = [0.022, -0.012, 0.0354];
 pose screw_2.pull.target = [0.022, -0.012, 0.0954];
-pose screw_3.pull.approach = [0, -0.012, 0.0274];
+pose screw_3.pull.approach = [0, -0.012, 0.0354];
 pose screw_3.pull.target = [0, -0.012, 0.0954];
-pose screw_1.pull.approach = [-0.022, -0.012, 0.0274];
+pose screw_1.pull.approach = [-0.022, -0.012, 0.0354];
 pose screw_1.pull.target = [-0.022, -0.012, 0.0954];
 pose connector.pull.approach = [0, 0.009, 0.05];
 pose connector.pull.target = [0, 0.009, 0.08];
@@ -61,15 +61,15 @@ if belief(valve) >= 0.9 {
     move to screw_2.twist.approach;
     twist screw_2 with sd.M4 from screw_2.twist.approach to screw_2.twist.target along [0, 0, 1] force 30 torque 2.9 rotate 71.807832 : rot(screw_2) -> fits(screw_2);
 
-    // step 6: pull:screw_2 (travel 0.03 s, tool change 8.00 s)
+    // step 6: pull:screw_2 (travel 0.00 s, tool change 8.00 s)
     move to screw_2.pull.approach;
     pull screw_2 with gr.3f from screw_2.pull.approach to screw_2.pull.target along [0, 0, 1] force 20 : fits(screw_2) -> free(screw_2);
 
-    // step 7: pull:screw_3 (travel 0.29 s, tool change 0.00 s)
+    // step 7: pull:screw_3 (travel 0.26 s, tool change 0.00 s)
     move to screw_3.pull.approach;
     pull screw_3 with gr.3f from screw_3.pull.approach to screw_3.pull.target along [0, 0, 1] force 20 : fits(screw_3) -> free(screw_3);
 
-    // step 8: pull:screw_1 (travel 0.29 s, tool change 0.00 s)
+    // step 8: pull:screw_1 (travel 0.26 s, tool change 0.00 s)
     move to screw_1.pull.approach;
     pull screw_1 with gr.3f from screw_1.pull.approach to screw_1.pull.target along [0, 0, 1] force 20 : fits(screw_1) -> free(screw_1);
 
