@@ -7,6 +7,8 @@ numpy, pydantic models and stage libraries are imported inside command bodies.
 from __future__ import annotations
 
 import json
+import os
+import re
 import sys
 from collections.abc import Iterator
 from contextlib import contextmanager
@@ -14,9 +16,61 @@ from pathlib import Path
 from typing import Annotated, Any, Optional
 
 import typer
-from rich.console import Console
 
-err_console = Console(stderr=True, highlight=False, soft_wrap=True)
+_CONSOLE = None
+# rich's console-markup tags (rich.markup.RE_TAGS): what plain() removes
+_TAGS = re.compile(r"((\\*)\[([a-z#/@][^[]*?)])")
+
+
+def _console():
+    """The rich console on stderr, made at its first use: importing rich costs 60-150 ms, and
+    messages to a pipe or a file (CI, Makefiles, the pipeline's logs) do not need it."""
+    global _CONSOLE
+    if _CONSOLE is None:
+        from rich.console import Console
+
+        _CONSOLE = Console(stderr=True, highlight=False, soft_wrap=True)
+    return _CONSOLE
+
+
+def __getattr__(name: str):  # ``err_console`` stays importable, made on first access
+    if name == "err_console":
+        return _console()
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def plain(markup: str) -> str:
+    """``markup`` without rich's tags, as rich prints it without colours (``\\[`` is a literal ``[``)."""
+    out, pos = [], 0
+    for m in _TAGS.finditer(markup):
+        full, escapes, _tag = m.groups()
+        out.append(markup[pos:m.start()])
+        pos = m.end()
+        if escapes:
+            backslashes, escaped = divmod(len(escapes), 2)
+            out.append("\\" * backslashes)
+            if escaped:
+                out.append(full[len(escapes):])
+    out.append(markup[pos:])
+    return "".join(out)
+
+
+def _styled() -> bool:
+    """Colours only for a terminal (or when asked for): otherwise the text is written as is."""
+    if os.environ.get("FORCE_COLOR") or os.environ.get("TTY_COMPATIBLE") == "1":
+        return True
+    try:
+        return sys.stderr.isatty()
+    except (AttributeError, ValueError):
+        return False
+
+
+def _print_err(markup: str) -> None:
+    if _CONSOLE is not None or _styled():
+        _console().print(markup)
+    else:
+        sys.stderr.write(plain(markup) + "\n")
+        sys.stderr.flush()
 
 OutputOpt = Annotated[
     Path, typer.Option("-o", "--output", help="Output file (.json or .yaml; '-' for stdout).", show_default=False)
@@ -40,12 +94,12 @@ class State:
 def info(msg: str) -> None:
     """A message for the user on stderr (suppressed by --quiet)."""
     if not State.quiet:
-        err_console.print(msg)
+        _print_err(msg)
 
 
 def warn(msg: str) -> None:
     if not State.quiet:
-        err_console.print(f"[yellow]warning:[/] {msg}")
+        _print_err(f"[yellow]warning:[/] {msg}")
 
 
 @contextmanager
@@ -57,14 +111,18 @@ def user_errors(quiet: bool = False) -> Iterator[None]:
     try:
         yield
     except MaintplanError as exc:
-        from rich.markup import escape
-
-        text = escape(str(exc).replace("\n", " "))  # user text may hold [x, y, z]: not markup
+        text = str(exc).replace("\n", " ")
         label = "no solution" if getattr(exc, "exit_code", 1) == 3 else "error"
-        err_console.print(f"[red]{label}:[/] {text}", markup=True, highlight=False, emoji=False)
+        if _CONSOLE is not None or _styled():
+            from rich.markup import escape
+
+            # user text may hold [x, y, z]: not markup
+            _console().print(f"[red]{label}:[/] {escape(text)}", markup=True, highlight=False, emoji=False)
+        else:
+            sys.stderr.write(f"{label}: {text}\n")
         raise typer.Exit(getattr(exc, "exit_code", 1)) from None
     except KeyboardInterrupt:
-        err_console.print("[red]interrupted[/]: no output written")
+        _print_err("[red]interrupted[/]: no output written")
         raise typer.Exit(130) from None
 
 
@@ -93,7 +151,7 @@ def progress(quiet: bool = False):
         TextColumn("{task.completed}/{task.total}"),
         TimeElapsedColumn(),
         TimeRemainingColumn(),
-        console=err_console,
+        console=_console(),
         disable=quiet,
         transient=True,
     )

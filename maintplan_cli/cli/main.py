@@ -1,8 +1,10 @@
-"""The ``maintplan`` typer app.
+"""The ``maintplan`` typer app, with its subcommands loaded on demand.
 
 Each subcommand lives in ``maintplan_cli.cli.<module>`` and exposes ``register(app)``.
-Command modules import only typer and the standard library at top level; the stage
-libraries load inside the command body, so start-up stays light.
+Only the module of the command being run is imported (:class:`LazyGroup`): importing all
+fourteen, with their option types, cost a quarter of a second at every start. ``--help``
+lists every command, so it imports them all. Command modules import only typer and the
+standard library at top level; the stage libraries load inside the command body.
 """
 
 from __future__ import annotations
@@ -11,35 +13,70 @@ import importlib
 from typing import Annotated, Optional
 
 import typer
+from typer.core import TyperGroup
 
 from maintplan_cli import __version__
 
-# The pipeline order; ``validate`` and ``schema`` work on any artifact.
-COMMAND_MODULES = [
-    "validate",
-    "schema",
-    "relgraph",
-    "mp_plan",
-    "fuse",
-    "sequence",
-    "simulate",
-    "voxelize",
-    "asd",
-    "pathplan",
-    "compile_dsl",
-    "run",
-    "batch",
-    "warmup",
-]
+# command name -> module of maintplan_cli.cli, in the pipeline order (the order of --help);
+# ``validate`` and ``schema`` work on any artifact
+COMMANDS = {
+    "validate": "validate",
+    "schema": "schema",
+    "relgraph": "relgraph",
+    "mp-plan": "mp_plan",
+    "fuse": "fuse",
+    "sequence": "sequence",
+    "simulate-detections": "simulate",
+    "voxelize": "voxelize",
+    "asd": "asd",
+    "pathplan": "pathplan",
+    "compile-dsl": "compile_dsl",
+    "run": "run",
+    "batch": "batch",
+    "warmup": "warmup",
+}
+COMMAND_MODULES = list(dict.fromkeys(COMMANDS.values()))
+RICH_MARKUP = "rich"
+
+
+def load_command(name: str):
+    """The click command ``name``, built from its module's ``register(app)``; None if unknown."""
+    module = COMMANDS.get(name)
+    if module is None:
+        return None
+    sub = typer.Typer(rich_markup_mode=RICH_MARKUP)
+    importlib.import_module(f"maintplan_cli.cli.{module}").register(sub)
+    for info in sub.registered_commands:
+        if info.name == name:
+            return typer.main.get_command_from_info(info, pretty_exceptions_short=True,
+                                                    rich_markup_mode=RICH_MARKUP)
+    raise RuntimeError(f"maintplan_cli.cli.{module} registers no command {name!r}")
+
+
+class LazyGroup(TyperGroup):
+    """A click group that imports a subcommand's module when the command is looked up."""
+
+    def list_commands(self, ctx) -> list[str]:
+        return list(COMMANDS)
+
+    def get_command(self, ctx, cmd_name: str):
+        cmd = self.commands.get(cmd_name)
+        if cmd is None:
+            cmd = load_command(cmd_name)
+            if cmd is not None:
+                self.add_command(cmd, cmd_name)
+        return cmd
+
 
 app = typer.Typer(
     name="maintplan",
+    cls=LazyGroup,
     help="Plan robot maintenance jobs from CAD and vision: relation graph, manipulation "
     "primitives, fusion, sequencing, voxel maps, adaptive space division, paths and a DSL program.",
     no_args_is_help=True,
     add_completion=False,
     pretty_exceptions_enable=False,
-    rich_markup_mode="rich",
+    rich_markup_mode=RICH_MARKUP,
     context_settings={"help_option_names": ["-h", "--help"]},
 )
 
@@ -57,10 +94,6 @@ def _root(
     ] = None,
 ) -> None:
     """maintplan: task and path planning for maintenance automation."""
-
-
-for _name in COMMAND_MODULES:
-    importlib.import_module(f"maintplan_cli.cli.{_name}").register(app)
 
 
 def main() -> None:

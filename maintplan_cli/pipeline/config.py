@@ -20,7 +20,7 @@ MESH_SUFFIXES = (".stl", ".obj", ".glb", ".gltf", ".ply", ".off", ".step", ".stp
 def available_commands(app: Any) -> set[str]:
     from maintplan_cli.pipeline.stages import click_group
 
-    return set(click_group(app).commands)
+    return set(click_group(app).list_commands(None))
 
 
 def component_ids(assembly: Path, text: str | None = None) -> list[str]:

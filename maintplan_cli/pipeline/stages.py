@@ -186,7 +186,7 @@ def click_group(app: Any) -> Any:
 
 def command_params(app: Any, name: str) -> dict[str, Any]:
     """Long option name (``--p-trust``) -> click parameter of ``maintplan <name>``."""
-    cmd = click_group(app).commands.get(name)  # type: ignore[attr-defined]
+    cmd = click_group(app).get_command(None, name)
     if cmd is None:
         return {}
     out = {}
