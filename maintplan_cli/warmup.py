@@ -82,16 +82,32 @@ def _birrt() -> None:
     _planner("birrt")
 
 
+def _mapping() -> None:
+    """The ray-casting fusion of a scan (voxelize with point clouds) and the space division."""
+    import numpy as np
+
+    from maintplan_cli.asd.division import divide_grid
+    from maintplan_cli.mapping.fusion import integrate_points
+    from maintplan_cli.mapping.grid import VoxelGrid
+
+    grid = VoxelGrid.empty([0.0, 0.0, 0.0], [0.32, 0.32, 0.32], 0.02)
+    pts = np.random.default_rng(0).uniform(0.05, 0.3, (50, 3))
+    integrate_points(grid, pts, [0.01, 0.01, 0.01])
+    divide_grid(grid, s_max=0.16, rho_limit=0.02).leaf_at(pts)
+
+
 def _stages() -> None:
-    """Sequencing (DP, local search, nearest neighbour, A*), the fusion filter, the DSL parser."""
+    """Sequencing (DP, local search, nearest neighbour, A*), the fusion filter, the DSL parser,
+    the voxel map's ray casting and the space division."""
     from maintplan_cli.dsl.parse import warm_up as dsl_warm
-    from maintplan_cli.fuse._kernels import warm_up as fuse_warm
+    from maintplan_cli.fuse.kernels_bayes import warm_up as fuse_warm
     from maintplan_cli.sequence.solve import warm_up
 
     for solver in ("auto", "astar-mst", "ls"):  # (the A* family: one kernel, the heuristic an argument)
         warm_up(solver)
     fuse_warm()
     dsl_warm()
+    _mapping()
 
 
 JOBS = {"robot": _robot, "stages": _stages, "lattice": _lattice, "birrt": _birrt, "rrt": _rrt}
@@ -109,8 +125,9 @@ def warm(jobs=None, workers: int | None = None, progress=None) -> dict[str, floa
     """Run the warm-up jobs (all by default), ``workers`` processes at a time (the CPU count);
     returns each job's seconds. ``progress(name, seconds)`` is called as each one ends."""
     from maintplan_cli.errors import UsageError
+    from maintplan_cli.jit import kernel_jobs
 
-    chosen = list(JOBS) if not jobs else list(jobs)
+    chosen = kernel_jobs() if not jobs else list(jobs)
     unknown = [j for j in chosen if j not in JOBS]
     if unknown:
         raise UsageError(f"warmup: unknown job {unknown[0]!r} (known: {', '.join(JOBS)})")

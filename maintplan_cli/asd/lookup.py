@@ -70,7 +70,7 @@ class ASDResult:
         ``_cells`` (internal, from :func:`divide_octree`): the lookup grid's per-axis
         boundaries and the leaves' cell ranges, ``(bounds, lo, hi)``, when already known.
         """
-        from maintplan_cli.asd.kernels import paint_boxes
+        from maintplan_cli.asd.kernels_division import paint_boxes
 
         shape = tuple(int(s) for s in shape)
         imin = np.asarray(index_min, dtype=np.int64).reshape(-1, 3)
@@ -159,7 +159,7 @@ class ASDResult:
 
     def leaf_at(self, points: np.ndarray) -> np.ndarray:
         """(n,) int64 leaf id of each of the (n, 3) points (m); -1 outside the map."""
-        from maintplan_cli.asd.kernels import lookup_leaves
+        from maintplan_cli.asd.kernels_division import lookup_leaves
 
         p = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 3)
         leaf = np.empty(len(p), dtype=np.int64)

@@ -99,7 +99,7 @@ def build_pyramid(occupied: np.ndarray | None, depth: int, *, grid=None, unknown
     grid : VoxelGrid, optional
         Count ``grid.occupied(unknown)`` without building it (one pass over log-odds and known).
     """
-    from maintplan_cli.asd.kernels import block_counts, block_counts_logodds
+    from maintplan_cli.asd.kernels_division import block_counts, block_counts_logodds
 
     if occupied is not None:
         occ = np.ascontiguousarray(occupied, dtype=bool)

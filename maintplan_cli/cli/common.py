@@ -85,6 +85,14 @@ FormatOpt = Annotated[
 ]
 QuietOpt = Annotated[bool, typer.Option("--quiet", "-q", help="No progress or messages on stderr.")]
 JsonOpt = Annotated[bool, typer.Option("--json", help="Print a machine-readable summary on stdout.")]
+# --time-limit is read as text and checked by maintplan_cli.timelimit in the stage's request
+# (one line, exit 2 for 0, -1, nan, inf or a word), not by click's float type (a usage box)
+NoTimeLimitOpt = Annotated[bool, typer.Option("--no-time-limit", help="Search without a time limit.")]
+
+
+def time_limit_option(help: str):
+    """The ``--time-limit SECONDS`` option of every planner and solver (text; checked by the request)."""
+    return typer.Option("--time-limit", metavar="SECONDS", help=f"{help} > 0; see --no-time-limit.")
 
 
 class State:

@@ -7,7 +7,16 @@ from typing import Annotated, Optional
 
 import typer
 
-from maintplan_cli.cli.common import FormatOpt, JsonOpt, OutputOpt, QuietOpt, SeedOpt, call_stage
+from maintplan_cli.cli.common import (
+    FormatOpt,
+    JsonOpt,
+    NoTimeLimitOpt,
+    OutputOpt,
+    QuietOpt,
+    SeedOpt,
+    call_stage,
+    time_limit_option,
+)
 
 
 def register(app: typer.Typer) -> None:
@@ -25,7 +34,9 @@ def register(app: typer.Typer) -> None:
         planner: Annotated[str, typer.Option("--planner", help="greedy | astar | rrt | birrt.")] = "birrt",
         step: Annotated[str, typer.Option("--step", help="min | max | adaptive | a fixed step in m.")] = "adaptive",
         space: Annotated[str, typer.Option("--space", help="cartesian | joint.")] = "cartesian",
-        time_limit: Annotated[float, typer.Option("--time-limit", help="Per query, s: the search of every planner stops there (exit 3).")] = 5.0,
+        time_limit: Annotated[str, time_limit_option(
+            "Per query, s: the search of every planner stops there (exit 3).")] = "5",
+        no_time_limit: NoTimeLimitOpt = False,
         goal_bias: Annotated[float, typer.Option("--goal-bias", help="RRT goal sampling probability.")] = 0.05,
         unknown: Annotated[str, typer.Option("--unknown", help="Unknown voxels: occupied | free.")] = "occupied",
         tool_length: Annotated[float, typer.Option("--tool-length", help="Tool along the flange z axis, m (arms).")] = 0.0,

@@ -7,7 +7,16 @@ from typing import Annotated, Optional
 
 import typer
 
-from maintplan_cli.cli.common import FormatOpt, JsonOpt, OutputOpt, QuietOpt, SeedOpt, call_stage
+from maintplan_cli.cli.common import (
+    FormatOpt,
+    JsonOpt,
+    NoTimeLimitOpt,
+    OutputOpt,
+    QuietOpt,
+    SeedOpt,
+    call_stage,
+    time_limit_option,
+)
 
 SOLVER_HELP = (
     "auto (prove optimal where possible within --time-limit, else best found), dp (bounded bitmask DP), "
@@ -27,7 +36,10 @@ def register(app: typer.Typer) -> None:
         kb: Annotated[Optional[Path], typer.Option("--kb", help="Knowledge base with a tool_change table (default: the MP set's table).")] = None,
         tsplib: Annotated[Optional[Path], typer.Option("--tsplib", help="Solve a TSPLIB .sop or .atsp file instead.")] = None,
         solver: Annotated[str, typer.Option("--solver", help=SOLVER_HELP)] = "auto",
-        time_limit: Annotated[float, typer.Option("--time-limit", help="Seconds (kept within 10 %).")] = 10.0,
+        time_limit: Annotated[str, time_limit_option(
+            "Seconds for the search (kept within 10 %); a search stopped by it returns its best "
+            "order with optimal: false.")] = "10",
+        no_time_limit: NoTimeLimitOpt = False,
         speed: Annotated[float, typer.Option("--speed", help="Travel speed for the distance estimate, m/s.")] = 0.25,
         start_tool: Annotated[Optional[str], typer.Option("--start-tool", help="Tool mounted at the start (default: none, first change free).")] = None,
         seed: SeedOpt = 0,

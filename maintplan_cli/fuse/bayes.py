@@ -121,7 +121,7 @@ NUMBA_MIN_CELLS = 1_000_000
 
 
 def _clamped_numpy(P, inv_prior_odds, odds0, lo, hi, out):
-    """The kernel of :mod:`._kernels` as one vectorised step per frame (same arithmetic)."""
+    """The kernel of :mod:`.kernels_bayes` as one vectorised step per frame (same arithmetic)."""
     o = odds0.copy()
     for t in range(P.shape[0]):
         row = P[t]
@@ -186,7 +186,7 @@ def run_filter(
         raise ValueError(f"out must be a C-contiguous ({T}, {N}) array")
     args = (P, 1.0 / odds_prior, odds_prior, lo / (1.0 - lo), hi / (1.0 - hi), out)
     if kernel == "numba" or (kernel == "auto" and T * N >= NUMBA_MIN_CELLS):
-        from maintplan_cli.fuse._kernels import clamped_odds_filter
+        from maintplan_cli.fuse.kernels_bayes import clamped_odds_filter
 
         final = clamped_odds_filter(*args)
     else:

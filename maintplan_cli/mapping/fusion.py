@@ -70,7 +70,7 @@ def integrate_points(grid, points: np.ndarray, sensor_origin, *, max_range: floa
     max_range : float or None
         m; None or <= 0 means unlimited.
     """
-    from maintplan_cli.mapping.raycast_kernel import integrate_scan
+    from maintplan_cli.mapping.kernels_raycast import integrate_scan
 
     pts = np.asarray(points, dtype=np.float64)
     if pts.ndim != 2 or pts.shape[1] != 3:

@@ -7,6 +7,7 @@ same inputs and seed give a byte-identical artifact.
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import Optional
 
@@ -15,6 +16,9 @@ from pydantic import Field
 
 from maintplan_cli.errors import InputError, NoSolution, UsageError
 from maintplan_cli.runner import SILENT, Log, StageRequest, StageResult
+from maintplan_cli.timelimit import field_type, resolve
+
+TimeLimit = field_type()
 
 
 class PathplanRequest(StageRequest):
@@ -34,7 +38,8 @@ class PathplanRequest(StageRequest):
     planner: str = Field("birrt", description="greedy | astar | rrt | birrt")
     step: str = Field("adaptive", description="min | max | adaptive | a fixed step in m")
     space: str = Field("cartesian", description="cartesian | joint")
-    time_limit: float = Field(5.0, description="per query, s")
+    time_limit: TimeLimit = Field(5.0, description="per query, s; > 0")
+    no_time_limit: bool = Field(False, description="search without a time limit (time_limit is ignored)")
     goal_bias: float = Field(0.05, description="RRT goal sampling probability")
     unknown: str = Field("occupied", description="unknown voxels: occupied | free")
     tool_length: float = Field(0.0, description="tool along the flange z axis, m (arms)")
@@ -108,13 +113,15 @@ def run_pathplan(req: PathplanRequest, log: Log = SILENT) -> StageResult:
     robot = load_robot(spec, base=base)
     if not robot.is_point and (req.tool_length or req.part_radius):
         robot = robot.attach(length=req.tool_length or None, part_radius=req.part_radius or None)
-    opts = PlanOptions(planner=req.planner, step=req.step, space=req.space, time_limit=req.time_limit,
+    limit = resolve(req.time_limit, req.no_time_limit)
+    opts = PlanOptions(planner=req.planner, step=req.step, space=req.space,
+                       time_limit=math.inf if limit is None else limit,
                        goal_bias=req.goal_bias, smooth=req.smooth)
     rng = np.random.default_rng(req.seed)
     inputs = [req.map, req.scene, req.queries, req.sequence]
     roles = ["map", "scene", "queries", "sequence"]
     params = {"robot": spec, "planner": req.planner, "step": req.step, "space": req.space, "seed": req.seed,
-              "time_limit": req.time_limit, "goal_bias": req.goal_bias, "unknown": req.unknown,
+              "time_limit": limit, "goal_bias": req.goal_bias, "unknown": req.unknown,
               "tool_length": req.tool_length, "part_radius": req.part_radius, "smooth": req.smooth,
               "trajectory_rate_hz": TRAJECTORY_RATE_HZ}
 

@@ -23,6 +23,9 @@ from maintplan_cli.mp_plan.kb import load_kb
 from maintplan_cli.runner import SILENT, Log, StageRequest, StageResult, finish
 from maintplan_cli.sequence.order import order_primitives, order_tsplib
 from maintplan_cli.sequence.solve import SOLVERS, warm_up
+from maintplan_cli.timelimit import field_type, resolve
+
+TimeLimit = field_type()
 
 
 class SequenceRequest(StageRequest):
@@ -39,7 +42,8 @@ class SequenceRequest(StageRequest):
     kb: Optional[Path] = Field(None, description="knowledge base with a tool_change table")
     tsplib: Optional[Path] = Field(None, description="solve a TSPLIB .sop or .atsp file instead")
     solver: str = Field("auto", description="one of sequence.solve.SOLVERS")
-    time_limit: float = Field(10.0, description="seconds (kept within 10 %)")
+    time_limit: TimeLimit = Field(10.0, description="seconds for the search (kept within 10 %); > 0")
+    no_time_limit: bool = Field(False, description="search without a time limit (time_limit is ignored)")
     speed: float = Field(0.25, description="travel speed for the distance estimate, m/s")
     start_tool: Optional[str] = Field(None, description="tool mounted at the start (default: none)")
     seed: int = 0
@@ -63,19 +67,18 @@ def run_sequence(req: SequenceRequest, log: Log = SILENT) -> StageResult:
     """Order the primitives for the shortest execution time (travel + tool changes); write the sequence."""
     if req.solver not in SOLVERS:
         raise UsageError(f"--solver {req.solver!r} is not one of {', '.join(SOLVERS)}")
-    if not req.time_limit > 0:
-        raise UsageError(f"--time-limit {req.time_limit:g} must be positive (seconds)")
+    limit = resolve(req.time_limit, req.no_time_limit)
     if (req.tsplib is None) == (req.mpset is None):
         raise UsageError("give either an MP set or --tsplib FILE (exactly one)")
     out = req.output
     rng = np.random.default_rng(req.seed)
-    params = {"solver": req.solver, "time_limit": req.time_limit, "seed": req.seed}
+    params = {"solver": req.solver, "time_limit": limit, "seed": req.seed}
     load_s = warm_up(req.solver)  # machine code loaded before the clock starts
     t0 = time.perf_counter()
     if req.tsplib is not None:
         if req.beliefs or req.costs or req.start or req.kb or req.scene:
             raise UsageError("--beliefs/--costs/--start/--kb/--scene apply to an MP set, not to --tsplib")
-        data = order_tsplib(req.tsplib, solver=req.solver, time_limit=req.time_limit, rng=rng)
+        data = order_tsplib(req.tsplib, solver=req.solver, time_limit=limit, rng=rng)
         inputs = refs(out, req.tsplib, roles=["tsplib"])
     else:
         xyz = parse_start(req.start)
@@ -92,7 +95,7 @@ def run_sequence(req: SequenceRequest, log: Log = SILENT) -> StageResult:
         data = order_primitives(
             mp.data, beliefs=bel.data if bel else None, costmatrix=cm.data if cm else None, start=xyz,
             speed=req.speed, kb=knowledge, start_tool=req.start_tool, placement=placement, solver=req.solver,
-            time_limit=req.time_limit, rng=rng, where=display(req.mpset),
+            time_limit=limit, rng=rng, where=display(req.mpset),
             costs_where=display(req.costs) if req.costs else "costs",
         )
         params.update({"speed": req.speed, "start": xyz, "start_tool": req.start_tool})

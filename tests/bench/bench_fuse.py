@@ -37,8 +37,8 @@ def _median(fn, runs: int, cpu: list | None = None) -> tuple[float, float, float
 
 
 def bench_filter(n: int = 10_000, frames: int = 1_000, runs: int = 7) -> dict:
-    from maintplan_cli.fuse._kernels import warm_up
     from maintplan_cli.fuse.bayes import run_filter
+    from maintplan_cli.fuse.kernels_bayes import warm_up
 
     warm_up()
     rng = np.random.default_rng(0)

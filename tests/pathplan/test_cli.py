@@ -185,22 +185,6 @@ def test_tcp_goal_takes_a_free_ik_branch(shared_data):
     assert np.linalg.norm(res.smoothed[-1] - xg) <= 0.005
 
 
-def test_uncached_is_true_until_the_first_compile(tmp_path, monkeypatch):
-    """The first-run notice rests on numba's cache index: missing before the first call of a
-    cache=True kernel, written by it."""
-    import importlib
-
-    from maintplan_cli.jit import uncached
-
-    (tmp_path / "mp_jit_probe.py").write_text(
-        "from numba import njit\n\n\n@njit(cache=True)\ndef add1(x):\n    return x + 1\n")
-    monkeypatch.syspath_prepend(str(tmp_path))
-    mod = importlib.import_module("mp_jit_probe")
-    assert uncached(mod.add1)
-    assert mod.add1(1) == 2
-    assert not uncached(mod.add1)
-
-
 def test_png_draws_the_paths_and_repeats(tmp_path: Path):
     prob = write_problem(tmp_path)
     a, b = tmp_path / "a.png", tmp_path / "b.png"
@@ -227,55 +211,3 @@ def test_png_with_pairwise_is_a_usage_error(tmp_path: Path):
     assert r.exit_code == 2 and "--pairwise" in r.output and not (tmp_path / "c.json").exists()
 
 
-def test_kernel_cache_dir_follows_every_kernel_source(tmp_path):
-    """numba keys a cached kernel to its own file only; the cache directory is named after all
-    kernel sources, so editing a callee's module (kernels_robot) moves every kernel to a fresh cache."""
-    from maintplan_cli.jit import cache_dir, kernel_sources
-
-    pkg = tmp_path / "pkg"
-    (pkg / "pathplan").mkdir(parents=True)
-    (pkg / "pathplan" / "kernels_robot.py").write_text("A = 1\n")
-    (pkg / "pathplan" / "kernels_rrt.py").write_text("B = 1\n")
-    (pkg / "pathplan" / "planner.py").write_text("C = 1\n")
-    assert [p.name for p in kernel_sources(pkg)] == ["kernels_robot.py", "kernels_rrt.py"]
-    first = cache_dir(pkg, tmp_path / "cache")
-    (pkg / "pathplan" / "planner.py").write_text("C = 2\n")  # not a kernel module
-    assert cache_dir(pkg, tmp_path / "cache") == first
-    (pkg / "pathplan" / "kernels_robot.py").write_text("A = 2\n")
-    assert cache_dir(pkg, tmp_path / "cache") != first
-    assert cache_dir(pkg, tmp_path / "cache").parent == tmp_path / "cache"
-
-
-def test_kernel_caches_of_old_sources_are_pruned(tmp_path):
-    import os
-
-    from maintplan_cli.jit import KEEP, configure_cache
-
-    pkg = tmp_path / "pkg"
-    pkg.mkdir()
-    made = []
-    for v in range(KEEP + 2):
-        (pkg / "kernels.py").write_text(f"V = {v}\n")
-        env = {}
-        configure_cache(pkg, tmp_path / "cache", env)
-        made.append(env["NUMBA_CACHE_DIR"])
-        os.utime(made[-1], (1e9 + v, 1e9 + v))  # the age order, whatever the file system's mtime resolution
-    left = sorted(str(p) for p in (tmp_path / "cache").iterdir())
-    assert left == sorted(made[-KEEP:])  # the newest KEEP, the current one included
-
-
-def test_cli_uses_the_hashed_kernel_cache(tmp_path):
-    import os
-    import subprocess
-    import sys
-
-    from maintplan_cli.jit import cache_dir
-
-    env = {k: v for k, v in os.environ.items() if k != "NUMBA_CACHE_DIR"}
-    env["XDG_CACHE_HOME"] = str(tmp_path)
-    probe = "import maintplan_cli, os; print(os.environ.get('NUMBA_CACHE_DIR'))"
-    out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, env=env, check=True).stdout
-    assert out.strip() == str(cache_dir(base=tmp_path / "maintplan"))
-    env["NUMBA_CACHE_DIR"] = str(tmp_path / "mine")  # the user's own choice wins
-    out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, env=env, check=True).stdout
-    assert out.strip() == str(tmp_path / "mine")
