@@ -12,11 +12,16 @@ from typing import Literal
 
 import numpy as np
 
+from maintplan_cli.codes import STOP_WORDS
 from maintplan_cli.sequence.dp import MAX_NODES, Exact, pred_masks
 from maintplan_cli.sequence.problem import Problem
+from maintplan_cli.timelimit import deadline
 
 HEURISTICS = {"zero": 0, "nn": 1, "mst": 2}
 DEFAULT_MAX_STATES = 2_000_000
+# expansions between two reads of the clock (~1 us each): an MST expansion costs O(n^3) (tens
+# of us at 30-60 nodes), a Dijkstra or NN one O(n) per successor; both about 1 ms apart at most
+CLOCK_EVERY = {0: 256, 1: 128, 2: 8}
 
 
 def solve_sequence_astar(
@@ -24,6 +29,7 @@ def solve_sequence_astar(
     *,
     heuristic: Literal["zero", "nn", "mst"] = "mst",
     max_states: int = DEFAULT_MAX_STATES,
+    time_limit: float | None = None,
 ) -> Exact:
     """A* with the zero (Dijkstra), nearest-unvisited-neighbour or MST heuristic.
 
@@ -38,6 +44,8 @@ def solve_sequence_astar(
         asymmetric costs.
     max_states : int
         Give up (``optimal=False``, no path) beyond this many distinct states.
+    time_limit : float, optional
+        Seconds; the search gives up (no path, ``reason`` "time limit") when they pass.
 
     Returns
     -------
@@ -53,9 +61,10 @@ def solve_sequence_astar(
     m = problem.n - 2
     # at most 2^m * m distinct (set, last) states exist: allocate no more than that
     cap = max_states if m > 40 else int(min(max_states, (1 << m) * max(m, 1) + 16))
-    path, cost, expanded, generated = K.astar(problem.costs, predm, HEURISTICS[heuristic], cap)
+    kind = HEURISTICS[heuristic]
+    path, cost, expanded, generated, stop = K.astar(problem.costs, predm, kind, cap, deadline(time_limit),
+                                                    CLOCK_EVERY[kind])
     if len(path) == 0:
-        reason = "state limit" if expanded else "infeasible"
-        return Exact(None, float("inf"), False, 0.0, int(expanded), int(generated), reason)
+        return Exact(None, float("inf"), False, 0.0, int(expanded), int(generated), STOP_WORDS[int(stop)])
     cost = float(cost)
     return Exact(np.asarray(path), cost, True, cost, int(expanded), int(generated))

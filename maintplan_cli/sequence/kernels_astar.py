@@ -7,8 +7,22 @@ neighbour, 2 = minimum spanning tree); states are merged in a hash table keyed b
 
 from __future__ import annotations
 
+import time
+
+import numba
 import numpy as np
 from numba import njit
+
+from maintplan_cli.codes import STOP_FOUND, STOP_INFEASIBLE, STOP_STATES, STOP_TIME
+
+
+@njit(cache=True)
+def past(deadline):
+    """True once time.perf_counter() exceeds ``deadline`` (its own function: the clock read
+    leaves compiled code, about 1 us)."""
+    with numba.objmode(t="float64"):
+        t = time.perf_counter()
+    return t > deadline
 
 
 @njit(cache=True)
@@ -105,10 +119,13 @@ def _pop(hf, hg, hs, size):
 
 
 @njit(cache=True)
-def astar(c, predm, kind, max_states):
-    """A* from ``({0}, 0)`` to ``(all, n-1)``; returns ``(path, cost, expanded, generated)``.
+def astar(c, predm, kind, max_states, deadline, clock_every):
+    """A* from ``({0}, 0)`` to ``(all, n-1)``; returns ``(path, cost, expanded, generated, stop)``.
 
-    ``path`` is empty when there is no feasible path or more than ``max_states`` states.
+    ``path`` is empty unless ``stop`` is STOP_FOUND: STOP_INFEASIBLE (no feasible path),
+    STOP_STATES (more than ``max_states`` states) or STOP_TIME (``deadline``, a
+    time.perf_counter() value, passed; <= 0 for none; the clock is read every
+    ``clock_every`` expansions).
     """
     n = c.shape[0]
     end = n - 1
@@ -151,8 +168,10 @@ def astar(c, predm, kind, max_states):
                 path[k] = slast[s]
                 s = spar[s]
                 k -= 1
-            return path, g, expanded, generated
+            return path, g, expanded, generated, STOP_FOUND
         expanded += 1
+        if deadline > 0.0 and expanded % clock_every == 0 and past(deadline):
+            return np.empty(0, dtype=np.int64), np.inf, expanded, generated, STOP_TIME
         if mask == full:
             cands = np.array([end], dtype=np.int64)
         else:
@@ -170,7 +189,7 @@ def astar(c, predm, kind, max_states):
             t = tm[h]
             if t == -1:
                 if nstates >= max_states or hsize >= hcap:
-                    return np.empty(0, dtype=np.int64), np.inf, expanded, generated
+                    return np.empty(0, dtype=np.int64), np.inf, expanded, generated, STOP_STATES
                 t = nstates
                 nstates += 1
                 tm[h] = t
@@ -182,4 +201,4 @@ def astar(c, predm, kind, max_states):
             spar[t] = s
             closed[t] = False
             hsize = _push(hf, hg, hs, hsize, ng + heuristic(c, sym, predm, nm, j, n, kind, inr, key), ng, t)
-    return np.empty(0, dtype=np.int64), np.inf, expanded, generated
+    return np.empty(0, dtype=np.int64), np.inf, expanded, generated, STOP_INFEASIBLE

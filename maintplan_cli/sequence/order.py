@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import time
 from pathlib import Path
 
 import numpy as np
@@ -15,6 +16,17 @@ from maintplan_cli.sequence.solve import Solution, solve_sequence
 def _stats(sol: Solution) -> SearchStats:
     return SearchStats(expanded=sol.expanded, generated=sol.generated, proved_by=sol.proved_by,
                        kicks=sol.kicks, note=sol.note)
+
+
+def _timed_solve(problem, solver, time_limit, rng, timing: dict | None) -> Solution:
+    """``solve_sequence``, its search time in ``timing["solve_s"]`` and the kernels it loaded on
+    the way in ``timing["t_load"]`` (added to what is there: the caller's own warm-up)."""
+    t = time.perf_counter()
+    sol = solve_sequence(problem, solver, time_limit=time_limit, rng=rng)
+    if timing is not None:
+        timing["solve_s"] = round(time.perf_counter() - t - sol.load_s, 4)
+        timing["t_load"] = round(timing.get("t_load", 0.0) + sol.load_s, 4)
+    return sol
 
 
 def _num(x: float | None) -> float | None:
@@ -34,15 +46,17 @@ def order_primitives(
     start_tool: str | None = None,
     placement=None,
     solver: str = "auto",
-    time_limit: float = 10.0,
+    time_limit: float | None = 10.0,
     rng: np.random.Generator | None = None,
     where: str = "mpset",
     costs_where: str = "costs",
+    timing: dict | None = None,
 ) -> SequenceData:
     """The fastest precedence-respecting order of an MP set's primitives (Eq. 8).
 
     See :func:`costs.build_cost_model` for the inputs and :func:`solve.solve_sequence` for
-    ``solver`` and ``time_limit``. Raises ``NoSolution`` when no order avoids the arcs
+    ``solver`` and ``time_limit`` (None: no limit); ``timing`` (a dict) receives ``solve_s``
+    and ``t_load`` (see :func:`_timed_solve`). Raises ``NoSolution`` when no order avoids the arcs
     without a path, ``InputError`` for precedence cycles, unknown ids and missing tool times.
     """
     model, before = build_cost_model(mpset, beliefs=beliefs, costmatrix=costmatrix, start=start, speed=speed,
@@ -53,7 +67,7 @@ def order_primitives(
         return SequenceData(order=[], cost=0.0, steps=[], solver=solver, optimal=True, lower_bound=0.0,
                             start=start, excluded=model.excluded)
     problem = model_problem(model, before)
-    sol = solve_sequence(problem, solver, time_limit=time_limit, rng=rng)
+    sol = _timed_solve(problem, solver, time_limit, rng, timing)
     require_feasible(problem, sol.path, sol.cost)
     nodes = [int(k) for k in sol.path[1:-1]]
     steps = []
@@ -74,8 +88,9 @@ def order_tsplib(
     path: str | Path,
     *,
     solver: str = "auto",
-    time_limit: float = 10.0,
+    time_limit: float | None = 10.0,
     rng: np.random.Generator | None = None,
+    timing: dict | None = None,
 ) -> SequenceData:
     """Solve a TSPLIB ``.sop`` (path from node 1 to node n) or ``.atsp`` (closed tour) file.
 
@@ -86,7 +101,7 @@ def order_tsplib(
     from maintplan_cli.sequence.tsplib import read_name, read_tsplib
 
     problem = read_tsplib(path)
-    sol = solve_sequence(problem, solver, time_limit=time_limit, rng=rng)
+    sol = _timed_solve(problem, solver, time_limit, rng, timing)
     require_feasible(problem, sol.path, sol.cost)
     nodes = [int(k) for k in sol.path]
     if problem.kind == "atsp":

@@ -73,12 +73,13 @@ def run_sequence(req: SequenceRequest, log: Log = SILENT) -> StageResult:
     out = req.output
     rng = np.random.default_rng(req.seed)
     params = {"solver": req.solver, "time_limit": limit, "seed": req.seed}
-    load_s = warm_up(req.solver)  # machine code loaded before the clock starts
+    # the solver's kernels are loaded before its clock starts (t_load, never inside solve_s)
+    timing = {"t_load": round(warm_up(req.solver), 4)}
     t0 = time.perf_counter()
     if req.tsplib is not None:
         if req.beliefs or req.costs or req.start or req.kb or req.scene:
             raise UsageError("--beliefs/--costs/--start/--kb/--scene apply to an MP set, not to --tsplib")
-        data = order_tsplib(req.tsplib, solver=req.solver, time_limit=limit, rng=rng)
+        data = order_tsplib(req.tsplib, solver=req.solver, time_limit=limit, rng=rng, timing=timing)
         inputs = refs(out, req.tsplib, roles=["tsplib"])
     else:
         xyz = parse_start(req.start)
@@ -95,18 +96,18 @@ def run_sequence(req: SequenceRequest, log: Log = SILENT) -> StageResult:
         data = order_primitives(
             mp.data, beliefs=bel.data if bel else None, costmatrix=cm.data if cm else None, start=xyz,
             speed=req.speed, kb=knowledge, start_tool=req.start_tool, placement=placement, solver=req.solver,
-            time_limit=limit, rng=rng, where=display(req.mpset),
+            time_limit=limit, rng=rng, where=display(req.mpset), timing=timing,
             costs_where=display(req.costs) if req.costs else "costs",
         )
         params.update({"speed": req.speed, "start": xyz, "start_tool": req.start_tool})
         inputs = refs(out, req.mpset, req.beliefs, req.costs, req.kb, req.scene,
                       roles=["mpset", "beliefs", "costs", "kb", "scene"])
-    elapsed = time.perf_counter() - t0
-    art = Sequence(data=data, inputs=inputs, params=params,
-                   timing={"solve_s": round(elapsed, 4), "kernels_load_s": round(load_s, 4)})
+    elapsed = time.perf_counter() - t0  # reading the inputs, the cost model and the solve
+    timing["stage_s"] = round(elapsed, 4)
+    art = Sequence(data=data, inputs=inputs, params=params, timing=timing)
     state = "optimal" if data.optimal else f"not proved (lower bound {data.lower_bound})"
     summary = {"output": display(out), "cost": data.cost, "optimal": data.optimal, "lower_bound": data.lower_bound,
-               "solver": data.solver, "steps": len(data.order), "time_s": round(elapsed, 4)}
+               "solver": data.solver, "steps": len(data.order), "time_s": timing.get("solve_s", 0.0)}
     return finish(out, art, summary, fmt=req.fmt, log=log, label="sequence",
                   message=f"{len(data.order)} steps, cost {data.cost:g} ({data.solver}, {state}, "
-                          f"{elapsed:.2f} s) -> {display(out)}")
+                          f"search {timing.get('solve_s', 0.0):.2f} s) -> {display(out)}")

@@ -34,6 +34,9 @@ LS_PER_NODE = 0.004
 DP_MAX_AUTO = 40
 # Share of the time left that the DP may spend trying to prove (the rest goes back to the LS).
 DP_SHARE = 0.8
+# Without a time limit (--no-time-limit) the local search stops after this many kicks per node
+# (a deterministic budget: about a second at 100 nodes), the DP and A* when they finish.
+NO_LIMIT_KICKS = 1000
 
 
 @dataclass
@@ -50,13 +53,14 @@ class Solution:
     kicks: int = 0
     proved_by: str | None = None
     note: str = ""
+    load_s: float = 0.0  # kernels loaded (or compiled) during the solve: not search time
 
 
 def solve_sequence(
     problem: Problem,
     solver: str = "auto",
     *,
-    time_limit: float = 10.0,
+    time_limit: float | None = 10.0,
     rng: np.random.Generator | None = None,
     max_states: int | None = None,
 ) -> Solution:
@@ -64,16 +68,18 @@ def solve_sequence(
 
     Parameters
     ----------
-    time_limit : float
-        Seconds for ``auto`` and ``ls``; ``dp`` gives up after it. The A* variants and NN
-        have no limit but a state limit (``max_states``).
+    time_limit : float or None
+        Seconds for the search: ``auto`` and ``ls`` return their best order when they pass,
+        ``dp`` and the A* variants give up (the nearest-neighbour or best order found,
+        ``optimal`` False, ``note`` says why). None: no limit (the local search then stops
+        after :data:`NO_LIMIT_KICKS` kicks per node; the exact searches at their state limit).
     rng : numpy.random.Generator
         For the local search; the same seed gives the same result unless the clock stops
         the search after a different number of chunks.
     """
     from maintplan_cli.sequence.astar import solve_sequence_astar
     from maintplan_cli.sequence.dp import DEFAULT_MAX_STATES, solve_sequence_dp
-    from maintplan_cli.sequence.local_search import solve_sequence_ls, solve_sequence_nn
+    from maintplan_cli.sequence.local_search import solve_sequence_nn
 
     if solver not in SOLVERS:
         raise UsageError(f"--solver {solver!r} is not one of {', '.join(SOLVERS)}")
@@ -84,7 +90,7 @@ def solve_sequence(
         return Solution(path, cost, "nn", False, _lb(problem))
     if solver in _ASTAR:
         kw = {} if max_states is None else {"max_states": max_states}
-        r = solve_sequence_astar(problem, heuristic=_ASTAR[solver], **kw)
+        r = solve_sequence_astar(problem, heuristic=_ASTAR[solver], time_limit=time_limit, **kw)
         if r.path is None:
             return _fallback(problem, solver, r.reason, r.expanded, r.generated)
         return Solution(r.path, r.cost, solver, True, r.cost, r.expanded, r.generated, proved_by=solver)
@@ -94,51 +100,77 @@ def solve_sequence(
                               max_states=max_states or DEFAULT_MAX_STATES)
         return _from_exact(problem, r, "dp", path)
     if solver == "ls":
-        h = solve_sequence_ls(problem, time_limit=time_limit, rng=rng)
-        return Solution(h.path, h.cost, "ls", False, _lb(problem), kicks=h.kicks)
+        load_s = _load_local_search()
+        h = _ls(problem, time_limit, rng=rng)
+        return Solution(h.path, h.cost, "ls", False, _lb(problem), kicks=h.kicks, load_s=load_s,
+                        note=_unproved(time_limit))
     return _auto(problem, time_limit, rng, max_states, t0)
 
 
-def _auto(problem: Problem, time_limit: float, rng, max_states, t0: float) -> Solution:
-    from maintplan_cli.sequence.dp import DEFAULT_MAX_STATES, MAX_NODES, solve_sequence_dp
-    from maintplan_cli.sequence.local_search import solve_sequence_ls, solve_sequence_nn
+def _ls(problem: Problem, seconds: float | None, **kw):
+    """The local search for ``seconds``, or (None) for its kick budget without a time limit."""
+    from maintplan_cli.sequence.local_search import solve_sequence_ls
 
-    budget = 0.93 * time_limit
+    if seconds is None:
+        return solve_sequence_ls(problem, max_kicks=NO_LIMIT_KICKS * problem.n, **kw)
+    return solve_sequence_ls(problem, time_limit=seconds, **kw)
+
+
+def _unproved(time_limit: float | None) -> str:
+    if time_limit is None:
+        return f"best order found in {NO_LIMIT_KICKS} kicks per node (no time limit); optimality not proved"
+    return "best order found in the time limit; optimality not proved"
+
+
+def _auto(problem: Problem, time_limit: float | None, rng, max_states, t0: float) -> Solution:
+    from maintplan_cli.sequence.dp import DEFAULT_MAX_STATES, MAX_NODES, solve_sequence_dp
+    from maintplan_cli.sequence.local_search import solve_sequence_nn
+
+    budget = None if time_limit is None else 0.93 * time_limit
+
+    def left() -> float | None:
+        return None if budget is None else budget - (time.perf_counter() - t0)
+
     path, cost = solve_sequence_nn(problem)
     if problem.n - 2 <= SMALL:
         r = solve_sequence_dp(problem, incumbent=path, time_limit=budget)
         if r.optimal:
             return _from_exact(problem, r, "dp", path)
-    t0 += _load_local_search()  # the local search's first use in this process: not search time
+    load_s = _load_local_search()  # the local search's first use in this process: not search time
+    t0 += load_s
     lb = None
     use_dp = problem.n <= min(MAX_NODES, DP_MAX_AUTO)
     if not use_dp:  # no DP: the AP bound is the bound to report (and to stop at)
         lb = ap_bound(problem)
-    left = budget - (time.perf_counter() - t0)
-    ls_time = min(LS_SHARE * budget, LS_PER_NODE * problem.n) if use_dp else left
-    h = solve_sequence_ls(problem, time_limit=ls_time, rng=rng, initial=path, target=lb)
+    if use_dp:
+        ls_time = LS_PER_NODE * problem.n if budget is None else min(LS_SHARE * budget, LS_PER_NODE * problem.n)
+    else:
+        ls_time = left()
+    h = _ls(problem, ls_time, rng=rng, initial=path, target=lb)
     best, best_cost, kicks = h.path, h.cost, h.kicks
     expanded = generated = 0
     if use_dp:
-        left = budget - (time.perf_counter() - t0)
+        rest = left()
         cap = max_states or DEFAULT_MAX_STATES
-        r = solve_sequence_dp(problem, incumbent=best, time_limit=DP_SHARE * left, max_states=cap)
+        r = solve_sequence_dp(problem, incumbent=best, time_limit=None if rest is None else DP_SHARE * rest,
+                              max_states=cap)
         expanded, generated = r.expanded, r.generated
         if r.optimal and r.path is not None:
             s = _from_exact(problem, r, "auto", best)
             s.kicks = kicks
+            s.load_s = load_s
             return s
         lb = r.lower_bound
-    left = budget - (time.perf_counter() - t0)
-    if left > 0.01 * time_limit and use_dp:
-        h = solve_sequence_ls(problem, time_limit=left, rng=rng, initial=best, target=lb)
-        best, best_cost, kicks = h.path, h.cost, kicks + h.kicks
+        rest = left()
+        if rest is None or rest > 0.01 * time_limit:
+            h = _ls(problem, rest, rng=rng, initial=best, target=lb)
+            best, best_cost, kicks = h.path, h.cost, kicks + h.kicks
     if lb is None:
         lb = _lb(problem)
     optimal = lb is not None and best_cost <= lb + 1e-9
     return Solution(best, best_cost, "auto", optimal, lb, expanded, generated, kicks,
-                    proved_by="bound" if optimal else None,
-                    note="" if optimal else "best order found in the time limit; optimality not proved")
+                    proved_by="bound" if optimal else None, note="" if optimal else _unproved(time_limit),
+                    load_s=load_s)
 
 
 def _lb(problem: Problem) -> float | None:
