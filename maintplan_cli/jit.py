@@ -35,8 +35,8 @@ KERNELS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("fuse.kernels_bayes", ("stages",)),
     ("mapping.kernels_raycast", ("stages",)),
     ("asd.kernels_division", ("stages",)),
-    ("pathplan.kernels_ik", ("robot",)),
-    ("pathplan.kernels_robot", ("robot",)),
+    ("robots.kernels_ik", ("robot",)),
+    ("robots.kernels_robot", ("robot",)),
     ("pathplan.kernels_lattice", ("lattice",)),
     ("pathplan.kernels_rrt", ("rrt", "birrt")),
 )

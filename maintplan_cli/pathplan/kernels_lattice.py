@@ -35,6 +35,7 @@ import numba
 import numpy as np
 from numba import njit
 
+from maintplan_cli.codes import STOP_EXHAUSTED, STOP_EXPANSIONS, STOP_FOUND, STOP_TIME  # noqa: F401 (lattice.py reads them here)
 from maintplan_cli.robots.kernels_ik import realize
 from maintplan_cli.robots.kernels_robot import _edge_point, clearance_at, edge_ok, step_at
 
@@ -44,7 +45,6 @@ _BAD = -2  # a lattice point whose state is invalid
 _DENSE_MAX = 1 << 22  # lattice points for the dense index (16 MB of int32)
 TIE = 1e-6  # g's weight is 1 - TIE: equal f to the deeper node; paths stay within 1e-6 of optimal
 CLOCK_EVERY = 1024  # expansions between two reads of the clock (a read leaves compiled code: ~1 us)
-STOP_FOUND, STOP_EXHAUSTED, STOP_EXPANSIONS, STOP_TIME = 0, 1, 2, 3
 
 
 @njit(cache=True)

@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 #: planning modes of the kernels
-POINT, JOINT, CARTESIAN = 0, 1, 2
+from maintplan_cli.codes import CARTESIAN, JOINT, POINT  # noqa: F401 (re-exported; codes.py holds every mode and stop code)
 
 
 def _f(a, shape=None) -> np.ndarray:
