@@ -8,10 +8,13 @@ OUT ?= demo_out
 
 .PHONY: install demo test lint bench schemas grammar paper clean
 
+# the install compiles every numba kernel once (maintplan warmup: one family per process, a
+# few minutes of CPU on a fresh machine), so no command compiles during a user's planning
 $(STAMP): pyproject.toml
 	@test -x $(BIN)/python || $(PY) -m venv $(VENV)
 	$(BIN)/python -m pip install -q --upgrade pip
 	$(BIN)/python -m pip install -q -e '.[dev,urdf,dask,octomap,step,corpus]'
+	$(BIN)/maintplan warmup
 	@touch $(STAMP)
 
 install: $(STAMP)
@@ -22,8 +25,11 @@ $(BENCH_STAMP): $(STAMP)
 	$(BIN)/python -m pip install -q -e '.[dev,urdf,dask,octomap,step,corpus,bench]'
 	@touch $(BENCH_STAMP)
 
+# warmup again: a no-op when the kernels are compiled for these sources; after an edit to a
+# kernel module (a new cache key) they compile here, not inside the pipeline's planning
 demo: $(STAMP)
 	$(BIN)/maintplan --version
+	$(BIN)/maintplan warmup -q
 	$(BIN)/python -m maintplan_cli.pipeline.demo $(OUT)
 
 # ---------------------------------------------------------------- the demo, stage by stage

@@ -17,6 +17,7 @@ import os
 import time
 from concurrent.futures import ProcessPoolExecutor
 from multiprocessing import get_context
+from pathlib import Path
 
 
 def _tiny_map():
@@ -121,16 +122,39 @@ def _run(name: str) -> tuple[str, float]:
     return name, time.perf_counter() - t
 
 
-def warm(jobs=None, workers: int | None = None, progress=None) -> dict[str, float]:
-    """Run the warm-up jobs (all by default), ``workers`` processes at a time (the CPU count);
-    returns each job's seconds. ``progress(name, seconds)`` is called as each one ends."""
-    from maintplan_cli.errors import UsageError
+def _marker(name: str) -> Path | None:
+    """The file that says job ``name`` ran to its end for the current kernel sources: it lives
+    in the cache directory named after them (:mod:`maintplan_cli.jit`), so an edit to a kernel,
+    an upgrade or a deleted cache all leave no marker."""
+    d = os.environ.get("NUMBA_CACHE_DIR")
+    if d is None:
+        from maintplan_cli.jit import cache_dir
+
+        d = cache_dir()
+    return Path(d) / f"warm-{name}.done"
+
+
+def pending(jobs=None) -> list[str]:
+    """The jobs (all registered by default) whose kernels are not yet compiled for these sources."""
     from maintplan_cli.jit import kernel_jobs
+
+    return [j for j in (kernel_jobs() if not jobs else list(jobs)) if not _marker(j).exists()]
+
+
+def warm(jobs=None, workers: int | None = None, progress=None, force: bool = True) -> dict[str, float]:
+    """Run the warm-up jobs (all by default), ``workers`` processes at a time (the CPU count);
+    returns each job's seconds. ``progress(name, seconds)`` is called as each one ends.
+    ``force=False`` skips the jobs that already ran for the current kernel sources."""
+    from maintplan_cli.errors import UsageError
+    from maintplan_cli.jit import configure_cache, kernel_jobs
 
     chosen = kernel_jobs() if not jobs else list(jobs)
     unknown = [j for j in chosen if j not in JOBS]
     if unknown:
         raise UsageError(f"warmup: unknown job {unknown[0]!r} (known: {', '.join(JOBS)})")
+    configure_cache()  # the job processes inherit it
+    if not force:
+        chosen = pending(chosen)
     workers = max(1, workers or os.cpu_count() or 1)
     done: dict[str, float] = {}
     # spawned, not forked: each job starts from a clean interpreter (numba and the map state
@@ -140,6 +164,11 @@ def warm(jobs=None, workers: int | None = None, progress=None) -> dict[str, floa
             names = [n for n in stage if n in chosen]
             for name, dt in pool.map(_run, names):
                 done[name] = dt
+                try:
+                    _marker(name).parent.mkdir(parents=True, exist_ok=True)
+                    _marker(name).write_text(f"{dt:.1f} s\n")
+                except OSError:
+                    pass  # (a read-only cache: the next warm-up runs the job again)
                 if progress is not None:
                     progress(name, dt)
     return done

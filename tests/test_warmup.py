@@ -28,3 +28,18 @@ def test_unknown_job_is_a_usage_error():
         warm(["astar"])
     r = CliRunner().invoke(app, ["warmup", "astar", "-q"])
     assert r.exit_code == 2 and "unknown job 'astar'" in r.output
+
+
+def test_a_job_done_for_these_sources_is_skipped_until_forced(tmp_path, monkeypatch):
+    from maintplan_cli import warmup
+    from maintplan_cli.jit import kernel_jobs
+
+    monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path))
+    assert warmup.pending() == kernel_jobs()  # a fresh cache: every job to run
+    warmup._marker("rrt").write_text("1.0 s\n")  # as warm() leaves it after the job's end
+    assert "rrt" not in warmup.pending() and "robot" in warmup.pending()
+    assert warm(["rrt"], workers=1, force=False) == {}  # nothing run
+    r = CliRunner().invoke(app, ["warmup", "rrt"])
+    assert r.exit_code == 0 and "already compiled" in r.output
+    monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path / "other"))  # other sources: another cache
+    assert "rrt" in warmup.pending()

@@ -17,24 +17,31 @@ def register(app: typer.Typer) -> None:
         workers: Annotated[Optional[int], typer.Option("--workers", "-j", min=1,
                                                        help="Processes at a time (default: the CPU count).")] = None,
         quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No messages.")] = False,
+        force: Annotated[bool, typer.Option("--force", help="Run every job, also those done for these kernel sources.")] = False,
     ) -> None:
         """Compile (or, when cached, load) every kernel once, one family per process.
 
         The first run after an install or an upgrade otherwise compiles the kernels it
         needs (the demo's path planning: about a minute); afterwards they load from
         ~/.cache/maintplan in well under a second. Run it in an image build or before a
-        batch of parallel jobs, which would each compile the same kernels.
+        batch of parallel jobs, which would each compile the same kernels. Jobs already done
+        for the current kernel sources are skipped (unless --force): `make install` runs it,
+        and `make demo` and `make test` again, at no cost when nothing changed.
         """
         with user_errors(quiet):
-            from maintplan_cli.warmup import JOBS, warm
+            from maintplan_cli.jit import kernel_jobs
+            from maintplan_cli.warmup import pending, warm
 
-            total = len(jobs or JOBS)
+            todo = (list(jobs) if jobs else kernel_jobs()) if force else pending(jobs)
+            if not todo:
+                info("kernels already compiled for these sources (--force to run again)")
+                return
             with progress(quiet) as bar:
-                task = bar.add_task("compiling kernels", total=total)
+                task = bar.add_task("compiling kernels", total=len(todo))
 
                 def ended(name: str, seconds: float) -> None:
                     bar.advance(task)
                     info(f"  {name:8} {seconds:6.1f} s")
 
-                done = warm(jobs, workers, ended)
+                done = warm(todo, workers, ended)
             info(f"{len(done)} kernel families ready")
