@@ -341,6 +341,21 @@ def atomic_write_text(path: str | Path, text: str, *, forbid: list[Path] | None 
     atomic_write_bytes(path, text.encode("utf-8"), forbid=forbid)
 
 
+def make_parent(path: str | Path) -> Path:
+    """The folder of an output file, created with its missing parents (as ``mkdir -p``);
+    InputError when a part of it is a file or it cannot be made."""
+    parent = Path(path).resolve().parent
+    if parent.is_dir():
+        return parent
+    try:
+        parent.mkdir(parents=True, exist_ok=True)
+    except (FileExistsError, NotADirectoryError):
+        raise InputError(f"{path}: cannot make folder {parent} (a part of it is a file)") from None
+    except OSError as exc:
+        raise InputError(f"{path}: cannot make folder {parent} ({exc.strerror})") from None
+    return parent
+
+
 def atomic_write_bytes(path: str | Path, payload: bytes, *, forbid: list[Path] | None = None) -> None:
     """Write ``payload`` to ``path`` via a temporary file beside it and a rename.
 
@@ -356,9 +371,7 @@ def atomic_write_bytes(path: str | Path, payload: bytes, *, forbid: list[Path] |
     for f in forbid or []:
         if f.exists() and resolved == Path(f).resolve():
             raise InputError(f"{target}: is one of this run's inputs; refusing to overwrite it (choose another -o)")
-    parent = resolved.parent
-    if not parent.exists():
-        raise InputError(f"{target}: folder {parent} does not exist (create it first)")
+    parent = make_parent(target)
     fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=parent)
     try:
         os.fchmod(fd, _FILE_MODE)

@@ -22,12 +22,16 @@ from maintplan_cli.errors import InputError
 from maintplan_cli.mapping.grid import Sensor, VoxelGrid
 
 
-def _pyoctomap():
+def require_pyoctomap(option: str = "OctoMap .bt/.ot files"):
+    """The ``pyoctomap`` module, or an InputError naming ``option`` and the extra to install."""
     try:
         import pyoctomap
     except ImportError:
-        raise InputError("OctoMap .bt files need the optional extra: pip install 'maintplan[octomap]'") from None
+        raise InputError(f"{option}: OctoMap files need the optional extra: pip install 'maintplan[octomap]'") from None
     return pyoctomap
+
+
+_pyoctomap = require_pyoctomap
 
 
 def read_bt(path: str | Path, sensor: Sensor | None = None) -> VoxelGrid:

@@ -97,6 +97,7 @@ def run_voxelize(req: VoxelizeRequest, log: Log = SILENT) -> StageResult:
     from maintplan_cli.geometry.units import check_unit_option
 
     check_unit_option(req.unit)
+    check_exports(req)  # before any work: a missing extra or a bad export name must not cost the map
     if req.resolution is not None:
         check_resolution(req.resolution, "--resolution")
     b = parse_floats(req.box, (6,), "--box")
@@ -129,16 +130,46 @@ def run_voxelize(req: VoxelizeRequest, log: Log = SILENT) -> StageResult:
     art = art.model_copy(update={"timing": {"voxelize_s": round(time.perf_counter() - t0, 4)}})
     forbid = [p for p in paths if p is not None]
     occ = grid.occupied(req.unknown)
+    # every export encoded first, then all written: a failure leaves none of them behind
+    exports = []
     if req.export_npy is not None:
-        atomic_write_bytes(req.export_npy, write_npy_grid(req.export_npy, occ), forbid=forbid)
+        exports.append((req.export_npy, write_npy_grid(req.export_npy, occ)))
     if req.export_binvox is not None:
-        atomic_write_bytes(req.export_binvox, binvox_bytes(occ, grid.origin, grid.resolution), forbid=forbid)
+        exports.append((req.export_binvox, binvox_bytes(occ, grid.origin, grid.resolution)))
     if req.export_octomap is not None:
-        atomic_write_bytes(req.export_octomap, bt_bytes(grid, full=req.export_octomap.suffix.lower() == ".ot"),
-                           forbid=forbid)
+        exports.append((req.export_octomap, bt_bytes(grid, full=req.export_octomap.suffix.lower() == ".ot")))
+    write_all(exports, forbid)
     c = grid.counts()
     summary = {"output": str(req.output), "shape": list(grid.shape), "resolution": grid.resolution,
                "origin": [float(v) for v in grid.origin], "counts": c, "warnings": rep.warnings, "scans": rep.scans}
     return finish(req.output, art, summary, fmt=req.fmt, log=log, label="voxel map",
                   message=f"{list(grid.shape)} at {grid.resolution} m: {c['occupied']} occupied, "
                           f"{c['free']} free, {c['unknown']} unknown -> {req.output}")
+
+
+EXPORT_SUFFIXES = {"export_npy": (".npy",), "export_binvox": (".binvox",), "export_octomap": (".bt", ".ot")}
+
+
+def check_exports(req: VoxelizeRequest) -> None:
+    """Export names and the optional OctoMap extra, checked before the map is built."""
+    for name, suffixes in EXPORT_SUFFIXES.items():
+        path = getattr(req, name)
+        if path is not None and path.suffix.lower() not in suffixes:
+            raise InputError(f"{req.flag(name)} {path}: give a file name ending in {' or '.join(suffixes)}")
+    if req.octomap is not None or req.export_octomap is not None:
+        from maintplan_cli.mapping.octomap_io import require_pyoctomap
+
+        require_pyoctomap("--octomap" if req.octomap is not None else "--export-octomap")
+
+
+def write_all(files: list[tuple[Path, bytes]], forbid: list[Path]) -> None:
+    """Write every (path, bytes) atomically; on a failure remove the ones this call wrote."""
+    done: list[Path] = []
+    try:
+        for path, payload in files:
+            atomic_write_bytes(path, payload, forbid=forbid)
+            done.append(Path(path))
+    except BaseException:
+        for path in done:
+            path.unlink(missing_ok=True)
+        raise

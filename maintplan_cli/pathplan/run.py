@@ -95,8 +95,9 @@ def run_pathplan(req: PathplanRequest, log: Log = SILENT) -> StageResult:
         png = Path(req.png)
         if png.suffix.lower() != ".png":
             raise InputError(f"--png {png}: give a file name ending in .png")
-        if not png.resolve().parent.is_dir():
-            raise InputError(f"--png {png}: folder {png.resolve().parent} does not exist (create it first)")
+        from maintplan_cli.artifacts.io import make_parent
+
+        make_parent(png)
     scene = placement = base = None
     if req.scene is not None:
         from maintplan_cli.artifacts.scene import Scene

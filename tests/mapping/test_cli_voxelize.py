@@ -178,3 +178,40 @@ def test_mostly_unknown_map_is_written_with_a_warning(tmp_path):
     assert "warning: the map is all unknown (3375 of 3375 voxels)" in r.stderr and "--unknown free" in r.stderr
     r = runner.invoke(app, ["voxelize", "--scene", str(small_scene(tmp_path)), "-o", str(out)])
     assert r.exit_code == 0 and "warning" not in r.stderr
+
+
+def test_missing_octomap_extra_is_refused_before_any_work(tmp_path, monkeypatch):
+    import sys
+
+    import maintplan_cli.mapping.run as run_mod
+
+    monkeypatch.setitem(sys.modules, "pyoctomap", None)  # import pyoctomap -> ImportError
+    monkeypatch.setattr(run_mod, "build_voxel_map", lambda *a, **k: pytest.fail("built the map first"))
+    files = [tmp_path / n for n in ("a.npy", "b.binvox", "c.bt", "map.json")]
+    r = runner.invoke(app, ["voxelize", "--scene", str(small_scene(tmp_path)), "-o", str(files[3]),
+                            "--export-npy", str(files[0]), "--export-binvox", str(files[1]), "--export-bt", str(files[2])])
+    line = one_line_error(r)
+    assert "--export-octomap" in line and "maintplan[octomap]" in line
+    assert not any(f.exists() for f in files)
+
+
+def test_failed_export_leaves_no_export_behind(tmp_path):
+    (tmp_path / "taken.bt").mkdir()  # the OctoMap export cannot be written: a folder of that name
+    pytest.importorskip("pyoctomap")
+    files = [tmp_path / n for n in ("a.npy", "b.binvox", "map.json")]
+    r = runner.invoke(app, ["voxelize", "--scene", str(small_scene(tmp_path)), "-o", str(files[2]),
+                            "--export-npy", str(files[0]), "--export-binvox", str(files[1]),
+                            "--export-bt", str(tmp_path / "taken.bt")])
+    assert "is a folder" in one_line_error(r)
+    assert not any(f.exists() for f in files)
+
+
+def test_bad_export_suffix_and_output_folders_made(tmp_path):
+    r = runner.invoke(app, ["voxelize", "--scene", str(small_scene(tmp_path)), "-o", str(tmp_path / "m.json"),
+                            "--export-bt", str(tmp_path / "m.octree")])
+    assert "--export-octomap" in one_line_error(r) and ".bt or .ot" in r.stderr
+    out = tmp_path / "new" / "sub" / "m.json"  # -o makes missing folders
+    r = runner.invoke(app, ["voxelize", "--scene", str(small_scene(tmp_path)), "-o", str(out),
+                            "--export-npy", str(tmp_path / "other" / "m.npy")])
+    assert r.exit_code == 0, r.stderr
+    assert out.exists() and (tmp_path / "other" / "m.npy").exists()

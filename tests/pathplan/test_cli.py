@@ -196,9 +196,10 @@ def test_png_draws_the_paths_and_repeats(tmp_path: Path):
     assert a.read_bytes() == b.read_bytes()  # same inputs, same picture
 
 
-@pytest.mark.parametrize(("png", "message"), [("nodir/p.png", "does not exist"), ("p.jpg", "ending in .png")])
+@pytest.mark.parametrize(("png", "message"), [("file/p.png", "cannot make folder"), ("p.jpg", "ending in .png")])
 def test_bad_png_is_refused_before_planning(tmp_path: Path, png, message):
     prob = write_problem(tmp_path)
+    (tmp_path / "file").write_text("a file, not a folder")
     out = tmp_path / "out.json"
     r = _run(prob, "-o", out, "--png", tmp_path / png)
     assert r.exit_code == 1 and message in r.output
