@@ -11,10 +11,9 @@ from maintplan_cli.errors import InputError
 def test_seven_joint_goal_in_collision_is_a_clean_error():
     """A joint-vector goal of a 7-joint arm in collision: an InputError naming the goal (it raised
     UnboundLocalError: the other-IK-branch retry read the TCP pose a joint vector does not have)."""
-    from maintplan_cli.pathplan.robots import load_robot
-
     from maintplan_cli.pathplan.planner import resolve_state
     from maintplan_cli.pathplan.world import build_map
+    from maintplan_cli.robots.load import load_robot
 
     occ = np.zeros((100, 100, 60), bool)
     occ[:, :, :15] = True  # a floor 30 cm thick: the folded-down arm is inside it
