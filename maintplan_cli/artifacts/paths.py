@@ -43,13 +43,15 @@ class PathMetrics(Strict):
     raw_smoothness: float | None = Field(default=None, description="kappa of the raw path, rad")
     vertices: int = Field(description="|V|: expanded nodes (Greedy/A*) or tree nodes (RRTs)")
     success: bool
+    joint_length: float | None = Field(default=None, description="joint-space length of the smoothed path: the "
+                                       "sum of its segments' Euclidean lengths, rad (arms)")
     checks: int = Field(default=0, description="state checks made (validity tests and advancement steps); "
                         "t_p, t_c, t_smooth and t_pre are in the artifact's timing as '<name>.t_p' etc.")
 
 
 class PlannedPath(Strict):
     name: str = Field(description="query name, e.g. 'leg:start->twist:screw_1' or 'pull:connector'")
-    kind: Literal["leg", "primitive", "query"] = "query"
+    kind: Literal["leg", "primitive", "query", "problem"] = "query"
     primitive: str | None = None
     planner: str
     step: str = Field(description="min | max | adaptive | a fixed step")
@@ -62,6 +64,10 @@ class PlannedPath(Strict):
     smoothed_joints: list[list[float]] | None = None
     trajectory: Trajectory | None = None
     metrics: PathMetrics
+    scene: str | None = Field(default=None, description="a problem set's problem: its scene file, relative to "
+                              "this artifact")
+    reason: str | None = Field(default=None, description="why there is no path (metrics.success false): the "
+                               "problem's bad input or the planner's no-solution message")
 
 
 class PathsData(Strict):

@@ -30,6 +30,7 @@ COMMANDS = {
     "voxelize": "voxelize",
     "asd": "asd",
     "pathplan": "pathplan",
+    "pathplan-set": "pathplan_set",
     "compile-dsl": "compile_dsl",
     "run": "run",
     "batch": "batch",

@@ -118,7 +118,7 @@ def parse_vec(text: str, n: int, what: str) -> np.ndarray:
 
 def scene_obstacles(scene, scene_path: str | Path) -> dict:
     """The scene's static meshes (boxes or mesh files) as ``scene:<name>`` -> TriMesh, assembly frame."""
-    from maintplan_cli.fuse.meshes import box, load
+    from maintplan_cli.fuse.meshes import TriMesh, box, load
 
     place = scene.assembly.pose.matrix() if scene.assembly is not None else np.eye(4)
     to_asm = np.linalg.inv(place)
@@ -126,6 +126,9 @@ def scene_obstacles(scene, scene_path: str | Path) -> dict:
     for i, sm in enumerate(scene.static):
         if sm.box is not None:
             mesh = box(sm.box)
+        elif sm.mesh is None:  # a cylinder, sphere or inline mesh
+            t = sm.primitive_trimesh()
+            mesh = TriMesh(np.asarray(t.vertices, float), np.asarray(t.faces, np.int64))
         elif sm.mesh is not None:
             mesh = load(Path(scene_path).parent / sm.mesh, sm.unit_to_m, where=f"{scene_path}: static[{i}].mesh")
         else:

@@ -65,25 +65,19 @@ def scene_meshes(scene, scene_path: str | Path, report: MapReport | None = None,
                  assembly: bool = True) -> list[tuple[str, object]]:
     """World-frame meshes of a scene: ``[(name, trimesh.Trimesh)]``, static first, then assembly
     parts (unless ``assembly`` is False)."""
-    import trimesh
-
     from maintplan_cli.artifacts.io import read_artifact
 
     rep = report if report is not None else MapReport()
     d = getattr(scene, "data", scene)
     base = Path(scene_path).resolve().parent
     out = []
-    for i, sm in enumerate(d.static):
+    for sm in d.static:
         if sm.mesh is not None:
             p = base / sm.mesh
             mesh = load_mesh(p, sm.unit_to_m)
             rep.files.append(p)
-        elif sm.box is not None:
-            if len(sm.box) != 3 or min(sm.box) <= 0:
-                raise InputError(f"{scene_path}: data.static[{i}].box: needs 3 positive sizes [sx, sy, sz] m")
-            mesh = trimesh.creation.box(extents=[float(v) for v in sm.box])
-        else:
-            raise InputError(f"{scene_path}: data.static[{i}] ({sm.name}): give a mesh file or a box")
+        else:  # a box, cylinder, sphere or inline mesh (the scene model checked its sizes)
+            mesh = sm.primitive_trimesh()
         mesh.apply_transform(sm.pose.matrix())
         out.append((sm.name, mesh))
     if d.assembly is not None and assembly:

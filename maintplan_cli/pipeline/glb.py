@@ -74,8 +74,8 @@ def scene_glb(ctx: RunContext, found: dict[str, Any]) -> tuple[bytes, int]:
         sc_path = ctx.src(ctx.data.scene)
         sc = read_artifact(sc_path, Scene).data
         for m in sc.static:
-            if m.box is not None:
-                mesh = trimesh.creation.box(extents=m.box)
+            if m.mesh is None:  # a box, cylinder, sphere or inline mesh
+                mesh = m.primitive_trimesh()
             elif m.mesh is not None and (sc_path.parent / m.mesh).exists():
                 mesh = _load_mesh(sc_path.parent / m.mesh, m.unit_to_m)
             else:

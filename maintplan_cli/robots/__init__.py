@@ -18,6 +18,12 @@ stage. Modules and their public API:
   compiled kernels read; modes ``POINT``, ``JOINT``, ``CARTESIAN``.
 - :mod:`.collision`: ``CollisionChecker(pmap, robot)``: ``.check(Q) -> (n,) bool`` (True =
   free), ``.check_motion(Q)`` (a polyline), ``.clearance(Q)`` (m).
+- :mod:`.obstacles`: ``Obstacles.from_scene(static)`` exact obstacles (boxes, cylinders, spheres
+  with poses; meshes as triangles under a bounding-volume hierarchy), ``ObstacleChecker(robot,
+  obstacles, pmap=None)`` with the same ``check`` / ``check_motion`` / ``clearance`` (the voxel map
+  one more, optional, obstacle source); :mod:`.kernels_primitives` its kernels.
+- :mod:`.spheres`: ``sphere_model(robot, urdf, srdf)``: a URDF's sphere collision elements (a
+  spherized URDF, as VAMP ships for the Panda) as the robot's bodies, fixed links included.
 - :mod:`.kernels_robot`, :mod:`.kernels_ik`: the numba kernels (FK, validity, motion
   checks, IK and the planners' state realisation).
 

@@ -168,7 +168,9 @@ def _check_urdf(p: Path) -> None:
                 raise InputError(f"{p}:{e.sourceline}: <{role} link=\"{e.get('link')}\"> of joint {name!r}: no <link> of that name")
 
 
-def load_urdf(path: str | Path, tip: str | None = None) -> Robot:
+def load_urdf(path: str | Path, tip: str | None = None, *, geometry: bool = True) -> Robot:
+    """``geometry=False``: the chain only (a caller that sets the bodies itself, e.g. from a
+    spherized URDF, skips fitting them to the collision elements)."""
     import logging
 
     try:
@@ -241,7 +243,8 @@ def load_urdf(path: str | Path, tip: str | None = None) -> Robot:
         raise InputError(f"{p}: the chain to {tip!r} has no movable joint")
     r = Robot(name=p.stem, A=np.array(A), B=np.tile(np.eye(4), (n, 1, 1)), axis=np.array(axes),
               jtype=np.array(jt, np.int64), limits=np.array(lim), tool=acc, joint_names=names)
-    _geometry(r, [links[c] for c in child_links], p.parent)
+    if geometry:
+        _geometry(r, [links[c] for c in child_links], p.parent)
     return r
 
 
