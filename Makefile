@@ -13,7 +13,7 @@ OUT ?= demo_out
 $(STAMP): pyproject.toml
 	@test -x $(BIN)/python || $(PY) -m venv $(VENV)
 	$(BIN)/python -m pip install -q --upgrade pip
-	$(BIN)/python -m pip install -q -e '.[dev,urdf,dask,octomap,step,corpus]'
+	$(BIN)/python -m pip install -q -e '.[dev,urdf,dask,octomap,ompl,step,corpus]'
 	$(BIN)/maintplan warmup
 	@touch $(STAMP)
 
@@ -22,7 +22,7 @@ install: $(STAMP)
 # the benchmarks' peers (OMPL, OR-Tools, elkai/LKH): only `make bench` needs them
 BENCH_STAMP := $(VENV)/.bench-installed
 $(BENCH_STAMP): $(STAMP)
-	$(BIN)/python -m pip install -q -e '.[dev,urdf,dask,octomap,step,corpus,bench]'
+	$(BIN)/python -m pip install -q -e '.[dev,urdf,dask,octomap,ompl,step,corpus,bench]'
 	@touch $(BENCH_STAMP)
 
 # warmup again: a no-op when the kernels are compiled for these sources; after an edit to a

@@ -44,6 +44,8 @@ def register(app: typer.Typer) -> None:
         pairwise: Annotated[bool, typer.Option("--pairwise", help="Plan every pair of approach poses; write a maintplan.costmatrix.")] = False,
         smooth: Annotated[bool, typer.Option("--smooth/--no-smooth", help="Shortcut + Bezier smoothing.")] = True,
         png: Annotated[Optional[Path], typer.Option("--png", help="Also draw the paths among the occupied voxels (three views) into this PNG.")] = None,
+        ompl_log: Annotated[Optional[Path], typer.Option("--ompl-log", help="Also write OMPL's benchmark log of "
+                            "the queries (one run each; ompl_benchmark_statistics makes a Planner Arena database).")] = None,
         seed: SeedOpt = 0,
         fmt: FormatOpt = None,
         quiet: QuietOpt = False,

@@ -3,18 +3,19 @@
 5 runs (seeds) for the search-based planners, 30 for the sampling-based ones, a time
 limit per run; means and medians of t_p, t_c, |p|, |dp*|, kappa, |V| and the success
 rate S, printed like Tables II/III, and written as JSON and in OMPL's benchmark log
-format (the text ``ompl_benchmark_statistics.py`` turns into a Planner Arena
-database).
+format (pathplan/ompl_log.py: the text OMPL's ``ompl_benchmark_statistics`` turns into
+a Planner Arena database).
 """
 
 from __future__ import annotations
 
-import platform
 import time
 
 import numpy as np
 
 from maintplan_cli.errors import NoSolution
+from maintplan_cli.pathplan.ompl_log import failed_record, path_clearance, planner_name, run_record
+from maintplan_cli.pathplan.ompl_log import ompl_log as write_log
 from maintplan_cli.pathplan.planner import PlanOptions, plan_path
 
 STEPS = (("min", "s_min"), ("adaptive", "s_D"), ("max", "s_max"))
@@ -46,8 +47,10 @@ def run_benchmark(pm, robot, start, goal, *, planners=("greedy", "astar", "rrt",
                 try:
                     r = plan_path(pm, robot, start, goal, opts, np.random.default_rng(seed + k))
                     m = dict(r.metrics)
-                except NoSolution:
+                    m["ompl"] = run_record(m, path_clearance(pm, robot, r.smoothed_q))
+                except NoSolution as e:
                     m = {"success": False, "t_p": time.perf_counter() - t0}
+                    m["ompl"] = failed_record(e, m["t_p"])
                 runs.append(m)
             ok = [r for r in runs if r.get("success")]
             out[(planner, step)] = {
@@ -78,26 +81,12 @@ def format_table(res: dict, title: str, stat: str = "mean") -> str:
     return "\n".join(lines)
 
 
-def ompl_log(res: dict, experiment: str, time_limit: float) -> str:
-    """OMPL's benchmark log text (as written by ompl::tools::Benchmark::saveResultsToStream)."""
-    lines = ["OMPL version 1.6.0", f"Experiment {experiment}", "Running on " + platform.node(),
-             "Starting at " + time.strftime("%Y-%m-%d %H:%M:%S"),
-             "<<<|", "maintplan pathplan benchmark", "|>>>", "<<<|", "|>>>",
-             "0 is the random seed", f"{time_limit} seconds per run", "-1 MB per run", "1 runs per planner",
-             "0 seconds spent to collect the data", "1 enum types", "status|Approximate solution|Exact solution",
-             f"{len(res)} planners"]
-    for (planner, step), r in res.items():
-        lines += [f"geometric_{LABEL[planner].replace('*', 'star').replace('-', '')}_{step}", "0 common properties",
-                  "8 properties for each run", "graph states INTEGER", "solved BOOLEAN", "status ENUM", "time REAL",
-                  "collision time REAL", "solution length REAL", "solution smoothness REAL", "solution clearance REAL",
-                  f"{len(r['runs'])} runs"]
-        for m in r["runs"]:
-            ok = bool(m.get("success"))
-            vals = [m.get("vertices", 0), int(ok), 6 if ok else 5, m.get("t_p", 0.0), m.get("t_c", 0.0),
-                    m.get("length", 0.0) if ok else 0.0, m.get("smoothness", 0.0) if ok else 0.0, 0.0]
-            lines.append("; ".join(str(v) for v in vals) + "; ")
-        lines.append(".")
-    return "\n".join(lines) + "\n"
+def ompl_log(res: dict, experiment: str, time_limit: float, *, seed: int = 0, setup: str = "") -> str:
+    """The benchmark as OMPL's benchmark log (pathplan/ompl_log.py): one planner per planner x step."""
+    planners = [(planner_name(p, s), [m["ompl"] for m in r["runs"]]) for (p, s), r in res.items()]
+    total = sum(float(m.get("t_p", 0.0)) for r in res.values() for m in r["runs"])
+    return write_log(experiment, planners, time_limit=time_limit, seed=seed, total_time=total,
+                     setup=setup or f"maintplan pathplan benchmark {experiment}")
 
 
 def to_json(res: dict) -> dict:

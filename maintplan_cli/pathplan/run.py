@@ -8,6 +8,7 @@ same inputs and seed give a byte-identical artifact.
 from __future__ import annotations
 
 import math
+import time
 from pathlib import Path
 from typing import Optional
 
@@ -47,6 +48,8 @@ class PathplanRequest(StageRequest):
     pairwise: bool = False
     smooth: bool = True
     png: Optional[Path] = None
+    ompl_log: Optional[Path] = Field(None, description="also write OMPL's benchmark log of the queries "
+                                     "(ompl_benchmark_statistics turns it into a Planner Arena database)")
     seed: int = 0
     fmt: Optional[str] = None
 
@@ -61,6 +64,8 @@ def check_request(req: PathplanRequest) -> None:
         raise UsageError("give one query source: --start/--goal, --queries or --sequence")
     if req.pairwise and req.png is not None:
         raise UsageError("--png draws planned paths; --pairwise writes a cost matrix (leave one out)")
+    if req.pairwise and req.ompl_log is not None:
+        raise UsageError("--ompl-log records planned paths; --pairwise writes a cost matrix (leave one out)")
     if req.pairwise and req.mpset is None and req.sequence is None:
         raise UsageError("--pairwise needs --mpset (or a --sequence whose inputs name it)")
 
@@ -166,10 +171,12 @@ def run_pathplan(req: PathplanRequest, log: Log = SILENT) -> StageResult:
                          params, timing, progress)
 
     from maintplan_cli.artifacts.paths import Paths
+    from maintplan_cli.pathplan.ompl_log import failed_record, path_clearance, planner_name, run_record
     from maintplan_cli.pathplan.planner import free_along
     from maintplan_cli.pathplan.trajectory import trajectory_for
 
     out_paths = []
+    runs: dict[str, list[dict]] = {}  # --ompl-log: OMPL planner name -> its runs, one per query
     pre = {}  # primitive -> its pre-approach: approach poses touch the part, so legs end before them
     last_end = None  # where the previous primitive's motion ended (retreated until free)
     for q in qs:
@@ -189,8 +196,19 @@ def run_pathplan(req: PathplanRequest, log: Log = SILENT) -> StageResult:
             if q.kind == "leg" and d is not None:
                 goal = free_along(robot, pm, goal, d, opts)
                 pre[q.primitive] = goal
-            res = plan_path(pm, robot, start, goal, opts, rng)
+            t_q = time.perf_counter()
+            try:
+                res = plan_path(pm, robot, start, goal, opts, rng)
+            except NoSolution as e:
+                if req.ompl_log is not None:  # a failed run is a benchmark result too
+                    runs.setdefault(planner_name(req.planner, str(req.step)), []).append(
+                        failed_record(e, time.perf_counter() - t_q))
+                    _write_ompl_log(req, runs, inputs)
+                raise
         m = res.metrics
+        if req.ompl_log is not None:
+            name = planner_name("line" if q.kind == "primitive" else req.planner, str(req.step))
+            runs.setdefault(name, []).append(run_record(m, path_clearance(pm, robot, res.smoothed_q)))
         for k in ("t_p", "t_c", "t_smooth"):
             timing[f"{q.name}.{k}"] = float(m[k])
         item = {
@@ -218,7 +236,22 @@ def run_pathplan(req: PathplanRequest, log: Log = SILENT) -> StageResult:
 
         write_paths_png(req.png, pm, out_paths, forbid=[Path(x) for x in inputs if x is not None])
         summary["png"] = str(req.png)
+    if req.ompl_log is not None:
+        _write_ompl_log(req, runs, inputs)
+        summary["ompl_log"] = str(req.ompl_log)
     return StageResult(Path(req.output), art, summary)
+
+
+def _write_ompl_log(req: PathplanRequest, runs: dict[str, list[dict]], inputs) -> None:
+    from maintplan_cli.artifacts.io import atomic_write_bytes
+    from maintplan_cli.pathplan.ompl_log import ompl_log
+
+    setup = (f"maintplan pathplan {Path(req.map).name}: robot {req.robot or 'default'}, planner {req.planner}, "
+             f"step {req.step}, space {req.space}")
+    total = sum(r["t_p"] or 0.0 for rs in runs.values() for r in rs)
+    text = ompl_log(Path(req.output).stem, list(runs.items()), time_limit=resolve(req.time_limit, req.no_time_limit),
+                    seed=req.seed, setup=setup, total_time=total)
+    atomic_write_bytes(req.ompl_log, text.encode(), forbid=[Path(x) for x in inputs if x is not None])
 
 
 def _compile_notice(planner: str, progress) -> None:
