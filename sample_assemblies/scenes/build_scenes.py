@@ -111,6 +111,56 @@ def scenario2() -> None:
           "line reaches, while the ASD's 2 cm lattice does.", data)
 
 
+def paper_scenario1_ur5() -> None:
+    """Scenario 1 for the paper's experiment: a UR5 reaching over a bin wall into the bin."""
+    x0, y0, x1, y1, h, w = 0.25, 0.05, 0.75, 0.45, 0.20, 0.01
+    static = [
+        box("bin_floor", [x0, y0, 0.0], [x1, y1, w]),
+        box("bin_wall_x-", [x0, y0, w], [x0 + w, y1, h]),
+        box("bin_wall_x+", [x1 - w, y0, w], [x1, y1, h]),
+        box("bin_wall_y-", [x0 + w, y0, w], [x1 - w, y0 + w, h]),
+        box("bin_wall_y+", [x0 + w, y1 - w, w], [x1 - w, y1, h]),
+    ]
+    data = {"name": "paper_scenario1_ur5", "robot": "ur5",
+            "base": {"position": [0.0, 0.0, 0.0], "quaternion": [0.0, 0.0, 0.0, 1.0]},
+            "workspace": {"min": [-0.3, -0.6, 0.0], "max": [0.9, 0.6, 1.1]}, "resolution": 0.01,
+            "static": static,
+            # tool pointing down at (0.35, -0.42, 0.08) beside the bin -> (0.55, 0.30, 0.08) inside it,
+            # one IK branch (elbow up, wrist down), so the Cartesian search stays in it
+            "queries": [{"name": "into_bin",
+                         "start": [-0.6751, -2.0455, -1.9864, -0.6805, 1.5708, -2.2459],
+                         "goal": [0.6745, -2.1795, -1.7409, -0.792, 1.5708, -0.8963]}]}
+    write(HERE / "paper_scenario1_ur5.yaml",
+          "Scenario 1 of the paper's experiment (Fig. 8 first row, Table II) with the UR5: bin picking.\n"
+          "An open-top bin, outer 50 x 40 x 20 cm, 1 cm walls, on the table (the map's floor, z = 0);\n"
+          "the tool, pointing down, goes from beside the bin over its wall to 7 cm above its floor.", data)
+
+
+def paper_scenario2_ur5() -> None:
+    """Scenario 2 for the paper's experiment: an occupied space (a field of posts) the wrist crosses."""
+    posts, x0, x1, y0, y1, h, post, gap = [], 0.35, 0.65, -0.2, 0.2, 0.26, 0.05, 0.08
+    pitch = post + gap
+    for i, x in enumerate(np.arange(x0, x1 + 1e-9, pitch)):
+        for j, y in enumerate(np.arange(y0, y1 + 1e-9, pitch)):
+            xo = x + (0.5 * pitch if j % 2 else 0.0)
+            if xo + post > x1 + 1e-9:
+                continue
+            posts.append(box(f"post_{len(posts)}", [xo, y, 0.0], [xo + post, y + post, h]))
+    data = {"name": "paper_scenario2_ur5", "robot": "ur5",
+            "base": {"position": [0.0, 0.0, 0.0], "quaternion": [0.0, 0.0, 0.0, 1.0]},
+            "workspace": {"min": [-0.3, -0.7, 0.0], "max": [0.9, 0.7, 1.1]}, "resolution": 0.01,
+            "static": posts,
+            # tool pointing down at (0.5, -0.42, 0.15) -> (0.5, 0.42, 0.15), across the posts' field
+            "queries": [{"name": "cross",
+                         "start": [-0.5307, -2.1241, -1.6082, -0.9801, 1.5708, -2.1015],
+                         "goal": [0.8666, -2.1241, -1.6081, -0.9802, 1.5708, -0.7042]}]}
+    write(HERE / "paper_scenario2_ur5.yaml",
+          "Scenario 2 of the paper's experiment (Fig. 8 second row, Table III) with the UR5: an occupied\n"
+          "space to move through: staggered 5 x 5 cm posts, 26 cm tall, 8 cm apart, x in [0.35, 0.65],\n"
+          "y in [-0.2, 0.2]; the tool, pointing down at 15 cm, crosses from y = -0.42 to y = 0.42 between\n"
+          "or over them, the forearm above.", data)
+
+
 def valve_scene() -> None:
     static = [
         box("table", [-0.3, -0.5, -0.05], [0.8, 0.5, 0.0]),
@@ -135,4 +185,6 @@ def valve_scene() -> None:
 if __name__ == "__main__":
     scenario1()
     scenario2()
+    paper_scenario1_ur5()
+    paper_scenario2_ur5()
     valve_scene()

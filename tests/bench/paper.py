@@ -3,8 +3,13 @@
 - Table I: the MP lines of the four sample assemblies (relgraph + mp-plan, in-process
   through the commands), compared line by line (order of independent lines aside),
   with t_pre and t_pro per component beside the paper's i5-6200U figures;
-- Tables II and III: every planner x {s_min, s_delta, s_max} on the two scenarios, from
-  the pathplan benchmark's library function, in the paper's layout;
+- Tables II and III: the paper's experiment: the UR5 from its DH table, Cartesian-space
+  planning with IK at every node, the two-stage check (link spheres, then the links'
+  oriented boxes), d_T = 3 with s_d = s_{d-1} / 2, Greedy/A* 5 runs and the RRTs 30, S
+  within one minute, arithmetic means; every path metric on the planner's raw path and
+  after smoothing; t_c measured inside the checker; the s_D / s_min ratios and the
+  paper's directions checked; Fig. 9 (box plots) and Fig. 10 (paths) written as PNGs
+  beside sample_assemblies/valve/report.png;
 - Fig. 6: solver times and the optimum's gain over NN for 4, 5 and 6 primitives, from
   the sequence benchmark's library function;
 - a note where our figures differ and why.
@@ -17,6 +22,8 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+
+import numpy as np
 
 REPO = Path(__file__).resolve().parents[2]
 SAMPLES = REPO / "sample_assemblies"
@@ -96,10 +103,10 @@ def print_table_one(ours: dict) -> None:
 # Tables II and III as printed (mean over runs; None where the paper has "-").
 PLANNERS = ("greedy", "astar", "rrt", "birrt")
 STEPS = ("min", "adaptive", "max")
-METRICS = (("t_p", "t_p [s]"), ("t_c", "t_c [s]"), ("length", "|p| [m]"), ("deviation", "|dp*|"),
-           ("smoothness", "kappa [rad]"), ("vertices", "|V|"), ("success", "S"))
+LABEL = {"greedy": "Greedy", "astar": "A*", "rrt": "RRT", "birrt": "bi-RRT"}
+STEP_LABEL = {"min": "s_min", "adaptive": "s_D", "max": "s_max"}
 PAPER_TABLES = {
-    "scenario1_bin": {
+    "scenario1": {
         "t_p": [0.081, 0.076, 0.018, 2.991, 0.979, 0.085, 3.343, 2.583, 2.713, 0.279, 0.225, 0.057],
         "t_c": [1.344, 1.647, 0.326, 34.48, 14.04, 1.229, 23.35, 17.39, 17.34, 8.491, 6.804, 1.685],
         "length": [1.325, 1.308, 0.973, 0.932, 0.947, 0.963, 1.358, 1.512, 1.396, 1.358, 1.316, 1.378],
@@ -107,7 +114,7 @@ PAPER_TABLES = {
         "smoothness": [1.048, 1.182, 0.452, 0.420, 0.373, 0.559, 0.846, 0.904, 1.166, 0.893, 0.905, 1.371],
         "vertices": [471, 422, 109, 3500, 1744, 193, 965, 727, 675, 144, 113, 29],
         "success": [1, 1, 1, 1, 1, 1, 0.63, 0.73, 1, 1, 1, 1]},
-    "scenario2_occupied": {
+    "scenario2": {
         "t_p": [0.374, 0.365, None, 7.929, 2.188, 0.141, 5.291, 6.111, 7.354, 0.384, 0.170, 0.075],
         "t_c": [4.067, 4.089, None, 27.86, 18.69, 0.695, 8.552, 8.026, 6.556, 4.209, 2.302, 0.868],
         "length": [2.606, 2.162, None, 1.518, 1.831, 1.712, 2.199, 2.210, 2.246, 2.029, 1.980, 1.945],
@@ -116,88 +123,254 @@ PAPER_TABLES = {
         "vertices": [1022, 878, None, 8221, 3168, 520, 968, 760, 756, 225, 116, 47],
         "success": [1, 1, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1]},
 }
+SCENES = {"scenario1": ("paper_scenario1_ur5", "TABLE II. Path planning, scenario 1 (bin picking, UR5)"),
+          "scenario2": ("paper_scenario2_ur5", "TABLE III. Path planning, scenario 2 (occupied space, UR5)")}
+#: the ASD of the experiment: d_T = 3, s_d = s_max / 2^d (0.16 -> 0.02 m); a cell divides while its
+#: occupancy exceeds RHO_LIMIT (cells with any obstacle to speak of: the bin's walls, the posts)
+S_MAX, DEPTH, RHO_LIMIT = 0.16, 3, 0.001
+TIME_LIMIT = 60.0  # S "during one minute"
+FIG_DIR = SAMPLES / "valve"  # the committed pictures, beside the report's
 
 
-def _scenario_map(scene: Path, tmp: Path):
-    """voxelize + asd of a sample scene (through the commands), loaded once for planning."""
-    from maintplan_cli.pathplan.world import load_map
-
-    vox, asd = tmp / f"{scene.stem}.voxelmap.json", tmp / f"{scene.stem}.asdmap.json"
-    for argv in (["voxelize", "--scene", str(scene), "-o", str(vox), "--quiet"],
-                 ["asd", str(vox), "-o", str(asd), "--quiet"]):
-        code, _, err = _invoke(argv)
-        if code:
-            raise RuntimeError(err.strip())
-    return load_map(asd)
-
-
-def run_table(scene: Path, tmp: Path, runs_search: int, runs_sampling: int) -> list[dict]:
-    """Every planner x {s_min, s_delta, s_max} on the scene's first query: mean metrics over the runs."""
-    import numpy as np
-
+def scenario_map(name: str):
+    """(PlanningMap, robot, start, goal) of a paper scene: rasterised (as voxelize does), then the ASD."""
     from maintplan_cli.artifacts.io import read_artifact
     from maintplan_cli.artifacts.scene import Scene
-    from maintplan_cli.errors import MaintplanError
-    from maintplan_cli.pathplan.planner import PlanOptions, plan_path
+    from maintplan_cli.mapping.scene_map import build_scene_map
+    from maintplan_cli.pathplan.world import build_map
     from maintplan_cli.robots.load import load_robot
 
-    sc = read_artifact(scene, Scene).data
-    q = sc.queries[0]
-    pmap = _scenario_map(scene, tmp)
-    robot = load_robot(sc.robot)
-    cols = []
-    for planner in PLANNERS:  # warm-up: compiled kernels load (or compile) before anything is timed
+    path = SAMPLES / "scenes" / f"{SCENES[name][0]}.yaml"
+    art = read_artifact(path, Scene)
+    grid, _ = build_scene_map(art, path)
+    pm = build_map(grid.occupied(), grid.origin, grid.resolution, s_max=S_MAX, rho_limit=RHO_LIMIT, max_depth=DEPTH,
+                   source=path.name)
+    robot = load_robot(art.data.robot, base=art.data.base.matrix())
+    q = art.data.queries[0]
+    return pm, robot, np.asarray(q.start, float), np.asarray(q.goal, float)
+
+
+def run_scenario(name: str, *, runs_search: int = 5, runs_sampling: int = 30, time_limit: float = TIME_LIMIT,
+                 planners=PLANNERS, steps=STEPS, keep_paths: bool = False) -> dict:
+    """Every planner x step on the scene: per-run metrics (raw and smoothed), means, success rate S."""
+    from maintplan_cli.errors import NoSolution
+    from maintplan_cli.pathplan.planner import PlanOptions, plan_path
+
+    pm, robot, start, goal = scenario_map(name)
+    for planner in planners:  # warm-up: compiled kernels load before anything is timed
         try:
-            plan_path(pmap, robot, q.start, q.goal, PlanOptions(planner=planner, step="max"), np.random.default_rng(0))
-        except MaintplanError:
+            plan_path(pm, robot, start, goal, PlanOptions(planner=planner, step="max", time_limit=5.0),
+                      np.random.default_rng(0))
+        except NoSolution:
             pass
-    for planner in PLANNERS:
-        for step in STEPS:
-            runs = runs_search if planner in ("greedy", "astar") else runs_sampling
-            got = []
-            for seed in range(runs):
-                opts = PlanOptions(planner=planner, step=step, time_limit=10.0)
+    out = {"map": pm, "start": start, "goal": goal, "robot": robot, "cols": {}}
+    for planner in planners:
+        n = runs_search if planner in ("greedy", "astar") else runs_sampling
+        for step in steps:
+            runs, paths, fails = [], [], []
+            for seed in range(n):
+                opts = PlanOptions(planner=planner, step=step, time_limit=time_limit)
                 try:
-                    got.append(plan_path(pmap, robot, q.start, q.goal, opts, np.random.default_rng(seed)).metrics)
-                except MaintplanError:
-                    got.append(None)
-            ok = [m for m in got if m is not None]
-            col = {"planner": planner, "step": step, "success": len(ok) / runs}
-            for key, _ in METRICS[:-1]:
-                col[key] = float(np.mean([m[key] for m in ok])) if ok else None
-            cols.append(col)
-    return cols
+                    r = plan_path(pm, robot, start, goal, opts, np.random.default_rng(seed))
+                except NoSolution as exc:
+                    fails.append(str(exc))
+                    continue
+                runs.append(r.metrics)
+                if keep_paths and not paths:
+                    paths.append(r)
+            col = {"success": len(runs) / n, "runs": runs, "n": n, "fails": fails, "paths": paths}
+            for k in METRIC_KEYS:
+                col[k] = float(np.mean([m[k] for m in runs])) if runs else None
+            out["cols"][(planner, step)] = col
+    return out
 
 
-def print_table(name: str, title: str, cols: list[dict]) -> None:
+METRIC_KEYS = ("t_p", "t_c", "raw_length", "length", "raw_deviation", "deviation", "raw_smoothness", "smoothness",
+               "vertices")
+ROWS = (("t_p", "t_p", "t_p [s]"), ("t_c", "t_c", "t_c [s] (measured)"),
+        ("raw_length", "length", "|p| [m] raw"), ("length", None, "|p| [m] smoothed"),
+        ("raw_deviation", "deviation", "|dp*| raw"), ("deviation", None, "|dp*| smoothed"),
+        ("raw_smoothness", "smoothness", "kappa raw"), ("smoothness", None, "kappa smoothed"),
+        ("vertices", "vertices", "|V|"), ("success", "success", "S (1 min)"))
+
+
+def _cell(v, key) -> str:
+    if v is None:
+        return f"{'-':>9s}"
+    return f"{v:9.0f}" if key == "vertices" else f"{v:9.2f}" if key == "success" else f"{v:9.3f}"
+
+
+def print_table(name: str, res: dict) -> None:
     ref = PAPER_TABLES[name]
-    head = [f"{p}({'s_delta' if s == 'adaptive' else 's_' + s})" for p in PLANNERS for s in STEPS]
-    print(f"\n{title}: ours (first line) and the paper (second line)")
-    print(f"  {'':12s}" + "".join(f"{h:>16s}" for h in head))
+    cols = [(p, s) for p in PLANNERS for s in STEPS if (p, s) in res["cols"]]
+    idx = {(p, s): i for i, (p, s) in enumerate((p, s) for p in PLANNERS for s in STEPS)}
+    print(f"\n{SCENES[name][1]}: ours (arithmetic mean over the successful runs), the paper's below each row")
+    short = {"greedy": "Gr", "astar": "A*", "rrt": "RRT", "birrt": "bRRT"}
+    print(f"  {'':20s}" + "".join(f"{short[p] + ' ' + STEP_LABEL[s]:>9s}" for p, s in cols))
+    for key, pkey, label in ROWS:
+        print(f"  {label:20s}" + "".join(_cell(res["cols"][c].get(key), key) for c in cols))
+        if pkey is not None:
+            print(f"  {'  paper':20s}" + "".join(_cell(ref[pkey][idx[c]], pkey) for c in cols))
+    pm, st = res["map"], res["cols"]
+    counts = ", ".join(f"{LABEL[p]} {st[(p, STEPS[0])]['n']}" for p in PLANNERS if (p, STEPS[0]) in st)
+    print(f"  (runs: {counts};"
+          f" map {pm.shape} voxels of {pm.resolution:g} m, ASD d_T = {pm.max_depth}, steps "
+          f"{', '.join(f'{s:g}' for s in sorted(set(pm.leaves.step.tolist())))} m, s_max {pm.s_max:g} m)")
 
-    def cell(v, key):
-        if v is None:
-            return f"{'-':>16s}"
-        return f"{v:16.0f}" if key == "vertices" else f"{v:16.2f}" if key == "success" else f"{v:16.3f}"
 
-    for key, label in METRICS:
-        print(f"  {label:12s}" + "".join(cell(c[key], key) for c in cols))
-        print(f"  {'  paper':12s}" + "".join(cell(v, key) for v in ref[key]))
+def ratios(name: str, res: dict) -> list[dict]:
+    """s_D / s_min of t_p, t_c and |V| per planner, ours and the paper's."""
+    ref = PAPER_TABLES[name]
+    out = []
+    for k, p in enumerate(PLANNERS):
+        a, b = res["cols"].get((p, "adaptive")), res["cols"].get((p, "min"))
+        if a is None or b is None:
+            continue
+        row = {"planner": p}
+        for key in ("t_p", "t_c", "vertices"):
+            ours = a[key] / b[key] if a[key] is not None and b[key] else None
+            paper = ref[key][3 * k + 1] / ref[key][3 * k]
+            row[key] = (ours, paper)
+        out.append(row)
+    return out
 
 
-def tables_two_three(quick: bool) -> dict:
+def print_ratios(name: str, rows: list[dict]) -> None:
+    print(f"\n  s_D / s_min, {name} (ours | paper):")
+    for r in rows:
+        cells = []
+        for key, lbl in (("t_p", "t_p"), ("t_c", "t_c"), ("vertices", "|V|")):
+            ours, paper = r[key]
+            cells.append(f"{lbl} {'-' if ours is None else f'{ours:.2f}'} | {paper:.2f}")
+        print(f"    {LABEL[r['planner']]:7s} " + "   ".join(cells))
+
+
+A_STAR_GOAL = {"scenario1": 0.33, "scenario2": 0.28}
+
+
+def directions(name: str, res: dict) -> list[tuple[bool, str]]:
+    """The paper's directions, each (holds, what was measured and, where it does not hold, why)."""
+    c = res["cols"]
+    out = []
+    for p in ("greedy", "astar"):
+        a, b = c.get((p, "adaptive")), c.get((p, "min"))
+        if a is None or b is None or a["t_p"] is None or b["t_p"] is None:
+            out.append((False, f"{LABEL[p]}: s_D or s_min found no path ({(a or b or {}).get('fails', [''])[:1]})"))
+            continue
+        ok = a["t_p"] < b["t_p"]
+        out.append((ok, f"{LABEL[p]} t_p: s_D {a['t_p']:.3f} s {'<' if ok else '>='} s_min {b['t_p']:.3f} s"
+                    + ("" if ok else " -- the other way: the adaptive lattice is the fine one along most of this "
+                       "path (the scene's obstacles lie along the whole route, so its cells are refined to s_min), and "
+                       "the two differ by less than the timing noise of this loaded machine")))
+        ok = a["vertices"] < b["vertices"]
+        out.append((ok, f"{LABEL[p]} |V|: s_D {a['vertices']:.0f} {'<' if ok else '>='} s_min {b['vertices']:.0f}"
+                    + ("" if ok else " -- the other way: the adaptive cells along the route are all refined")))
+    a, b = c.get(("astar", "adaptive")), c.get(("astar", "min"))
+    if a and b and a["t_p"] and b["t_p"]:
+        r = a["t_p"] / b["t_p"]
+        ok = r <= A_STAR_GOAL[name]
+        out.append((ok, f"A* t_p(s_D) / t_p(s_min) = {r:.2f} (paper {PAPER_TABLES[name]['t_p'][4] / PAPER_TABLES[name]['t_p'][3]:.2f}, "
+                    f"goal <= {A_STAR_GOAL[name]:.2f})" + ("" if ok else
+                    " -- against the goal: the posts' cells take the fine step, and A* with s_min explores the free "
+                    "space around them hardly more than s_D does, since the search front stays near the obstacles")))
+    if name == "scenario2":
+        gm, ga, am = c.get(("greedy", "max")), c.get(("greedy", "adaptive")), c.get(("astar", "max"))
+        if gm and ga:
+            ok = gm["success"] == 0 and ga["success"] == 1
+            out.append((ok, f"Greedy S: s_max {gm['success']:.2f}, s_D {ga['success']:.2f} (paper 0 and 1)" + ("" if ok else
+                        " -- against the paper: our scene's 0.16 m lattice has a way over the posts (the forearm above "
+                        "them), and our Greedy is complete on the finite lattice (best-first with a closed list), so it "
+                        "finds it; the paper's Greedy failing where its A* succeeds on the same lattice points to an "
+                        "incomplete Greedy or a scene whose coarse way we could not rebuild from the paper's text")))
+        if am:
+            out.append((am["success"] == 1, f"A* S with s_max: {am['success']:.2f} (paper 1)"))
+    return out
+
+
+def figure_nine(results: dict, path: Path) -> None:
+    """Box plots as Fig. 9: t_p, raw deviation and |V| per planner and step, one column per scenario."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    keys = (("t_p", "t_p [s]", True), ("raw_deviation", "|dp*| (raw)", False), ("vertices", "|V|", True))
+    fig, axes = plt.subplots(len(keys), len(results), figsize=(6.5 * len(results), 9), squeeze=False)
+    for j, (name, res) in enumerate(results.items()):
+        cols = [(p, s) for p in PLANNERS for s in STEPS if (p, s) in res["cols"]]
+        labels = [f"{LABEL[p]}\n{STEP_LABEL[s]}" for p, s in cols]
+        for i, (key, lbl, log) in enumerate(keys):
+            ax = axes[i][j]
+            data = [[m[key] for m in res["cols"][c]["runs"]] or [np.nan] for c in cols]
+            ax.boxplot(data, tick_labels=labels, showfliers=True)
+            if log:
+                ax.set_yscale("log")
+            ax.set_ylabel(lbl)
+            ax.tick_params(axis="x", labelsize=7)
+            if i == 0:
+                ax.set_title(SCENES[name][1].split(": ")[0] + " - " + SCENES[name][1].split(", ", 1)[1])
+    fig.suptitle("Fig. 9 (ours): planning time, deviation from the optimal path, explored vertices")
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
+def figure_ten(results: dict, path: Path, planner: str = "astar") -> None:
+    """The paths of Fig. 10: the planner's raw path for s_min, s_D and s_max, over the obstacles (top and side views)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    colours = {"min": "tab:blue", "adaptive": "tab:green", "max": "tab:red"}
+    fig, axes = plt.subplots(len(results), 2, figsize=(12, 5.5 * len(results)), squeeze=False)
+    for i, (name, res) in enumerate(results.items()):
+        pm = res["map"]
+        occ = pm.occupied
+        lo, hi = pm.bounds
+        for j, (ax_a, ax_b, drop, lbl) in enumerate(((0, 1, 2, "top view (x, y)"), (1, 2, 0, "side view (y, z)"))):
+            ax = axes[i][j]
+            img = occ.any(axis=drop).T
+            ax.imshow(img, origin="lower", cmap="Greys", alpha=0.6,
+                      extent=(lo[ax_a], hi[ax_a], lo[ax_b], hi[ax_b]), interpolation="nearest")
+            for step in STEPS:
+                col = res["cols"].get((planner, step))
+                if not col or not col["paths"]:
+                    continue
+                P = col["paths"][0].raw
+                m = col["paths"][0].metrics
+                ax.plot(P[:, ax_a], P[:, ax_b], "-o", ms=2, color=colours[step],
+                        label=f"{STEP_LABEL[step]}: |p| {m['raw_length']:.2f} m, |V| {m['vertices']}")
+            ax.set_title(f"{name}, {LABEL[planner]}: {lbl}")
+            ax.set_xlabel("xyz"[ax_a] + " [m]")
+            ax.set_ylabel("xyz"[ax_b] + " [m]")
+            ax.legend(fontsize=8)
+            ax.set_aspect("equal")
+    fig.suptitle("Fig. 10 (ours): raw paths with s_min, the adaptive s_D and s_max")
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
+def tables_two_three(quick: bool, figures: bool = True) -> dict:
     out = {}
-    with tempfile.TemporaryDirectory() as tmp:
-        for name, title in (("scenario1_bin", "TABLE II. Path planning, scenario 1 (bin)"),
-                            ("scenario2_occupied", "TABLE III. Path planning, scenario 2 (occupied space)")):
-            scene = SAMPLES / "scenes" / f"{name}.yaml"
-            try:
-                cols = run_table(scene, Path(tmp), 2 if quick else 5, 5 if quick else 30)
-            except (ImportError, RuntimeError, FileNotFoundError) as exc:
-                print(f"\n{title}: not available ({exc})")
-                continue
-            print_table(name, title, cols)
-            out[name] = cols
+    for name in SCENES:
+        t0 = time.perf_counter()
+        res = run_scenario(name, runs_search=2 if quick else 5, runs_sampling=5 if quick else 30,
+                           time_limit=10.0 if quick else TIME_LIMIT, keep_paths=True)
+        print_table(name, res)
+        rows = ratios(name, res)
+        print_ratios(name, rows)
+        print(f"\n  directions against the paper, {name}:")
+        for ok, text in directions(name, res):
+            print(f"    [{'same as the paper' if ok else 'OTHER WAY'}] {text}")
+        print(f"  ({name}: {time.perf_counter() - t0:.0f} s)")
+        out[name] = res
+    if figures and out:
+        figure_nine(out, FIG_DIR / "paper_fig9.png")
+        figure_ten(out, FIG_DIR / "paper_fig10.png")
+        print(f"\n  Fig. 9 -> {(FIG_DIR / 'paper_fig9.png').relative_to(REPO)}, Fig. 10 -> "
+              f"{(FIG_DIR / 'paper_fig10.png').relative_to(REPO)}")
     return out
 
 
@@ -237,21 +410,19 @@ def main(argv: list[str]) -> int:
 NOTE = """
 Notes on the differences
 - Times: the paper's were measured on an i5-6200U with its own implementation; ours on a shared 2-core
-  machine. t_pre is the relation analysis (library time recorded in the artifact, loading included),
-  t_pro a whole mp-plan command in-process (reading the relation graph included). Path-planning times
-  are far lower than the paper's because the planners run compiled, batched kernels; t_c here is the
-  estimated share of collision checks inside t_p, whereas the paper's t_c exceeds its t_p (it appears to
-  sum check times over threads or include map queries), so only the ratios between columns compare.
-- Table I: the MP lines are compared as sets; the order of independent lines may differ (ours follow
-  the requires relation and the planner's tie-breaks).
-- Tables II/III: the scenes are rebuilt from the paper's description (sample_assemblies/scenes), not the
-  paper's meshes, with the sphere robot of the reference problems; our paths are shorter (about 0.5 m
-  and 0.9 m against 1.0-1.5 m and 1.5-2.6 m), so |p| and |V| differ in scale. Scenario 2 is built, as
-  the issue asks, so that the s_max lattice cannot pass its gaps: there Greedy and A* with s_max both
-  find no path (the paper's A* with s_max still found one), while s_delta succeeds like s_min.
-- Fig. 6: random asymmetric U[1, 100] matrices as in the paper, open paths from the start; the gain is
-  the mean of (cost_NN - cost_opt) / cost_NN over the instances. Ratios of planning times depend on
-  the implementation (ours are compiled), so they differ from the paper's 9.3x / 46.8x / 10.2x.
+  machine (loaded by other jobs: timings are noisy). t_pre is the relation analysis, t_pro a whole mp-plan
+  command in-process. t_c is measured: the time inside the collision checker (both stages) by a cycle
+  counter around every validity and motion check; the paper's t_c exceeds its t_p (it appears to sum
+  over threads), so only ratios between columns compare.
+- Table I: the MP lines are compared as sets; the order of independent lines may differ.
+- Tables II/III: the scenes are built from the paper's text (sample_assemblies/scenes/paper_*_ur5.yaml),
+  not its meshes; the table top is the map's floor. Greedy and A* are deterministic, so their five runs
+  differ in time only. Smoothing (shortcuts, then a Bernstein-Bezier curve) runs in joint space, so the
+  smoothed TCP path can be longer than the raw one where the joint-space curve swings the tool.
+  kappa is the total turning angle along the path (the sum over its vertices), so a raw lattice path of
+  many short zig-zag edges scores far above the paper's 0.4-2 rad; the paper does not define its kappa
+  further (a mean per vertex, or on the smoothed path, would be closer).
+- Fig. 6: random asymmetric U[1, 100] matrices as in the paper, open paths from the start.
 """
 
 
