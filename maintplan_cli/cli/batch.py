@@ -47,6 +47,7 @@ def register(app: typer.Typer) -> None:
             Optional[float], typer.Option("--job-timeout", min=0.001, help="Seconds per job; past it the job fails.")
         ] = None,
         resume: Annotated[bool, typer.Option("--resume", help="Reuse results of jobs whose inputs are unchanged.")] = False,
+        force: Annotated[bool, typer.Option("--force", help="Replace the results of another batch in the -o folder.")] = False,
         job: Annotated[Optional[list[str]], typer.Option("--job", help="Run only this job (repeatable).")] = None,
         print_commands: Annotated[
             bool, typer.Option("--print-commands", help="Print one shell command per job (GNU parallel, make) and exit.")
@@ -92,6 +93,10 @@ def register(app: typer.Typer) -> None:
 
                 prestart()  # the workers' imports run while the dataset is scanned
             skipped: list[tuple[str, str]] = []
+            if resume and force:
+                raise UsageError("--resume reuses the results in -o, --force replaces them: give one")
+            if not print_commands:
+                engine.claim_results(output, resume=resume, force=force, partial=bool(job))
             found = scan(dataset, config, seed=seed, max_targets=max_targets, skipped=skipped)
             output.mkdir(parents=True, exist_ok=True)
             out_root = output.resolve()

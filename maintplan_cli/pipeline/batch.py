@@ -20,6 +20,7 @@ from pathlib import Path
 from typing import Any
 
 from maintplan_cli import __version__
+from maintplan_cli.errors import InputError
 from maintplan_cli.pipeline.cache import Hasher
 from maintplan_cli.pipeline.stages import CHAIN, STAGE_BY_NAME, RunContext
 
@@ -230,3 +231,27 @@ def save_result(task: dict[str, Any], result: dict[str, Any]) -> None:
 def worker_version() -> str:
     """What a worker reports before it gets jobs (Dask refuses a worker whose version differs)."""
     return __version__
+
+
+RESULT_FILES = ("results.jsonl", "results.csv", "summary.json", "summary.html")
+
+
+def claim_results(output: Path, *, resume: bool, force: bool, partial: bool = False) -> None:
+    """A results folder that holds another batch's results is refused (InputError, exit 1)
+    unless ``resume`` (reuse its jobs) or ``force`` (replace them: its result files and job
+    folders are removed first, so no job of the earlier batch stays beside the new ones).
+    ``partial``: a ``--job`` run adds job results to a shared folder (the --print-commands way)."""
+    import shutil
+
+    out = Path(output)
+    if out.exists() and not out.is_dir():
+        raise InputError(f"-o {out}: is a file (give a folder for the results)")
+    held = [n for n in RESULT_FILES if (out / n).exists()] + (["jobs/"] if (out / "jobs").is_dir() else [])
+    if not held or resume or partial:
+        return
+    if not force:
+        raise InputError(f"-o {out}: holds the results of another batch ({', '.join(held)}); give --resume to "
+                         "reuse its unchanged jobs, --force to replace them, or another folder")
+    for n in RESULT_FILES:
+        (out / n).unlink(missing_ok=True)
+    shutil.rmtree(out / "jobs", ignore_errors=True)

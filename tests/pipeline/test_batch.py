@@ -172,3 +172,19 @@ def test_bad_folder_config_met_mid_scan_exits_1_naming_it(tmp_path):
     assert res.exit_code == 1
     assert "c_bad/batch.yaml: targetz" in res.stderr and "Traceback" not in res.stderr
     assert not (tmp_path / "out" / "results.jsonl").exists()
+
+
+def test_results_of_another_batch_are_refused_unless_resume_or_force(dataset, first_run, tmp_path):
+    import shutil
+
+    out = tmp_path / "results"
+    shutil.copytree(first_run[0], out)
+    (out / "jobs" / "stale_job").mkdir()  # a job of the earlier batch
+    res = batch(str(dataset), "-o", str(out), "--workers", "1", "--seed", "3")
+    assert res.exit_code == 1 and "holds the results of another batch" in res.stderr and "--force" in res.stderr
+    assert (out / "jobs" / "stale_job").is_dir()  # refused before touching anything
+    assert batch(str(dataset), "-o", str(out), "--resume", "--force").exit_code == 2
+    res = batch(str(dataset), "-o", str(out), "--workers", "1", "--seed", "3", "--force", "--json")
+    assert res.exit_code == 0, res.stderr
+    assert not (out / "jobs" / "stale_job").exists() and (out / "results.jsonl").exists()
+    assert strip_times(load_rows(out / "results.jsonl")) == strip_times(load_rows(first_run[0] / "results.jsonl"))
