@@ -2,14 +2,12 @@
 
 Public API (used by pathplan)::
 
-    from maintplan_cli.asd import divide_octree, divide_grid, ASDResult
+    from maintplan_cli.asd.division import divide_octree, divide_grid
+    from maintplan_cli.asd.lookup import ASDResult
     res = divide_octree(occupied, origin, resolution, s_max=0.16, rho_limit=0.05, max_depth=3)
     res = ASDResult.load("map.asd.json")      # from an asdmap artifact
     res.step_at(points)                       # (n,) stepsize, m, NaN outside the map
     res.leaf_at(points), res.leaves, res.s_min, res.s_max, res.rho_global
+
+The stage runner is :func:`maintplan_cli.asd.run.run_asd`. The package itself imports nothing.
 """
-
-from maintplan_cli.asd.division import divide_grid, divide_octree
-from maintplan_cli.asd.lookup import ASDResult
-
-__all__ = ["ASDResult", "divide_grid", "divide_octree"]

@@ -9,36 +9,16 @@ from __future__ import annotations
 import os
 import time
 from pathlib import Path
-from typing import Optional
-
-from pydantic import Field
 
 from maintplan_cli.artifacts.asdmap import ASDMap
 from maintplan_cli.artifacts.io import read_artifact, refs
 from maintplan_cli.artifacts.voxelmap import VoxelMap
 from maintplan_cli.asd.division import check_params, divide_grid
 from maintplan_cli.asd.lookup import to_asdmap_data
+from maintplan_cli.asd.request import AsdRequest
 from maintplan_cli.errors import InputError
 from maintplan_cli.mapping.grid import VoxelGrid
-from maintplan_cli.runner import SILENT, Log, StageRequest, StageResult, finish
-
-
-class AsdRequest(StageRequest):
-    """Options of ``maintplan asd``: stepsizes s_d = s_max * 0.5^d per octree leaf (m)."""
-
-    positional = ("voxelmap",)
-
-    voxelmap: Path = Field(description="a maintplan.voxelmap artifact")
-    output: Path
-    s_max: Optional[float] = Field(None, description="stepsize of the root, m (default: 2 voxels * 2^max_depth, "
-                                   "at most half the map)")
-    rho_limit: Optional[float] = Field(None, description="divide cells with occupancy above this, in [0, 1] "
-                                       "(default: half the global occupancy, within 0.005..0.25)")
-    max_depth: int = Field(3, description="deepest tree level (paper: 3)")
-    unknown: str = Field("occupied", description="occupied|free: how unknown voxels count")
-    plot: Optional[Path] = Field(None, description="folder for PNG slices (Fig. 7-8)")
-    seed: int = 0
-    fmt: Optional[str] = None
+from maintplan_cli.runner import SILENT, Log, StageResult, finish
 
 
 def run_asd(req: AsdRequest, log: Log = SILENT) -> StageResult:

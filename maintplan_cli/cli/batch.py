@@ -32,7 +32,6 @@ def _stages(text: str) -> list[str]:
 def register(app: typer.Typer) -> None:
     @app.command("batch")
     def batch_cmd(
-        ctx: typer.Context,
         dataset: Annotated[Path, typer.Argument(help="Dataset folder: one sub-folder per assembly (model or meshes).")],
         output: Annotated[Optional[Path], typer.Option("-o", "--output", help="Results folder.")] = None,
         stages: Annotated[str, typer.Option("--stages", help="Comma-separated stages to run.")] = "relgraph,mp-plan",
@@ -70,9 +69,6 @@ def register(app: typer.Typer) -> None:
         goes on. Rows depend only on the data, the options and --seed, never on --workers or the engine.
         """
         with user_errors(quiet):
-            from maintplan_cli.pipeline.stages import use_group
-
-            use_group(app, ctx.find_root().command)
             from maintplan_cli.errors import UsageError
             from maintplan_cli.pipeline import batch as engine
             from maintplan_cli.pipeline.batch_results import summary_table, write_results

@@ -16,7 +16,6 @@ _STYLE = {"ok": "green", "cached": "cyan", "failed": "red", "crashed": "red", "d
 def register(app: typer.Typer) -> None:
     @app.command("run")
     def run_cmd(
-        ctx: typer.Context,
         config: Annotated[Path, typer.Argument(help="Run config (kind maintplan.runconfig, YAML or JSON).")],
         output: Annotated[Path, typer.Option("-o", "--output", help="Folder for every artifact, the report and the GLB.")],
         stage: Annotated[
@@ -37,9 +36,6 @@ def register(app: typer.Typer) -> None:
         stage that fails stops the run with its own message and exit code; rerun to resume from there.
         """
         with user_errors(quiet):
-            from maintplan_cli.pipeline.stages import use_group
-
-            use_group(app, ctx.find_root().command)
             from rich.console import Console
 
             from maintplan_cli.errors import UsageError

@@ -1,14 +1,8 @@
 """fuse: binary Bayes fusion of CAD with detections; visibility and accessibility (paper §III.B).
 
-Entry points: :func:`fuse_beliefs` (the stage), :func:`run_filter` (the vectorised
-filter alone), :func:`simulate_detections` (the seeded detection simulator).
+Entry points: :func:`maintplan_cli.fuse.fusion.fuse_beliefs` (the stage's library call),
+:func:`maintplan_cli.fuse.bayes.run_filter` (the vectorised filter alone),
+:func:`maintplan_cli.fuse.simulate.simulate_detections` (the seeded detection simulator),
+and the stage runners in :mod:`maintplan_cli.fuse.run`. The package itself imports
+nothing, so its light request models load without the geometry stack.
 """
-
-from maintplan_cli.fuse.bayes import FilterOptions, FilterResult, run_filter
-from maintplan_cli.fuse.fusion import FuseOptions, FuseResult, fuse_beliefs
-from maintplan_cli.fuse.simulate import SimOptions, simulate_detections
-
-__all__ = [
-    "FilterOptions", "FilterResult", "FuseOptions", "FuseResult", "SimOptions",
-    "fuse_beliefs", "run_filter", "simulate_detections",
-]

@@ -8,9 +8,6 @@ from __future__ import annotations
 
 import time
 from pathlib import Path
-from typing import Optional
-
-from pydantic import Field
 
 from maintplan_cli.artifacts.io import (
     atomic_write_text,
@@ -26,25 +23,9 @@ from maintplan_cli.artifacts.relgraph import RelGraph
 from maintplan_cli.errors import InputError
 from maintplan_cli.mp_plan.build import plan_primitives
 from maintplan_cli.mp_plan.kb import load_kb
+from maintplan_cli.mp_plan.request import MpPlanRequest
 from maintplan_cli.relgraph.io import component_meshes
-from maintplan_cli.runner import SILENT, Log, StageRequest, StageResult, finish
-
-
-class MpPlanRequest(StageRequest):
-    """Options of ``maintplan mp-plan`` (paper §III.A.1, Eq. 2-5, Table I)."""
-
-    positional = ("relgraph",)
-
-    relgraph: Path = Field(description="relation graph (maintplan.relgraph)")
-    target: str = Field(description="C_da: id of the component to free")
-    output: Path = Field(Path("-"), description="output file (.json/.yaml/.txt; '-' for stdout)")
-    kb: Optional[Path] = Field(None, description="knowledge base (maintplan.kb YAML); default: the packaged one")
-    assembly: Optional[Path] = Field(None, description="the assembly model the relation graph must come from")
-    base: Optional[str] = Field(None, description="component held fixed (default: the KB's anchor types)")
-    reassemble: bool = False
-    fcl: bool = Field(True, description="sweep chosen directions against the meshes with python-fcl")
-    seed: int = Field(0, description="recorded; the planner is deterministic")
-    fmt: Optional[str] = Field(None, description="json|yaml|text (default: from the output's extension)")
+from maintplan_cli.runner import SILENT, Log, StageResult, finish
 
 
 def run_mp_plan(req: MpPlanRequest, log: Log = SILENT) -> StageResult:

@@ -12,7 +12,8 @@ from pathlib import Path
 import numpy as np
 
 
-def _plt():
+def pyplot():
+    """matplotlib.pyplot on the Agg backend (imported on first use: matplotlib costs ~0.5 s)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -23,7 +24,7 @@ def _plt():
 
 def png_bytes(fig, dpi: int = 90) -> bytes:
     """The figure as PNG (no software/date metadata, so the bytes repeat), and closed."""
-    plt = _plt()
+    plt = pyplot()
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=dpi, bbox_inches="tight", metadata={"Software": None})
     plt.close(fig)
@@ -37,7 +38,7 @@ def paths_figure(paths: list[np.ndarray], obstacles: np.ndarray | None, raw: lis
     The views are zoomed to the paths' bounding box plus a margin, so motions of a few
     centimetres stay visible in a metre-sized cell; only obstacles inside it are drawn.
     """
-    plt = _plt()
+    plt = pyplot()
     pts_all = [np.asarray(q, dtype=float) for q in paths if len(q)]
     raw_all = [np.asarray(q, dtype=float) for q in (raw or []) if len(q)]
     lo = hi = None

@@ -2,9 +2,9 @@
 
 A *job* is one assembly: its assembly-level stages (relgraph, and voxelize/asd when a
 scene is given) run once, then the target stages (mp-plan, simulate, fuse, sequence,
-pathplan, compile-dsl) for each target. Stages run in-process through the typer app
-(:func:`maintplan_cli.pipeline.run.invoke`), so a row's exit codes and reasons are the
-stage's own. Each job's seed is derived from ``--seed`` and the job's name, and rows
+pathplan, compile-dsl) for each target. Stages are their runners called in-process with
+the request the job's options give (:func:`maintplan_cli.pipeline.run.execute`), so a
+row's exit codes and reasons are the stage's own. Each job's seed is derived from ``--seed`` and the job's name, and rows
 are sorted by (job, target): the rows do not depend on worker count, engine or order,
 only their ``time`` fields do. A job's result is saved in ``jobs/<name>/result.json``
 as soon as it finishes, keyed by the hash of its inputs and parameters; ``--resume``
@@ -15,14 +15,18 @@ from __future__ import annotations
 
 import hashlib
 import json
+import shlex
 import time
 from pathlib import Path
 from typing import Any
 
 from maintplan_cli import __version__
+from maintplan_cli.artifacts.io import atomic_write_text
+from maintplan_cli.artifacts.runconfig import RunConfigData
 from maintplan_cli.errors import InputError
 from maintplan_cli.pipeline.cache import Hasher
-from maintplan_cli.pipeline.stages import CHAIN, STAGE_BY_NAME, RunContext
+from maintplan_cli.pipeline.run import command_line, counts_of, execute
+from maintplan_cli.pipeline.stages import CHAIN, STAGE_BY_NAME, RunContext, enabled_stages, stage_request
 
 ASSEMBLY_LEVEL = ("relgraph", "voxelize", "asd")
 RESULT = "result.json"
@@ -71,9 +75,7 @@ def make_task(e: Any, stages: list[str], seed: int, results: Path, hasher: Hashe
     return task
 
 
-def _data(task: dict[str, Any], target: str):
-    from maintplan_cli.artifacts.runconfig import RunConfigData
-
+def _data(task: dict[str, Any], target: str) -> RunConfigData:
     stages = {}
     for name, opts in (task["options"] or {}).items():
         if name in STAGE_BY_NAME:
@@ -124,55 +126,45 @@ def _counts(ctx: _JobContext, target: str, summaries: dict[str, dict[str, Any]])
     return out
 
 
-def _run_stage(ctx: _JobContext, name: str, app: Any) -> dict[str, Any]:
-    from maintplan_cli.pipeline.run import _counts as summary_counts
-    from maintplan_cli.pipeline.run import _message, invoke, last_summary, stage_argv
-    from maintplan_cli.pipeline.stages import command_params
-
+def _run_stage(ctx: _JobContext, name: str) -> dict[str, Any]:
     out = ctx.out(name)
     out.parent.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
     try:
-        argv = stage_argv(ctx, name, app)
-    except Exception as exc:  # an option the stage does not have: the config's fault, exit 1
+        request = stage_request(ctx, name)
+    except InputError as exc:  # an option the stage does not have: the config's fault, exit 1
         return {"status": "failed", "exit_code": 1, "reason": f"{name}: {exc}", "time": 0.0}
-    params = command_params(app, STAGE_BY_NAME[name].cmd)
-    code, stdout, stderr = invoke(argv + [f for f in ("--json", "--quiet") if f in params])
+    done = execute(name, request)
+    code = done.code
     res: dict[str, Any] = {"status": "ok", "exit_code": code, "time": time.perf_counter() - t0}
     if code == 0 and not out.exists():
-        code, stderr = 1, stderr + f"error: {name} wrote no {out.name}\n"
+        code, done.message = 1, f"error: {name} wrote no {out.name}"
+        done.log += "\n" + done.message
     if code != 0:
         res["status"] = "crashed" if code < 0 else "failed"
         res["exit_code"] = 1 if code < 0 else code
-        lines = [ln for ln in stderr.strip().splitlines() if ln.strip()]
-        reason = (_message(stderr) if code > 0 else "crashed: " + (lines[-1] if lines else "?")).strip()
+        reason = (done.message if code > 0 else "crashed: " + (done.message or "?")).strip()
         # paths inside the results folder are written relative to it, so rows compare across result folders
         res["reason"] = reason.replace(str(ctx.outdir.parent.parent) + "/", "")
-        (out.parent / f"{name}.log").write_text("$ maintplan " + " ".join(argv) + "\n" + stderr, encoding="utf-8")
+        argv = " ".join(shlex.quote(t) for t in command_line(name, request))
+        (out.parent / f"{name}.log").write_text(f"$ maintplan {argv}\n{done.log}\n", encoding="utf-8")
     else:
-        res["counts"] = {k: v for k, v in summary_counts(stdout).items() if k != "output"}
-        res["_summary"] = last_summary(stdout)
+        res["counts"] = {k: v for k, v in counts_of(done.summary).items() if k != "output"}
+        res["_summary"] = done.summary
     return res
-
 
 
 def run_task(task: dict[str, Any]) -> dict[str, Any]:
     """Run one job in this process; returns ``{"name", "key", "rows"}`` and saves it in the job folder."""
-    from maintplan_cli.artifacts.io import atomic_write_text
-    from maintplan_cli.cli.main import app
-    from maintplan_cli.pipeline.config import available_commands
-    from maintplan_cli.pipeline.stages import enabled_stages
-
     workdir = Path(task["workdir"])
     workdir.mkdir(parents=True, exist_ok=True)
-    available = available_commands(app)
     shared: dict[str, dict[str, Any]] = {}
     rows = []
     for target in task["targets"]:
         data = _data(task, target)
         ctx = _JobContext(config_file=workdir / "batch.yaml", data=data, outdir=workdir)
         ctx.target_dir = workdir / "t" / safe_name(target)
-        ctx.enabled = enabled_stages(data, available) & set(task["stages"])
+        ctx.enabled = enabled_stages(data) & set(task["stages"])
         row: dict[str, Any] = {"job": task["name"], "assembly": task["name"], "target": target, "seed": task["seed"],
                                "status": "ok", "failed_stage": None, "exit_code": 0, "reason": "", "stages": {}}
         summaries: dict[str, dict[str, Any]] = {}
@@ -187,12 +179,12 @@ def run_task(task: dict[str, Any]) -> dict[str, Any]:
                 row["stages"][st.name] = {"status": "skipped", "exit_code": None, "time": 0.0}
                 continue
             if st.name in ASSEMBLY_LEVEL:
-                res = shared.get(st.name) or _run_stage(ctx, st.name, app)
+                res = shared.get(st.name) or _run_stage(ctx, st.name)
                 shared[st.name] = res
             elif target == "-":
                 res = {"status": "failed", "exit_code": 1, "time": 0.0, "reason": "no components to target"}
             else:
-                res = _run_stage(ctx, st.name, app)
+                res = _run_stage(ctx, st.name)
             row["stages"][st.name] = {k: v for k, v in res.items() if k not in ("reason", "_summary")}
             summaries[st.name] = res.get("_summary") or {}
             if res["status"] != "ok":
@@ -219,13 +211,6 @@ def previous_result(task: dict[str, Any]) -> dict[str, Any] | None:
     if isinstance(doc, dict) and doc.get("key") == task["key"] and isinstance(doc.get("rows"), list):
         return doc
     return None
-
-
-def save_result(task: dict[str, Any], result: dict[str, Any]) -> None:
-    from maintplan_cli.artifacts.io import atomic_write_text
-
-    Path(task["workdir"]).mkdir(parents=True, exist_ok=True)
-    atomic_write_text(Path(task["workdir"]) / RESULT, json.dumps(result, sort_keys=True) + "\n")
 
 
 def worker_version() -> str:

@@ -12,7 +12,7 @@ from typing import Any
 
 import numpy as np
 
-from maintplan_cli.pathplan.plot import _plt, paths_figure, png_bytes
+from maintplan_cli.pathplan.plot import paths_figure, png_bytes, pyplot
 
 SDOF_COLOURS = {"fix": "#7f7f7f", "lin": "#1f77b4", "rot": "#9467bd", "fits": "#2ca02c", "agpp": "#ff7f0e",
                 "free": "#d62728"}
@@ -45,7 +45,7 @@ def graph_layout(nodes: list[str], edges: list[tuple[str, str]]) -> dict[str, np
 
 def relation_graph(components: list[Any], connections: list[Any]) -> str:
     """The relation graph G_sdof: nodes coloured by sdof, edges labelled by their SSRs (paper Fig. 3)."""
-    plt = _plt()
+    plt = pyplot()
     sdof = {c.id: c.sdof for c in components}
     nodes = list(sdof)
     for e in connections:
@@ -76,7 +76,7 @@ def relation_graph(components: list[Any], connections: list[Any]) -> str:
 
 def beliefs(components: list[Any], p_trust: float | None) -> str:
     """Belief bel(C_i) after every frame (Eq. 6-7), one line per component."""
-    plt = _plt()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(6.4, 3.0))
     for c in components:
         ax.plot(range(1, len(c.probability) + 1), c.probability, marker=".", lw=1, label=c.id)
@@ -91,7 +91,7 @@ def beliefs(components: list[Any], p_trust: float | None) -> str:
 
 def asd_leaves(leaves: list[Any]) -> str:
     """The ASD subdivision (Algorithm 2) projected on x-y and x-z, coloured by stepsize (paper Fig. 7-8)."""
-    plt = _plt()
+    plt = pyplot()
     from matplotlib.collections import PatchCollection
     from matplotlib.patches import Rectangle
 
@@ -136,7 +136,7 @@ def paths_3d(paths: list[Any], obstacles: np.ndarray | None) -> str:
 
 
 def histogram(values: list[float], xlabel: str, title: str) -> str:
-    plt = _plt()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(5.0, 3.0))
     if values:
         ax.hist(values, bins=min(30, max(5, len(values) // 5)), color="#1f77b4")
@@ -147,7 +147,7 @@ def histogram(values: list[float], xlabel: str, title: str) -> str:
 
 
 def bars(labels: list[str], values: list[float], ylabel: str, title: str) -> str:
-    plt = _plt()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(5.0, 3.0))
     ax.bar(labels, values, color="#2ca02c")
     ax.set_ylabel(ylabel)

@@ -1,29 +1,32 @@
 """``maintplan run``: the whole chain relgraph -> ... -> compile-dsl from one config.
 
-Each stage is the stage's own command run in-process through the typer app
-(:func:`invoke`), so messages and exit codes are exactly the stage's. A stage whose
-command line, input files and recorded inputs are unchanged since it last succeeded
-is skipped (:mod:`maintplan_cli.pipeline.cache`); the first stage that fails stops the
-run with its message and exit code, and everything written before it stays valid, so
-the next run resumes there.
+Each stage is the stage's runner called in-process with the request the config gives
+(:func:`execute`), the same call its command makes, so artifacts, messages and exit
+codes are exactly the stage's. A stage whose request (its parameters), input files and
+recorded inputs are unchanged since it last succeeded is skipped
+(:mod:`maintplan_cli.pipeline.cache`); the first stage that fails stops the run with its
+message and exit code, and everything written before it stays valid, so the next run
+resumes there.
 """
 
 from __future__ import annotations
 
-import io
 import json
+import os
+import shlex
 import time
 import traceback
 from collections.abc import Callable
-from contextlib import redirect_stderr, redirect_stdout
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
-from maintplan_cli.errors import InputError
-from maintplan_cli.pipeline.cache import Hasher, Manifest, code_fingerprint, relative_argv, stage_key
+from maintplan_cli.errors import InputError, MaintplanError
+from maintplan_cli.pipeline.cache import Hasher, Manifest, code_fingerprint, stage_key
 from maintplan_cli.pipeline.config import prepare
-from maintplan_cli.pipeline.stages import CHAIN, STAGE_BY_NAME, RunContext, command_params, option_argv
+from maintplan_cli.pipeline.report import write_outputs
+from maintplan_cli.pipeline.stages import CHAIN, STAGE_BY_NAME, RunContext, load, stage_request
+from maintplan_cli.runner import Collect, StageRequest
 
 REPORT_OUTPUTS = ("report.html", "scene.glb")
 
@@ -54,75 +57,63 @@ class RunSummary:
         return asdict(self)
 
 
-# --------------------------------------------------------------------------- invoking a stage
-def invoke(argv: list[str]) -> tuple[int, str, str]:
-    """Run ``maintplan ARGV`` in-process; (exit code, stdout, stderr). Bugs come back as exit 1 + traceback."""
-    from maintplan_cli.cli.main import app
-    from maintplan_cli.errors import MaintplanError
-    from maintplan_cli.pipeline.stages import click_group
+# --------------------------------------------------------------------------- running a stage
+@dataclass
+class Outcome:
+    """How one stage call ended: exit code (0 ok, -1 a bug), its one-line message, summary and log."""
 
-    # the click group is built once: typer's app(...) rebuilds it (type hints of every command) per call
-    group = click_group(app)
-    out, err = io.StringIO(), io.StringIO()
-    with redirect_stdout(out), redirect_stderr(err):
-        try:
-            rv = group.main(args=list(argv), prog_name="maintplan", standalone_mode=False)
-            code = rv if isinstance(rv, int) else 0
-        except SystemExit as exc:
-            code = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
-        except MaintplanError as exc:
-            err.write(f"error: {exc}\n")
-            code = exc.exit_code
-        except Exception as exc:  # click usage errors carry their own exit code (2)
-            if hasattr(exc, "exit_code") and hasattr(exc, "format_message"):
-                err.write(f"error: {exc.format_message()}\n")
-                code = int(exc.exit_code)
-            else:
-                err.write(traceback.format_exc())
-                code = -1
-    return code, out.getvalue(), err.getvalue()
+    code: int
+    message: str = ""
+    summary: dict[str, Any] = field(default_factory=dict)
+    log: str = ""
 
 
-def _message(stderr: str) -> str:
-    """The stage's own one-line message: its last error line, else its last line."""
-    lines = [ln.strip() for ln in stderr.splitlines() if ln.strip()]
-    for ln in reversed(lines):
-        if ln.startswith(("error:", "no solution:")):
-            return ln
-    return lines[-1] if lines else ""
+def execute(name: str, request: StageRequest) -> Outcome:
+    """Call the stage's runner; a MaintplanError becomes its exit code and line, a bug exit -1 + traceback."""
+    log = Collect()
+    try:
+        res = load(STAGE_BY_NAME[name].runner)(request, log=log)
+    except MaintplanError as exc:
+        label = "no solution" if exc.exit_code == 3 else "error"
+        line = f"{label}: " + str(exc).replace("\n", " ")
+        return Outcome(exc.exit_code, line, log="\n".join([*log.lines, line]))
+    except Exception:
+        tb = traceback.format_exc()
+        return Outcome(-1, tb.strip().splitlines()[-1], log="\n".join([*log.lines, tb]))
+    # the summary as --json prints it: sorted keys, JSON types
+    summary = json.loads(json.dumps(res.summary, sort_keys=True))
+    return Outcome(0, summary=summary, log="\n".join(log.lines))
 
 
-def last_summary(stdout: str) -> dict[str, Any]:
-    """The stage's --json summary: the last line of its stdout that is a JSON object."""
-    for line in reversed(stdout.strip().splitlines()):
-        try:
-            doc = json.loads(line)
-        except ValueError:
-            continue
-        if isinstance(doc, dict):
-            return doc
-    return {}
-
-
-def _counts(stdout: str) -> dict[str, Any]:
-    """Scalar fields of the stage's --json summary (its key counts)."""
+def counts_of(summary: dict[str, Any]) -> dict[str, Any]:
+    """Scalar fields of a stage's summary (its key counts)."""
     # paths of the outputs are dropped: they are not counts, and they would tie a summary to a folder
-    return {k: v for k, v in last_summary(stdout).items()
+    return {k: v for k, v in summary.items()
             if (isinstance(v, (int, float, str, bool)) or v is None) and k not in ("output", "program")}
 
 
-# --------------------------------------------------------------------------- the chain
-def stage_argv(ctx: RunContext, name: str, app: Any) -> list[str]:
-    """The full command line of one stage (without the pipeline's --json/--quiet)."""
-    st = STAGE_BY_NAME[name]
-    argv = [st.cmd, *st.argv(ctx), "-o", str(ctx.out(name))]
-    params = command_params(app, st.cmd)
-    if st.seeded and "--seed" in params:
-        argv += ["--seed", str(ctx.data.seed)]
-    cfg = ctx.data.stages.get(name)
-    if cfg is not None and cfg.options:
-        argv += option_argv(name, cfg.options, params, "data")
-    return argv
+def command_line(name: str, request: StageRequest) -> list[str]:
+    """The ``maintplan`` command line equivalent to a stage's request."""
+    return [STAGE_BY_NAME[name].cmd, *request.argv()]
+
+
+def request_key(request: StageRequest, outdir: Path, outputs: set[str], hasher: Hasher) -> str:
+    """The cache key of a request: its parameters (paths relative to OUTDIR) and the hashes of its input files."""
+    params: dict[str, Any] = {}
+    inputs: dict[str, str] = {}
+    for k, v in request.model_dump().items():
+        items = v if isinstance(v, list) else [v]
+        shown = []
+        for item in items:
+            if isinstance(item, Path):
+                p = item if str(item) == "-" else item.resolve()
+                if str(p) not in outputs and p.exists():
+                    inputs[k if len(items) == 1 else f"{k}[{len(shown)}]"] = hasher.path(p)
+                shown.append(os.path.relpath(p, outdir) if p.is_absolute() else str(p))
+            else:
+                shown.append(item)
+        params[k] = shown if isinstance(v, list) else shown[0]
+    return stage_key({"stage": type(request).__name__, "params": params}, inputs, code_fingerprint())
 
 
 def _check_upstream(ctx: RunContext, name: str) -> None:
@@ -133,17 +124,6 @@ def _check_upstream(ctx: RunContext, name: str) -> None:
             raise InputError(
                 f"{p}: missing; run the {up} stage first (maintplan run {ctx.config_file} -o {ctx.outdir} --stage {up})"
             )
-
-
-def _input_hashes(argv: list[str], outputs: set[str], hasher: Hasher) -> dict[str, str]:
-    found = {}
-    for tok in argv[1:]:
-        if tok in outputs or tok.startswith("-"):
-            continue
-        p = Path(tok)
-        if p.is_absolute() and p.exists():
-            found[tok] = hasher.path(p)
-    return found
 
 
 def run_pipeline(
@@ -164,10 +144,8 @@ def run_pipeline(
     only : run just these stages (their inputs must exist); None = the whole chain + report.
     force : rerun even when nothing changed.
     """
-    from maintplan_cli.cli.main import app
-
     t0, c0 = time.perf_counter(), time.process_time()
-    ctx = prepare(config_file, outdir, app)
+    ctx = prepare(config_file, outdir)
     summary = RunSummary(config=str(config_file), outdir=str(outdir))
     manifest = Manifest(ctx.outdir)
     hasher = Hasher()
@@ -177,11 +155,10 @@ def run_pipeline(
         if name not in ctx.enabled:
             summary.stages.append(StageResult(name, "disabled"))
             continue
-        argv = stage_argv(ctx, name, app)
+        request = stage_request(ctx, name, f"{config_file}: data")
         _check_upstream(ctx, name)
         out = ctx.out(name)
-        key = stage_key(relative_argv(argv, ctx.outdir), _input_hashes(argv, outputs | {str(out)}, hasher),
-                        code_fingerprint())
+        key = request_key(request, ctx.outdir, outputs | {str(out)}, hasher)
         if not force and manifest.is_current(name, key, out, hasher):
             entry = manifest.stages[name]
             res = StageResult(name, "cached", out.name, counts=entry.get("summary", {}))
@@ -193,26 +170,26 @@ def run_pipeline(
             on_start(name)
         manifest.forget(name)
         ts, cs = time.perf_counter(), time.process_time()
-        params = command_params(app, STAGE_BY_NAME[name].cmd)
-        extra = [f for f in ("--json", "--quiet") if f in params]
-        code, stdout, stderr = invoke(argv + extra)
+        done = execute(name, request)
+        code = done.code
         res = StageResult(name, "ok", out.name, time=time.perf_counter() - ts, cpu=time.process_time() - cs,
                           exit_code=code)
-        _write_log(ctx.outdir, name, argv, stdout, stderr)
         if code == 0 and not out.exists():
-            code, res.exit_code = 1, 1
-            stderr += f"error: {name} exited 0 but wrote no {out.name}\n"
+            code = res.exit_code = 1
+            done.message = f"error: {name} exited 0 but wrote no {out.name}"
+            done.log += "\n" + done.message
+        _write_log(ctx.outdir, name, command_line(name, request), done)
         if code != 0:
             res.status = "crashed" if code < 0 else "failed"
             res.exit_code = 1 if code < 0 else code
-            res.message = _message(stderr) if code > 0 else stderr.strip().splitlines()[-1]
+            res.message = done.message
             summary.stages.append(res)
             summary.status, summary.exit_code = "failed", res.exit_code
             if on_done:
                 on_done(res)
             summary.time, summary.cpu = time.perf_counter() - t0, time.process_time() - c0
             return summary
-        res.counts = _counts(stdout)
+        res.counts = counts_of(done.summary)
         manifest.record(name, key, out, hasher, res.counts)
         summary.stages.append(res)
         if on_done:
@@ -223,10 +200,12 @@ def run_pipeline(
     return summary
 
 
-def _write_log(outdir: Path, name: str, argv: list[str], stdout: str, stderr: str) -> None:
+def _write_log(outdir: Path, name: str, argv: list[str], done: Outcome) -> None:
     logs = outdir / "logs"
     logs.mkdir(exist_ok=True)
-    text = "$ maintplan " + " ".join(argv) + "\n" + stderr + ("\n--- stdout\n" + stdout if stdout else "")
+    text = "$ maintplan " + " ".join(shlex.quote(t) for t in argv) + "\n" + done.log
+    if done.code == 0:
+        text += "\n--- summary\n" + json.dumps(done.summary, sort_keys=True) + "\n"
     (logs / f"{name}.log").write_text(text, encoding="utf-8")
 
 
@@ -243,8 +222,6 @@ def _report(ctx, manifest, hasher, summary, force, on_start, on_done) -> None:
     else:
         if on_start:
             on_start("report")
-        from maintplan_cli.pipeline.report import write_outputs
-
         ts, cs = time.perf_counter(), time.process_time()
         counts = write_outputs(ctx, html=cfg.html, glb=cfg.glb)
         res = StageResult("report", "ok", out.name, time=time.perf_counter() - ts, cpu=time.process_time() - cs,
@@ -257,13 +234,7 @@ def _report(ctx, manifest, hasher, summary, force, on_start, on_done) -> None:
 
 def print_commands(config_file: Path, outdir: Path) -> list[str]:
     """The shell commands equivalent to the run (one per enabled stage)."""
-    import shlex
-
-    from maintplan_cli.cli.main import app
-
-    ctx = prepare(config_file, outdir, app)
-    return [
-        "maintplan " + " ".join(shlex.quote(t) for t in stage_argv(ctx, s.name, app))
-        for s in CHAIN
-        if s.name in ctx.enabled
-    ]
+    ctx = prepare(config_file, outdir, create=False)
+    where = f"{config_file}: data"
+    return ["maintplan " + " ".join(shlex.quote(t) for t in command_line(s.name, stage_request(ctx, s.name, where)))
+            for s in CHAIN if s.name in ctx.enabled]

@@ -1,19 +1,24 @@
-"""The chain of ``maintplan run``: which command each stage calls, on which files.
+"""The chain of ``maintplan run``: which runner each stage calls, on which files.
 
-Each stage is one ``maintplan`` subcommand run in-process through the typer app, so a
-stage behaves exactly as on the command line (same options, messages and exit codes)
-and ``--print-commands`` can show the equivalent shell lines. Outputs have stable
-names in OUTDIR (the ``output`` column below), which the Makefile's file targets use.
+Each stage is one library call, ``run_<stage>(request)``, the same call its command
+makes: the pipeline builds the stage's request from the config (the files of the
+chain, the seed, the stage's ``options``), so a stage behaves exactly as on the
+command line, and ``--print-commands`` can show the equivalent shell lines. Outputs
+have stable names in OUTDIR (the ``output`` column below), which the Makefile's file
+targets use. Requests and runners are named as ``module:attribute`` and imported when
+a stage needs them: a run whose stages are all current loads no stage library.
 """
 
 from __future__ import annotations
 
+import importlib
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 from maintplan_cli.errors import InputError
+from maintplan_cli.runner import StageRequest, make_request
 
 
 @dataclass
@@ -50,7 +55,9 @@ class RunContext:
 class Stage:
     name: str  # the stage's name (config key; the subcommand unless ``command`` says otherwise)
     output: str  # stable file name in OUTDIR
-    argv: Callable[[RunContext], list[str]]  # everything but -o, --seed and user options
+    files: Callable[[RunContext], dict[str, Any]]  # request fields the chain sets: inputs of the stage
+    request: str  # "module:Class" of the stage's StageRequest
+    runner: str  # "module:function" of its run_<stage>
     needs: tuple[str, ...] = ()  # stages whose outputs it reads
     optional: tuple[str, ...] = ()  # stages it reads when they are enabled
     needs_scene: bool = False
@@ -63,85 +70,72 @@ class Stage:
         return self.command or self.name
 
 
-def _s(p: Path | None) -> str:
-    return str(p)
+def _relgraph(c: RunContext) -> dict[str, Any]:
+    return {"model": c.src(c.data.assembly)}
 
 
-def _relgraph(c: RunContext) -> list[str]:
-    return [_s(c.src(c.data.assembly))]
+def _mp_plan(c: RunContext) -> dict[str, Any]:
+    return {"relgraph": c.out("relgraph"), "target": c.data.target, "kb": c.src(c.data.kb)}
 
 
-def _mp_plan(c: RunContext) -> list[str]:
-    return [_s(c.out("relgraph")), "--target", c.data.target, *_kb(c)]
+def _simulate(c: RunContext) -> dict[str, Any]:
+    return {"model": c.out("mp-plan"), "scene": c.src(c.data.scene)}
 
 
-def _kb(c: RunContext) -> list[str]:
-    return ["--kb", _s(c.src(c.data.kb))] if c.data.kb else []
+def _fuse(c: RunContext) -> dict[str, Any]:
+    return {"mpset": c.out("mp-plan"), "detections": c.detections(), "scene": c.src(c.data.scene),
+            "kb": c.src(c.data.kb)}
 
 
-def _simulate(c: RunContext) -> list[str]:
-    return [_s(c.out("mp-plan")), "--scene", _s(c.src(c.data.scene))]
+def _sequence(c: RunContext) -> dict[str, Any]:
+    return {"mpset": c.out("mp-plan"), "beliefs": c.out("fuse") if "fuse" in c.enabled else None,
+            "kb": c.src(c.data.kb)}
 
 
-def _fuse(c: RunContext) -> list[str]:
-    argv = [_s(c.out("mp-plan")), _s(c.detections())]
-    if c.data.scene:
-        argv += ["--scene", _s(c.src(c.data.scene))]
-    return argv + _kb(c)
+def _voxelize(c: RunContext) -> dict[str, Any]:
+    return {"scene": c.src(c.data.scene)}
 
 
-def _sequence(c: RunContext) -> list[str]:
-    argv = [_s(c.out("mp-plan"))]
-    if "fuse" in c.enabled:
-        argv += ["--beliefs", _s(c.out("fuse"))]
-    return argv + _kb(c)
+def _asd(c: RunContext) -> dict[str, Any]:
+    return {"voxelmap": c.out("voxelize")}
 
 
-def _voxelize(c: RunContext) -> list[str]:
-    return ["--scene", _s(c.src(c.data.scene))]
+def _pathplan(c: RunContext) -> dict[str, Any]:
+    return {"map": c.out("asd"), "sequence": c.out("sequence"), "scene": c.src(c.data.scene), "robot": c.robot}
 
 
-def _asd(c: RunContext) -> list[str]:
-    return [_s(c.out("voxelize"))]
+def _compile_dsl(c: RunContext) -> dict[str, Any]:
+    return {"sequence": c.out("sequence"), "paths": c.out("pathplan") if "pathplan" in c.enabled else None,
+            "scene": c.src(c.data.scene)}
 
 
-def _pathplan(c: RunContext) -> list[str]:
-    argv = [_s(c.out("asd")), "--sequence", _s(c.out("sequence")), "--scene", _s(c.src(c.data.scene))]
-    if c.robot:
-        argv += ["--robot", c.robot]
-    return argv
-
-
-def _compile_dsl(c: RunContext) -> list[str]:
-    argv = [_s(c.out("sequence"))]
-    if "pathplan" in c.enabled:
-        argv += ["--paths", _s(c.out("pathplan"))]
-    if c.data.scene:
-        argv += ["--scene", _s(c.src(c.data.scene))]
-    return argv
+def _refs(pkg: str, request: str, runner: str) -> dict[str, str]:
+    return {"request": f"maintplan_cli.{pkg}.request:{request}", "runner": f"maintplan_cli.{pkg}.run:{runner}"}
 
 
 CHAIN: tuple[Stage, ...] = (
-    Stage("relgraph", "relgraph.json", _relgraph, seeded=True, summary="relation graph and disassembly spaces"),
-    Stage("mp-plan", "mpset.json", _mp_plan, needs=("relgraph",), summary="manipulation primitives"),
-    Stage("simulate", "detections.json", _simulate, needs=("mp-plan",), needs_scene=True, seeded=True,
+    Stage("relgraph", "relgraph.json", _relgraph, **_refs("relgraph", "RelgraphRequest", "run_relgraph"), seeded=True, summary="relation graph and disassembly spaces"),
+    Stage("mp-plan", "mpset.json", _mp_plan, **_refs("mp_plan", "MpPlanRequest", "run_mp_plan"), needs=("relgraph",), summary="manipulation primitives"),
+    Stage("simulate", "detections.json", _simulate, **_refs("fuse", "SimulateRequest", "run_simulate_detections"),
+          needs=("mp-plan",), needs_scene=True, seeded=True,
           summary="simulated camera detections", command="simulate-detections"),
-    Stage("fuse", "beliefs.json", _fuse, needs=("mp-plan",), optional=("simulate",), seeded=True,
+    Stage("fuse", "beliefs.json", _fuse, **_refs("fuse", "FuseRequest", "run_fuse"), needs=("mp-plan",), optional=("simulate",), seeded=True,
           summary="belief table, visible and accessible primitives"),
-    Stage("sequence", "sequence.json", _sequence, needs=("mp-plan",), optional=("fuse",), seeded=True,
+    Stage("sequence", "sequence.json", _sequence, **_refs("sequence", "SequenceRequest", "run_sequence"), needs=("mp-plan",), optional=("fuse",), seeded=True,
           summary="order of the primitives"),
-    Stage("voxelize", "voxelmap.json", _voxelize, needs_scene=True, seeded=True, summary="probabilistic voxel map"),
-    Stage("asd", "asdmap.json", _asd, needs=("voxelize",), summary="adaptive space division"),
-    Stage("pathplan", "paths.json", _pathplan, needs=("asd", "sequence"), needs_scene=True, seeded=True,
+    Stage("voxelize", "voxelmap.json", _voxelize, **_refs("mapping", "VoxelizeRequest", "run_voxelize"), needs_scene=True, seeded=True, summary="probabilistic voxel map"),
+    Stage("asd", "asdmap.json", _asd, **_refs("asd", "AsdRequest", "run_asd"), needs=("voxelize",), summary="adaptive space division"),
+    Stage("pathplan", "paths.json", _pathplan, **_refs("pathplan", "PathplanRequest", "run_pathplan"), needs=("asd", "sequence"), needs_scene=True, seeded=True,
           summary="paths of the legs and primitives"),
-    Stage("compile-dsl", "program.mpl", _compile_dsl, needs=("sequence",), optional=("pathplan",),
+    Stage("compile-dsl", "program.mpl", _compile_dsl, **_refs("dsl", "CompileDslRequest", "run_compile_dsl"),
+          needs=("sequence",), optional=("pathplan",),
           summary="checked robot program"),
 )
 STAGE_BY_NAME = {s.name: s for s in CHAIN}
 
 
-def enabled_stages(data: Any, available: set[str]) -> set[str]:
-    """Stages that run: enabled in the config, installed, with a scene where needed, upstream enabled.
+def enabled_stages(data: Any) -> set[str]:
+    """Stages that run: enabled in the config, with a scene where needed, upstream enabled.
 
     ``simulate`` runs only when the config names no detections file.
     """
@@ -154,8 +148,6 @@ def enabled_stages(data: Any, available: set[str]) -> set[str]:
             continue
         if st.needs_scene and data.scene is None:
             continue
-        if st.cmd not in available:
-            continue
         if any(n not in on for n in st.needs):
             continue
         if st.name == "fuse" and data.detections is None and "simulate" not in on:
@@ -164,72 +156,51 @@ def enabled_stages(data: Any, available: set[str]) -> set[str]:
     return on
 
 
-# --------------------------------------------------------------------------- options
-_GROUPS: dict[int, Any] = {}
+# --------------------------------------------------------------------------- requests
+def load(ref: str) -> Any:
+    """The object a ``module:attribute`` reference names (a stage's request class or runner)."""
+    module, _, attr = ref.partition(":")
+    return getattr(importlib.import_module(module), attr)
 
 
-def use_group(app: Any, group: Any) -> None:
-    """Reuse the click group typer already built for this invocation (``ctx.find_root().command``)."""
-    if hasattr(group, "commands"):
-        _GROUPS.setdefault(id(app), group)
+# Fields the pipeline sets itself; a config may not override them (the chain would break).
+RESERVED = {"output", "seed", "fmt", "target", "beliefs", "paths", "sequence", "scene", "kb"}
 
 
-def click_group(app: Any) -> Any:
-    """The click group of the typer app, built once (building it costs tens of ms)."""
-    import typer
+def option_fields(stage: str, options: dict[str, Any], where: str) -> dict[str, Any]:
+    """A stage's config options as request fields; unknown or reserved keys are input errors naming the key path.
 
-    group = _GROUPS.get(id(app))
-    if group is None:
-        group = _GROUPS[id(app)] = typer.main.get_command(app)
-    return group
-
-
-def command_params(app: Any, name: str) -> dict[str, Any]:
-    """Long option name (``--p-trust``) -> click parameter of ``maintplan <name>``."""
-    cmd = click_group(app).get_command(None, name)
-    if cmd is None:
-        return {}
-    out = {}
-    for p in cmd.params:
-        for opt in list(getattr(p, "opts", [])) + list(getattr(p, "secondary_opts", [])):
-            if opt.startswith("--"):
-                out[opt] = p
+    A key is the option's long name without ``--`` (``p_trust`` or ``p-trust`` for
+    ``--p-trust``), which is also the field's name.
+    """
+    st = STAGE_BY_NAME[stage]
+    cls: type[StageRequest] = load(st.request)
+    out: dict[str, Any] = {}
+    for key in sorted(options):
+        path = f"{where}.stages.{stage}.options.{key}"
+        name = cls.field_of("--" + key.replace("_", "-")) or (key if key in cls.model_fields else None)
+        if name in RESERVED:
+            raise InputError(f"{path}: set by maintplan run itself (use the config's own field instead)")
+        if name is None or name in cls.positional:
+            raise InputError(f"{path}: unknown option of `maintplan {st.cmd}` (known: {_known(cls)})")
+        out[name] = options[key]
     return out
 
 
-# Options the pipeline sets itself; a config may not override them (the chain would break).
-RESERVED = {"--output", "--seed", "--json", "--quiet", "--format", "--target", "--beliefs", "--paths", "--sequence",
-            "--scene", "--kb"}
-
-
-def option_argv(stage: str, options: dict[str, Any], params: dict[str, Any], where: str) -> list[str]:
-    """``--key value`` tokens for a stage's config options; unknown ones are input errors naming the key path."""
-    argv: list[str] = []
-    for key in sorted(options):
-        value = options[key]
-        flag = "--" + key.replace("_", "-")
-        path = f"{where}.stages.{stage}.options.{key}"
-        if flag in RESERVED:
-            raise InputError(f"{path}: set by maintplan run itself (use the config's own field instead)")
-        if isinstance(value, bool):
-            name = flag if value else "--no-" + flag[2:]
-            p = params.get(flag)
-            if p is None:
-                raise InputError(f"{path}: unknown option of `maintplan {STAGE_BY_NAME[stage].cmd}` (known: {_known(params)})")
-            if getattr(p, "is_flag", False) and name in params:
-                argv.append(name)
-                continue
-            if not getattr(p, "is_flag", False):
-                argv += [flag, "true" if value else "false"]
-                continue
-            raise InputError(f"{path}: `maintplan {STAGE_BY_NAME[stage].cmd}` has no {name} switch (remove the key)")
-        if flag not in params:
-            raise InputError(f"{path}: unknown option of `maintplan {STAGE_BY_NAME[stage].cmd}` (known: {_known(params)})")
-        for v in value if isinstance(value, list) else [value]:
-            argv += [flag, str(v)]
-    return argv
-
-
-def _known(params: dict[str, Any]) -> str:
-    names = sorted(k[2:] for k in params if k not in RESERVED and k not in ("--help",) and not k.startswith("--no-"))
+def _known(cls: type[StageRequest]) -> str:
+    names = sorted(n for n in cls.model_fields if n not in RESERVED and n not in cls.positional)
     return ", ".join(names) or "none"
+
+
+def stage_request(ctx: RunContext, name: str, where: str = "data") -> StageRequest:
+    """The request of one stage of the run: the chain's files, -o, the seed and the config's options."""
+    st = STAGE_BY_NAME[name]
+    cls: type[StageRequest] = load(st.request)
+    values = {k: v for k, v in st.files(ctx).items() if v is not None}
+    values["output"] = ctx.out(name)
+    if st.seeded:
+        values["seed"] = ctx.data.seed
+    cfg = ctx.data.stages.get(name)
+    if cfg is not None and cfg.options:
+        values.update(option_fields(name, cfg.options, where))
+    return make_request(cls, values, where=f"{where}.stages.{name}.options")

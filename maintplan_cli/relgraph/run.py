@@ -8,10 +8,8 @@ from __future__ import annotations
 
 import time
 from pathlib import Path
-from typing import Optional
 
 import numpy as np
-from pydantic import Field
 
 from maintplan_cli.artifacts.io import refs, write_artifact
 from maintplan_cli.artifacts.relgraph import RelGraph
@@ -19,27 +17,9 @@ from maintplan_cli.errors import InputError, UsageError
 from maintplan_cli.geometry.tol import DEFAULT
 from maintplan_cli.geometry.units import check_unit_option
 from maintplan_cli.relgraph.io import load_model, write_model
+from maintplan_cli.relgraph.request import RelgraphRequest
 from maintplan_cli.relgraph.sda import build_relation_graph
-from maintplan_cli.runner import SILENT, Log, StageRequest, StageResult
-
-
-class RelgraphRequest(StageRequest):
-    """Options of ``maintplan relgraph`` (paper §III.A.1, Algorithm 1)."""
-
-    positional = ("model",)
-
-    model: Path = Field(description="relational model (assembly.yaml/.json) or a folder of part meshes")
-    output: Path = Field(description="the maintplan.relgraph to write ('-' for stdout)")
-    samples: int = Field(10_000, ge=1, description="Marsaglia sphere samples n")
-    seed: int = 0
-    unit: Optional[str] = Field(None, description="mesh-folder unit mm|cm|m where the files state none "
-                                "(default: guessed, with a warning)")
-    clearance: Optional[float] = Field(None, description="mesh folder: radial clearance accepted between coaxial "
-                                       "surfaces, m (default: 0.5 % of the median part size)")
-    emit_model: Optional[Path] = Field(None, description="mesh folder: also write the derived assembly model")
-    verify: bool = False
-    plot: Optional[Path] = Field(None, description="folder for one PNG per component")
-    fmt: Optional[str] = None
+from maintplan_cli.runner import SILENT, Log, StageResult
 
 
 def run_relgraph(req: RelgraphRequest, log: Log = SILENT) -> StageResult:

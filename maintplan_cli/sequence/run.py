@@ -7,11 +7,8 @@
 from __future__ import annotations
 
 import time
-from pathlib import Path
-from typing import Optional
 
 import numpy as np
-from pydantic import Field
 
 from maintplan_cli.artifacts.beliefs import Beliefs
 from maintplan_cli.artifacts.io import display, read_artifact, refs
@@ -20,34 +17,11 @@ from maintplan_cli.artifacts.scene import Scene
 from maintplan_cli.artifacts.sequence import CostMatrix, Sequence
 from maintplan_cli.errors import UsageError
 from maintplan_cli.mp_plan.kb import load_kb
-from maintplan_cli.runner import SILENT, Log, StageRequest, StageResult, finish
+from maintplan_cli.runner import SILENT, Log, StageResult, finish
 from maintplan_cli.sequence.order import order_primitives, order_tsplib
+from maintplan_cli.sequence.request import SequenceRequest
 from maintplan_cli.sequence.solve import SOLVERS, warm_up
-from maintplan_cli.timelimit import field_type, resolve
-
-TimeLimit = field_type()
-
-
-class SequenceRequest(StageRequest):
-    """Options of ``maintplan sequence``: the fastest order of the primitives under precedences."""
-
-    positional = ("mpset",)
-
-    output: Path
-    mpset: Optional[Path] = Field(None, description="MP set (maintplan.mpset); or give tsplib")
-    beliefs: Optional[Path] = Field(None, description="belief table: exclusions and extra precedences")
-    costs: Optional[Path] = Field(None, description="path-cost matrix from pathplan (maintplan.costmatrix)")
-    start: Optional[str] = Field(None, description="robot start TCP position x,y,z, m, world frame")
-    scene: Optional[Path] = Field(None, description="the assembly's placement in the world and the robot's home")
-    kb: Optional[Path] = Field(None, description="knowledge base with a tool_change table")
-    tsplib: Optional[Path] = Field(None, description="solve a TSPLIB .sop or .atsp file instead")
-    solver: str = Field("auto", description="one of sequence.solve.SOLVERS")
-    time_limit: TimeLimit = Field(10.0, description="seconds for the search (kept within 10 %); > 0")
-    no_time_limit: bool = Field(False, description="search without a time limit (time_limit is ignored)")
-    speed: float = Field(0.25, description="travel speed for the distance estimate, m/s")
-    start_tool: Optional[str] = Field(None, description="tool mounted at the start (default: none)")
-    seed: int = 0
-    fmt: Optional[str] = None
+from maintplan_cli.timelimit import resolve
 
 
 def parse_start(text: str | None) -> list[float] | None:

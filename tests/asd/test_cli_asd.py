@@ -10,7 +10,7 @@ from typer.testing import CliRunner
 
 from maintplan_cli.artifacts.asdmap import ASDMap
 from maintplan_cli.artifacts.io import check_inputs, read_artifact, write_artifact
-from maintplan_cli.asd import ASDResult
+from maintplan_cli.asd.lookup import ASDResult
 from maintplan_cli.cli.main import app
 from maintplan_cli.mapping.grid import VoxelGrid
 

@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from maintplan_cli.asd import ASDResult, divide_grid, divide_octree
-from maintplan_cli.asd.lookup import to_asdmap_data
+from maintplan_cli.asd.division import divide_grid, divide_octree
+from maintplan_cli.asd.lookup import ASDResult, to_asdmap_data
 from maintplan_cli.asd.pyramid import axis_boundaries, reachable_depth
 from maintplan_cli.errors import InputError
 from maintplan_cli.mapping.grid import VoxelGrid

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from maintplan_cli.fuse import FuseOptions, fuse_beliefs
+from maintplan_cli.fuse.fusion import FuseOptions, fuse_beliefs
 from maintplan_cli.fuse.visibility import visibility_table
 from tests.fuse import scenes as S
 

@@ -62,10 +62,10 @@ def test_run_writes_stable_names_then_skips_everything(tmp_path, monkeypatch):
 
     from maintplan_cli.pipeline import run as engine
 
-    def no_work(argv):  # a current stage must not be invoked at all
-        raise AssertionError(f"stage ran although nothing changed: {argv}")
+    def no_work(name, request):  # a current stage must not be run at all
+        raise AssertionError(f"stage ran although nothing changed: {name} {request}")
 
-    monkeypatch.setattr(engine, "invoke", no_work)
+    monkeypatch.setattr(engine, "execute", no_work)
     res = run(str(cfg), "-o", str(out), "--json", "--stage", "relgraph")
     assert res.exit_code == 0, res.stderr
     assert json.loads(res.stdout)["stages"][0]["status"] == "cached"
