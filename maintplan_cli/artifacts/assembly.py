@@ -13,8 +13,8 @@ from typing import Literal
 
 from pydantic import Field, field_validator, model_validator
 
+from maintplan_cli.artifacts.common import Pose
 from maintplan_cli.artifacts.envelope import Envelope, Strict
-from maintplan_cli.geometry.poses import Pose
 
 SSR = Literal["concentric", "congruent", "screwed"]
 FG = Literal["plane", "line", "point", "circle"]

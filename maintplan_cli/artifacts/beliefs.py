@@ -16,9 +16,9 @@ from typing import Literal
 
 from pydantic import Field
 
+from maintplan_cli.artifacts.common import Pose
 from maintplan_cli.artifacts.envelope import Envelope, Strict
 from maintplan_cli.artifacts.mpset import SymbolicPose
-from maintplan_cli.geometry.poses import Pose
 
 
 class ComponentBelief(Strict):

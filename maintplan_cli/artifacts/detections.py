@@ -19,9 +19,9 @@ import numpy as np
 from pydantic import Field, model_validator
 
 from maintplan_cli.artifacts.arrays import EncodedArray
+from maintplan_cli.artifacts.common import Pose
 from maintplan_cli.artifacts.envelope import Envelope, Strict
 from maintplan_cli.errors import ArtifactError
-from maintplan_cli.geometry.poses import Pose
 
 
 class Detection(Strict):

@@ -7,9 +7,8 @@ from typing import Literal
 import numpy as np
 from pydantic import Field, model_validator
 
-from maintplan_cli.artifacts.common import Box
+from maintplan_cli.artifacts.common import Box, Pose
 from maintplan_cli.artifacts.envelope import Envelope, Strict
-from maintplan_cli.geometry.poses import Pose
 
 
 class SceneMesh(Strict):

@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from maintplan_cli.artifacts.beliefs import BeliefsData, ComponentBelief, Exclusion, Precedence, UnseenPart
+from maintplan_cli.artifacts.common import Pose
 from maintplan_cli.artifacts.detections import DetectionsData
 from maintplan_cli.artifacts.mpset import MPSetData
 from maintplan_cli.errors import InputError
@@ -25,7 +26,6 @@ from maintplan_cli.fuse.frames import dense_frames
 from maintplan_cli.fuse.posefusion import fuse_pose, moved_symbolic_pose
 from maintplan_cli.fuse.states import PlanStates
 from maintplan_cli.fuse.visibility import SAMPLES, CameraModel, visibility_table
-from maintplan_cli.geometry.poses import Pose
 
 
 @dataclass(frozen=True)

@@ -22,9 +22,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from maintplan_cli.artifacts.common import Pose
 from maintplan_cli.artifacts.detections import DetectionsData
 from maintplan_cli.fuse.visibility import CameraModel, visibility_table
-from maintplan_cli.geometry.poses import Pose
 
 
 @dataclass(frozen=True)

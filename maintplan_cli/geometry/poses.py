@@ -2,54 +2,16 @@
 
 The convention is the one of ROS and ``scipy.spatial.transform.Rotation``. The
 assembly-to-world placement used by fuse, sequence, pathplan and compile-dsl goes
-through :func:`to_world` only.
+through :func:`to_world` only. The pose as it stands in files is the model
+``maintplan_cli.artifacts.common.Pose``; this module is numpy only.
 """
 
 from __future__ import annotations
 
 import numpy as np
-from pydantic import Field, field_validator
 
-from maintplan_cli.artifacts.envelope import Strict
 from maintplan_cli.errors import InputError
 from maintplan_cli.geometry.tol import DEFAULT
-
-
-class Pose(Strict):
-    position: list[float] = Field(default_factory=lambda: [0.0, 0.0, 0.0], description="[x, y, z] in metres")
-    quaternion: list[float] = Field(
-        default_factory=lambda: [0.0, 0.0, 0.0, 1.0], description="[x, y, z, w], scalar last, unit norm"
-    )
-
-    @field_validator("position")
-    @classmethod
-    def _three(cls, v: list[float]) -> list[float]:
-        if len(v) != 3:
-            raise ValueError("position needs 3 numbers [x, y, z]")
-        return v
-
-    @field_validator("quaternion")
-    @classmethod
-    def _unit(cls, v: list[float]) -> list[float]:
-        if len(v) != 4:
-            raise ValueError("quaternion needs 4 numbers [x, y, z, w]")
-        n = float(np.linalg.norm(v))
-        if abs(n - 1.0) > 1e-3:
-            raise ValueError(f"quaternion norm is {n:.4g}, not 1 (normalise it)")
-        return v
-
-    def matrix(self) -> np.ndarray:
-        """(4, 4) float homogeneous transform."""
-        return pose_matrix(self.position, self.quaternion)
-
-    @classmethod
-    def from_matrix(cls, T: np.ndarray) -> Pose:
-        from scipy.spatial.transform import Rotation
-
-        q = Rotation.from_matrix(np.asarray(T)[:3, :3]).as_quat()
-        if q[3] < 0:  # canonical sign: w >= 0, so equal poses serialise identically
-            q = -q
-        return cls(position=[float(x) for x in np.asarray(T)[:3, 3]], quaternion=[float(x) for x in q])
 
 
 def pose_matrix(position, quaternion=(0.0, 0.0, 0.0, 1.0)) -> np.ndarray:
@@ -91,10 +53,12 @@ def transform_dirs(T: np.ndarray, dirs: np.ndarray) -> np.ndarray:
     return np.asarray(dirs, dtype=float) @ T[:3, :3].T
 
 
-def to_world(placement: Pose | None, position, direction=None):
+def to_world(placement, position, direction=None):
     """Symbolic pose in the assembly frame -> world frame (the one place this happens).
 
-    Returns ``(position_world, direction_world)``; ``direction`` may be None.
+    ``placement`` is the assembly's pose in the world (anything with ``matrix()``, such
+    as an ``artifacts.common.Pose``) or None for the identity. Returns
+    ``(position_world, direction_world)``; ``direction`` may be None.
     """
     T = np.eye(4) if placement is None else placement.matrix()
     p = transform_points(T, np.atleast_2d(position))[0]

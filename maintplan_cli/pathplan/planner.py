@@ -242,7 +242,7 @@ def free_along(robot, pmap, point, direction, options: PlanOptions | None = None
     d = np.asarray(direction, float)
     quat = []
     if not robot.is_point:  # arms: the tool axis (TCP z) along -d, into the part; the arm on the open side
-        from maintplan_cli.geometry.poses import Pose
+        from maintplan_cli.artifacts.common import Pose
         from maintplan_cli.robots.robot import frame_with_x
 
         R = frame_with_x(-d)[:, [1, 2, 0]]  # columns y, z, x of a frame whose x is -d -> z along -d
