@@ -21,7 +21,7 @@ CLI_ONLY = {"quiet", "json_"}  # the command's own presentation switches
 
 
 def _command(name: str):
-    return typer.main.get_command(app).commands[name]
+    return typer.main.get_command(app).get_command(None, name)
 
 
 @pytest.mark.parametrize("stage", CHAIN, ids=[s.name for s in CHAIN])
@@ -45,11 +45,12 @@ def test_command_options_are_the_request_fields(stage):
         if info.is_required() or p.required:
             continue
         default = p.default
-        if isinstance(info.default, Path) and default is not None:
-            default = Path(default)
         if isinstance(default, tuple):
             default = list(default) or None
-        assert default == info.default, f"{stage.cmd} {field}: command default {default!r}, request {info.default!r}"
+        # the command's default, validated as the request validates it ('10' seconds is 10.0)
+        required = {n: "x" for n, f in cls.model_fields.items() if f.is_required()}
+        got = getattr(cls(**required, **{field: default}), field)
+        assert got == info.default, f"{stage.cmd} {field}: command default {default!r}, request {info.default!r}"
     assert seen == set(cls.model_fields), f"{cls.__name__} fields without an option: {set(cls.model_fields) - seen}"
 
 
