@@ -77,11 +77,25 @@ def difference(a, *cutters):
 def load_mesh(path: str | Path, scale: float = 1.0, where: str | None = None):
     """Load one mesh file as a single ``trimesh.Trimesh`` scaled to metres.
 
-    Scenes (GLB/OBJ with several objects) are flattened in their own frames. Raises
+    Scenes (GLB/OBJ with several objects) are flattened in their own frames;
+    ``file.step#instance`` is one instance of a STEP assembly (metres, its placement
+    applied; the ``step`` extra). Raises
     InputError naming the file when it does not load or holds no triangles.
     """
     import trimesh
 
+    text = str(path)
+    if "#" in text and Path(text.split("#", 1)[0]).suffix.lower() in STEP_SUFFIXES:
+        # ``assembly.step#instance``: one instance of a STEP assembly, tessellated by OCP
+        file, inst = text.split("#", 1)
+        if not step_supported():
+            raise InputError(f"{where or file}: a STEP instance, and reading STEP needs OpenCASCADE: {STEP_FIX}")
+        from maintplan_cli.cad.model import step_instance_mesh
+
+        mesh = step_instance_mesh(Path(file), inst)
+        if scale != 1.0:
+            mesh.apply_scale(scale)
+        return mesh
     p = Path(path)
     label = where or str(p)
     if not p.is_file():

@@ -32,6 +32,10 @@ def load_mesh(path: Path, unit_to_m: float = 1.0):
     """A trimesh mesh from a file, scaled to metres; InputError naming the file."""
     import trimesh
 
+    if "#" in str(path):  # one instance of a STEP assembly (``asm.step#screw_1``)
+        from maintplan_cli.geometry.meshes import load_mesh as load_any
+
+        return load_any(path, unit_to_m)
     if not path.is_file():
         raise InputError(f"{path}: mesh file not found (paths are relative to the file that names them)")
     try:

@@ -61,6 +61,8 @@ REF_SIZE = 0.04
 #: contact gap of non-coaxial contacts, x L: faces in contact coincide (measured on the
 #: shared meshes: 0-0.3 um), rounded edges that only pass by lie 10-100 um off.
 CONTACT_GAP_REL = 1e-4
+#: parts overlapping deeper than this, x L, interpenetrate (an error, not a contact)
+OVERLAP_REL = 4e-3
 #: curved faces (holes, pins, threads) are sampled this much finer than flat ones.
 FINE_RATIO = 3.0
 #: opposed normals: faces in contact point at each other within 30 deg.
@@ -128,6 +130,11 @@ def _touching(A: PartSurface, B: PartSurface, gap: float) -> tuple[np.ndarray, n
     if len(cand) == 0:
         return cand, np.zeros(0)
     reach = 2.0 * max(A.spacing, B.spacing) + gap
+    # most samples of A lie far from B's surface: a 3-D look-up drops them cheaply
+    d3, _ = B.tree.query(A.points[cand], k=1, distance_upper_bound=reach)
+    cand = cand[np.isfinite(d3)]
+    if len(cand) == 0:
+        return cand, np.zeros(0)
     # search in (position, normal) space with A's normal flipped, so that B's samples
     # facing A come first even next to a densely sampled wall that does not face it
     lam = B.normal_weight
@@ -261,7 +268,7 @@ def pair_features(
     def face_like(sel: np.ndarray) -> bool:
         return _width(A.points[sel], A.normals[sel]) >= EDGE_WIDTH * float(np.median(A.local[sel]))
 
-    bent = _locally_curved(A, idx)
+    bent = A.on_curved[idx] if A.exact_curved else _locally_curved(A, idx)
     flat, curved = idx[~bent & close], idx[bent]
     apart = idx[~bent & ~close]  # flat but across a clearance: only an axis fit may use it
     near_ok = np.zeros(len(A.points), dtype=bool)
@@ -346,6 +353,73 @@ def _point_features(A: PartSurface, sel: np.ndarray, tol: Tolerances) -> list[di
     return out
 
 
+#: samples per part tested for containment in the other (overlap_depth)
+OVERLAP_PROBES = 96
+
+
+def overlap_depth(A: PartSurface, mesh_b, B: PartSurface, mesh_a) -> tuple[float, np.ndarray]:
+    """How deep the surfaces of two closed parts reach into each other, m, and where.
+
+    Up to ``OVERLAP_PROBES`` samples of either part inside the other's box (evenly
+    spread over the sample order, which is random) are tested for containment in the
+    other's mesh (watertight ones only) and the inside ones measured exactly to its
+    surface.
+    """
+    import trimesh
+
+    best, at = 0.0, np.zeros(3)
+    for S, other in ((A, mesh_b), (B, mesh_a)):
+        if not other.is_watertight:
+            continue
+        lo, hi = other.bounds
+        cand = np.flatnonzero(np.all((S.points >= lo) & (S.points <= hi), axis=1))
+        if len(cand) == 0:
+            continue
+        if len(cand) > OVERLAP_PROBES:
+            cand = cand[np.linspace(0, len(cand) - 1, OVERLAP_PROBES).astype(np.int64)]
+        pts = S.points[cand]
+        inside = other.contains(pts)
+        if not inside.any():
+            continue
+        _, dist, _ = trimesh.proximity.closest_point(other, pts[inside])
+        k = int(np.argmax(dist))
+        if dist[k] > best:
+            best, at = float(dist[k]), pts[inside][k]
+    return best, at
+
+
+def moved_surface(s: PartSurface, mat: np.ndarray) -> PartSurface:
+    """``s`` moved by the rigid (4, 4) ``mat`` (a prototype's samples placed as an instance)."""
+    R, t = mat[:3, :3], mat[:3, 3]
+    pts = s.points @ R.T + t
+    corners = np.array(np.meshgrid(*s.bounds.T)).T.reshape(-1, 3) @ R.T + t
+    return PartSurface(points=pts, normals=s.normals @ R.T, area=s.area, local=s.local, on_curved=s.on_curved,
+                       spacing=s.spacing, bounds=np.array([corners.min(axis=0), corners.max(axis=0)]),
+                       centre=R @ s.centre + t, exact_curved=s.exact_curved)
+
+
+def _pair_key(prototypes, a: str, b: str, scale: float):
+    """Key of a pair of prototype instances: both prototypes and b's placement relative
+    to a's, rounded (1e-6 of the scale, 1e-9 rad); None unless both are prototypes."""
+    if not prototypes or a not in prototypes or b not in prototypes:
+        return None
+    rel = np.linalg.inv(prototypes[a][1]) @ prototypes[b][1]
+    return (prototypes[a][0], prototypes[b][0], tuple(np.round(rel[:3, :3], 9).ravel()),
+            tuple(np.round(rel[:3, 3] / scale, 6)))
+
+
+def _feature_moved(feats: list[dict], mat: np.ndarray) -> list[dict]:
+    """Copies of feature dicts moved by the rigid ``mat`` (origins and axes)."""
+    R, t = mat[:3, :3], mat[:3, 3]
+    out = []
+    for f in feats:
+        g = dict(f)
+        g["origin"] = _r(R @ np.asarray(f["origin"]) + t)
+        g["axis"] = _r(R @ np.asarray(f["axis"]))
+        out.append(g)
+    return out
+
+
 def assembly_scale(meshes: dict) -> float:
     """The assembly's scale L, m: the median of the parts' largest principal extents."""
     if not meshes:
@@ -364,6 +438,11 @@ def extract_assembly(
     spacing: float | None = None,
     rng: np.random.Generator | None = None,
     types: dict | None = None,
+    prototypes: dict | None = None,
+    threads: dict | None = None,
+    check_overlap: bool = False,
+    where: str = "assembly",
+    fine_ratio: float = None,
 ) -> AssemblyData:
     """Derive the relational model from part meshes in assembled pose (module notes).
 
@@ -377,6 +456,16 @@ def extract_assembly(
     spacing : sample spacing, m (default: 1/``SPACING_DIVISOR`` of the median part size)
     rng : generator of the surface samples (default seeded 0: the result is repeatable)
     types : id -> component type (default: from the id, ``screws.part_type``)
+    prototypes : id -> ``(key, matrix, sampler)`` for parts placed several times (a STEP
+        assembly): ``sampler(spacing, rng, fine)`` returns the part's ``PartSurface`` in
+        its own frame, drawn once per ``key`` and moved by the (4, 4) ``matrix``; a pair
+        of instances in the same relative placement as one already analysed reuses its
+        features (identical instances cost almost nothing)
+    threads : id -> thread designation (``M6``), written on the part's screwed features
+    fine_ratio : curved faces sampled this much finer (default ``FINE_RATIO``; exact
+        B-rep normals need less)
+    check_overlap : stop (InputError naming ``where``, the pair and the depth) when two
+        closed parts interpenetrate deeper than ``OVERLAP_REL`` x L (:func:`overlap_depth`)
     """
     rng = rng if rng is not None else np.random.default_rng(0)
     ids = sorted(meshes)
@@ -386,13 +475,21 @@ def extract_assembly(
     tol = scaled_tolerances(tol, scale, clearance)
     if spacing is None:
         spacing = scale / SPACING_DIVISOR
-    fine = spacing / FINE_RATIO
+    fine = spacing / (FINE_RATIO if fine_ratio is None else fine_ratio)
     gap = tol.radial_clearance + 2 * tol.distance
     pairs = broad_phase(bounds, gap)
     surf = {}
     used = sorted({i for p in pairs for i in p})
+    protos: dict = {}
     for i in used:
-        surf[ids[i]] = sample_part(meshes[ids[i]], spacing, rng, fine=fine)
+        cid = ids[i]
+        if prototypes and cid in prototypes:
+            key, mat, sampler = prototypes[cid]
+            if key not in protos:
+                protos[key] = sampler(spacing, rng, fine)
+            surf[cid] = moved_surface(protos[key], mat)
+        else:
+            surf[cid] = sample_part(meshes[cid], spacing, rng, fine=fine)
     # the smaller part of a pair is ``a``: volume of the principal box (pose-invariant)
     vol = {i: float(np.prod(np.maximum(sizes[i], 1e-12 * scale))) for i in ids}
     components = [{"id": i, "type": (types or {}).get(i) or part_type(i)} for i in ids]
@@ -400,16 +497,38 @@ def extract_assembly(
         if mesh_paths and c["id"] in mesh_paths:
             c["mesh"] = mesh_paths[c["id"]]
     connections = []
+    memo: dict = {}
     for i, j in pairs:
         a, b = ids[i], ids[j]
         if (round(vol[b] / scale**3, 9), b) < (round(vol[a] / scale**3, 9), a):
             a, b = b, a
-        feats = pair_features(surf[a], surf[b], tol, contact_gap=CONTACT_GAP_REL * scale)
+        key = _pair_key(prototypes, a, b, scale)
+        if check_overlap and (key is None or key not in memo):
+            depth, at = overlap_depth(surf[a], meshes[b], surf[b], meshes[a])
+            if depth > OVERLAP_REL * scale:
+                from maintplan_cli.errors import InputError
+
+                raise InputError(
+                    f"{where}: parts {a} and {b} interpenetrate by {depth * 1e3:.3g} mm (near "
+                    f"[{', '.join(f'{x:.4g}' for x in at)}] m); fix the CAD so that they touch without overlapping"
+                )
+        if key is not None and key in memo:
+            feats = _feature_moved(memo[key], prototypes[a][1])
+        else:
+            feats = pair_features(surf[a], surf[b], tol, contact_gap=CONTACT_GAP_REL * scale)
+            if key is not None:
+                memo[key] = _feature_moved(feats, np.linalg.inv(prototypes[a][1]))
         if feats:
             connections.append({"a": a, "b": b, "features": feats})
     merge_directions(connections)
     merge_axes(connections, dist=tol.radial_clearance * 2.5)
     mark_screwed(components, connections, meshes)
+    for con in connections:
+        for f in con["features"]:
+            if f["ssr"] == "screwed" and threads:
+                t = threads.get(con["a"]) or threads.get(con["b"])
+                if t:
+                    f["thread"] = t
     return AssemblyData.model_validate(
         {"name": name, "unit_to_m": unit_to_m, "components": components, "connections": connections}
     )

@@ -80,16 +80,25 @@ def load_model(
     p = Path(path)
     if p.is_dir():
         return load_mesh_folder(p, unit=unit, warn=warn, tol=tol, rng=rng, clearance=clearance)
+    if p.suffix.lower() in (".step", ".stp"):
+        from maintplan_cli.geometry.meshes import STEP_FIX, step_supported
+
+        if not step_supported():
+            raise InputError(f"{p}: reading STEP needs OpenCASCADE: {STEP_FIX}")
+        from maintplan_cli.cad.model import load_step
+
+        return load_step(p, unit=unit, warn=warn, tol=tol, rng=rng, clearance=clearance)
     art = read_artifact(p, Assembly)
     files = [p]
     for i, c in enumerate(art.data.components):
         if c.mesh is None:
             continue
-        if not (p.parent / c.mesh).is_file():
+        if not (p.parent / c.mesh.split("#", 1)[0]).is_file():
             raise InputError(
                 f"{p}: components[{i}].mesh: {c.mesh} not found next to the model (fix the path or remove mesh:)"
             )
-        files.append(p.parent / c.mesh)
+        files.append(p.parent / c.mesh.split("#", 1)[0])
+    files = list(dict.fromkeys(files))
     return LoadedModel(assembly=art.data, base_dir=p.parent, input_files=files)
 
 

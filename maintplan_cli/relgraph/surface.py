@@ -37,6 +37,7 @@ class PartSurface:
     spacing : the coarsest spacing, m (search radii)
     bounds : (2, 3) float, axis-aligned bounding box (a prefilter only)
     centre : (3,) float, area-weighted centroid of the surface, m
+    exact_curved : ``on_curved`` is exact (from a B-rep), not inferred from a mesh
     """
 
     points: np.ndarray
@@ -47,6 +48,7 @@ class PartSurface:
     spacing: float
     bounds: np.ndarray
     centre: np.ndarray = None
+    exact_curved: bool = False
     _tree: object = None
     _tree6: object = None
 
@@ -97,23 +99,41 @@ def _sample_faces(mesh, faces: np.ndarray, count: int, rng: np.random.Generator)
     u[flip], v[flip] = 1.0 - u[flip], 1.0 - v[flip]
     tri = np.asarray(mesh.triangles)[face]
     pts = tri[:, 0] + u[:, None] * (tri[:, 1] - tri[:, 0]) + v[:, None] * (tri[:, 2] - tri[:, 0])
-    return pts, np.asarray(mesh.face_normals)[face]
+    return pts, np.asarray(mesh.face_normals)[face], face
 
 
-def sample_part(mesh, spacing: float, rng: np.random.Generator, fine: float | None = None) -> PartSurface:
+def sample_part(
+    mesh, spacing: float, rng: np.random.Generator, fine: float | None = None, *, curved=None, exact=None,
+    max_samples: int = MAX_SAMPLES,
+) -> PartSurface:
     """Area-weighted random surface samples: ``spacing`` (m) apart on flat faces and
-    ``fine`` apart on curved ones (default: the same)."""
+    ``fine`` apart on curved ones (default: the same).
+
+    Parameters
+    ----------
+    curved : (f,) bool per triangle, the triangle lies on a curved surface (default:
+        from the dihedral angles, :func:`curved_faces`; a B-rep knows it exactly)
+    exact : callable ``(triangle indices, points, triangle normals) -> normals``: the
+        exact surface normals at the samples (a B-rep's planes, cylinders and cones),
+        in place of the triangles' normals
+    max_samples : cap on the samples (spacings grow alike beyond it)
+
+    With ``curved`` given the flags are exact (``PartSurface.exact_curved``).
+    """
     fine = spacing if fine is None else min(fine, spacing)
     areas = np.asarray(mesh.area_faces, dtype=np.float64)
-    curved = curved_faces(mesh)
+    curved_given = curved is not None
+    curved = curved_faces(mesh) if curved is None else np.asarray(curved, dtype=bool)
     groups = [(np.flatnonzero(~curved), spacing, False), (np.flatnonzero(curved), fine, True)]
     groups = [(f, h, c) for f, h, c in groups if len(f) and areas[f].sum() > 0]
     want = [areas[f].sum() / h**2 for f, h, _ in groups]
-    scale = max(1.0, sum(want) / MAX_SAMPLES)  # beyond the cap every spacing grows alike
+    scale = max(1.0, sum(want) / max_samples)  # beyond the cap every spacing grows alike
     pts, nrm, area, local, flag = [], [], [], [], []
     for (f, _h, c), w in zip(groups, want):
         count = int(max(16, math.ceil(w / scale)))
-        p, n = _sample_faces(mesh, f, count, rng)
+        p, n, tri = _sample_faces(mesh, f, count, rng)
+        if exact is not None:
+            n = exact(tri, p, n)
         a = areas[f].sum() / count
         pts.append(p)
         nrm.append(n)
@@ -130,6 +150,7 @@ def sample_part(mesh, spacing: float, rng: np.random.Generator, fine: float | No
         spacing=float(local_all.max()),
         bounds=np.asarray(mesh.bounds, dtype=np.float64),
         centre=_area_centroid(mesh),
+        exact_curved=curved_given,
     )
 
 
