@@ -6,7 +6,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 OUT ?= demo_out
 
-.PHONY: install demo test lint bench schemas grammar paper clean
+.PHONY: install demo test lint bench schemas grammar paper clean corpus
 
 # the install compiles every numba kernel once (maintplan warmup: one family per process, a
 # few minutes of CPU on a fresh machine), so no command compiles during a user's planning
@@ -66,7 +66,16 @@ lint: $(STAMP)
 
 # the kernels compile once, one family per process, before the test workers start: left to
 # them, each worker compiled the same planners again (a cold run: 115-120 s of compilation each)
-test: $(STAMP) lint
+# the STEP corpus (sample_assemblies/cad_corpus): generated with build123d + bd_warehouse,
+# not committed; tests and the bench read it from here (and build it when it is missing)
+CORPUS := .cache/corpus
+$(CORPUS)/.built: $(STAMP) sample_assemblies/cad_corpus/build_corpus.py
+	$(BIN)/python sample_assemblies/cad_corpus/build_corpus.py $(CORPUS) --bad
+	$(BIN)/python sample_assemblies/cad_corpus/build_corpus.py $(CORPUS) --only flange_joint --screws 25
+	@touch $@
+corpus: $(CORPUS)/.built
+
+test: $(STAMP) lint corpus
 	$(BIN)/maintplan warmup
 	$(BIN)/python -m pytest -n auto --durations=15
 

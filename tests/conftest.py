@@ -23,3 +23,23 @@ def shared_data() -> Path:
 @pytest.fixture
 def samples() -> Path:
     return SAMPLES
+
+
+CORPUS = REPO / ".cache" / "corpus"
+
+
+@pytest.fixture(scope="session")
+def corpus() -> Path:
+    """The generated STEP corpus (``make corpus``); built here when it is missing."""
+    if not (CORPUS / ".built").is_file():
+        pytest.importorskip("build123d", reason="the corpus extra (build123d, bd_warehouse) is not installed")
+        import importlib.util
+
+        spec = importlib.util.spec_from_file_location("build_corpus", SAMPLES / "cad_corpus" / "build_corpus.py")
+        mod = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(mod)
+        mod.build(CORPUS)
+        mod.bad_inputs(CORPUS)
+        mod.build(CORPUS, ["flange_joint"], screws=25)
+        (CORPUS / ".built").touch()
+    return CORPUS

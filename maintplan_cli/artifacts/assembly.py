@@ -29,6 +29,8 @@ class Feature(Strict):
     extent: float | None = Field(default=None, ge=0, description="length of a line/cylinder or size of a plane, m")
     blind: bool = Field(default=False, description="the hole or shoulder stops one way: only +e is free")
     thread: str | None = Field(default=None, description="thread designation for screwed features, e.g. M4")
+    clearance: float | None = Field(default=None, ge=0, description="radial clearance of a concentric fit "
+                                    "(a screw in its clearance hole), m")
 
     @field_validator("origin", "axis")
     @classmethod

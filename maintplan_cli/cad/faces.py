@@ -147,7 +147,7 @@ def nearest_iso(diameter_m: float) -> str:
     return f"M{best:g}"
 
 
-def fastener_kind(faces: list[BrepFace], size: np.ndarray, name: str = "") -> tuple[str, str | None]:
+def fastener_kind(faces: list[BrepFace], size: np.ndarray, name: str = "", vertices=None) -> tuple[str, str | None]:
     """(``screw`` | ``nut`` | ``part``, thread) from a part's B-rep (module notes).
 
     Parameters
@@ -155,6 +155,7 @@ def fastener_kind(faces: list[BrepFace], size: np.ndarray, name: str = "") -> tu
     faces : the part's faces
     size : (3,) principal extents, largest first, m
     name : product name (for an ISO designation, which also tells the thread)
+    vertices : (n, 3) the part's tessellation, m (its extents along and across the axis)
     """
     cyl = [f for f in faces if f.kind in (CYLINDER, CONE)]
     if not cyl:
@@ -185,8 +186,18 @@ def fastener_kind(faces: list[BrepFace], size: np.ndarray, name: str = "") -> tu
     threaded = thread is not None or helical_area >= 0.05 * total
     if not threaded:
         return "part", None
-    if revolution >= 0.6 and length >= 1.5 * 2 * r_small and width > 2.2 * r_small and length > width:
+    if vertices is not None:
+        rel = np.asarray(vertices) - p
+        t = rel @ a
+        axial = float(np.ptp(t))
+        across = 2.0 * float(np.max(np.linalg.norm(rel - np.outer(t, a), axis=1)))
+    else:
+        axial, across = length, width
+    # a screw: longer along its axis than across its head, the head wider than the shank
+    if revolution >= 0.6 and axial >= 1.5 * 2 * r_small and across > 2.2 * r_small and axial >= 0.9 * across:
         return "screw", thread or nearest_iso(2 * r_small)
+    if axial < 0.3 * across:  # a washer, a disc
+        return "part", None
     # a nut: short along its axis, a bore on the axis with planes (hex flats) around
     bore = [f for f in members if f.kind == CYLINDER and f.radius == radii[0]]
     flats = [f for f in faces if f.kind == PLANE and abs(float(f.axis @ a)) < 1e-6]

@@ -15,13 +15,13 @@ the one STEP file feeds every later stage (mp-plan's sweeps, voxelize, the repor
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
 
 from maintplan_cli.errors import InputError
-
 
 #: exact normals need no oversampling of curved faces, and fewer samples per part
 STEP_FINE_RATIO = 1.5
@@ -38,14 +38,14 @@ def load_step(
     clearance: float | None = None,
 ):
     """A ``relgraph.io.LoadedModel`` from a STEP assembly (module notes)."""
+    import trimesh
+
     from maintplan_cli.cad.faces import curved_triangles, exact_normal_fn, fastener_kind, part_faces
     from maintplan_cli.cad.step import read_step
     from maintplan_cli.geometry.tol import DEFAULT
     from maintplan_cli.geometry.units import check_sizes, check_unit_option, resolve_unit
     from maintplan_cli.relgraph.contacts import REF_SIZE, assembly_scale, extract_assembly
     from maintplan_cli.relgraph.io import LoadedModel
-    import trimesh
-
     from maintplan_cli.relgraph.surface import part_size, sample_part
 
     check_unit_option(unit)
@@ -63,7 +63,7 @@ def load_step(
         mesh.merge_vertices()
         faces = part_faces(part.shape)
         size = part_size(mesh)
-        kind, thread = fastener_kind(faces, size, part.name)
+        kind, thread = fastener_kind(faces, size, part.name, vertices=mesh.vertices)
         info[key] = (mesh, face, faces, kind, thread)
     meshes, types, threads, protos = {}, {}, {}, {}
     for inst in asm.instances:
@@ -102,7 +102,8 @@ def load_step(
         fine_ratio=STEP_FINE_RATIO,
         where=str(p),
     )
-    model = _clearance_fits(model, asm, info, threads)
+    model = _exact_axes(model, asm, info)
+    model, _widest = _clearance_fits(model, asm, info, threads)
     attrs = {i.id: {"part": asm.parts[i.part].name, "path": "/".join(x for x in i.path if x)} for i in asm.instances}
     comps = [c.model_copy(update={"attributes": {**c.attributes, **attrs[c.id]}}) for c in model.components]
     model = model.model_copy(update={"components": comps})
@@ -143,6 +144,8 @@ def _clearance_fits(model, asm, info, threads):
     ``CLEARANCE_FIT`` x the nominal radius and overlapping it along the axis, holds the
     fastener with a clearance: a ``concentric`` feature, as the paper's valve screws have
     in the valve's holes.
+
+    Returns the model and the widest radial gap of these fits as modelled, m.
     """
     from maintplan_cli.relgraph.surface import unit
 
@@ -155,6 +158,7 @@ def _clearance_fits(model, asm, info, threads):
 
     cons = {frozenset((c.a, c.b)): c for c in model.connections}
     extra = []
+    widest = 0.0
     boxes = {c.id: None for c in model.components}
     lo_hi = {}
     for cid in boxes:
@@ -168,7 +172,7 @@ def _clearance_fits(model, asm, info, threads):
         for oid in boxes:
             if oid == sid or np.any(lo_hi[oid][0] > lo_hi[sid][1]) or np.any(lo_hi[oid][1] < lo_hi[sid][0]):
                 continue
-            for a, p, _r, lo, hi in mine:
+            for a, p, r_mine, lo, hi in mine:
                 for b, q, rb, lob, hib in world(oid):
                     if not (nominal * 0.9999 <= rb <= CLEARANCE_FIT * nominal) or abs(abs(float(a @ b)) - 1) > 1e-9:
                         continue
@@ -191,10 +195,12 @@ def _clearance_fits(model, asm, info, threads):
                     away = 0.5 * (lo_hi[sid][0] + lo_hi[sid][1]) - 0.5 * (lo_hi[oid][0] + lo_hi[oid][1])
                     e = unit(a if float(a @ away) >= 0 else -a)
                     feat = {"ssr": "concentric", "fg": "line", "origin": [float(x) for x in origin],
-                            "axis": [float(x) for x in e], "radius": float(rb), "extent": float(top - bot)}
+                            "axis": [float(x) for x in e], "radius": float(rb), "extent": float(top - bot),
+                            "clearance": float(rb - r_mine)}
                     extra.append((sid, oid, feat))
+                    widest = max(widest, float(rb - r_mine))
     if not extra:
-        return model
+        return model, widest
     from maintplan_cli.artifacts.assembly import Connection, Feature
 
     conns = list(model.connections)
@@ -209,6 +215,43 @@ def _clearance_fits(model, asm, info, threads):
         if con.a != sid:  # features are written for ``a``: the other end leaves along -e
             feat = {**feat, "axis": [-x for x in feat["axis"]]}
         conns[k] = con.model_copy(update={"features": [*con.features, Feature(**feat)]})
+    return model.model_copy(update={"connections": conns}), widest
+
+
+def _exact_axes(model, asm, info):
+    """Concentric and screwed features moved onto the exact axis of a B-rep cylinder or
+    cone of either part that they fit (within 1 deg and 5 % of the radius): the samples'
+    fit carries the tessellation's error, the B-rep does not."""
+    inst = {i.id: i for i in asm.instances}
+    axes = {}
+    for cid, i in inst.items():
+        M = i.matrix
+        axes[cid] = [(M[:3, :3] @ f.axis, M[:3, :3] @ f.point + M[:3, 3], f.radius)
+                     for f in info[i.part][2] if f.kind in ("cylinder", "cone")]
+    cos_t = math.cos(math.radians(1.0))
+    conns = []
+    for con in model.connections:
+        feats = []
+        for f in con.features:
+            if f.ssr in ("concentric", "screwed"):
+                e = np.asarray(f.axis) / np.linalg.norm(f.axis)
+                o = np.asarray(f.origin)
+                r = f.radius or 0.0
+                best = None
+                for a, p, ra in axes[con.a] + axes[con.b]:
+                    c = float(a @ e)
+                    if abs(c) < cos_t:
+                        continue
+                    off = o - p
+                    d = float(np.linalg.norm(off - (off @ a) * a))
+                    if d <= 0.05 * max(r, ra, 1e-9) and (best is None or d < best[0]):
+                        best = (d, a if c > 0 else -a, p)
+                if best is not None:
+                    _, a, p = best
+                    o2 = p + a * float((o - p) @ a)
+                    f = f.model_copy(update={"axis": [float(x) for x in a], "origin": [float(x) for x in o2]})
+            feats.append(f)
+        conns.append(con.model_copy(update={"features": feats}))
     return model.model_copy(update={"connections": conns})
 
 

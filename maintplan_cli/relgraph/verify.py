@@ -112,8 +112,22 @@ def verify_relation_graph(
     erosion = EROSION * scale
     if clearance is None:
         clearance = tol.radial_clearance * scale
+    # per component: the move must cross its widest clearance fit at MARGIN off an axis,
+    # and stay under half its thinnest extent (fcl tests surfaces: a thin part moved
+    # further than its thickness into a face no longer crosses it)
+    fits: dict[str, float] = {}
+    for con in data.assembly.connections:
+        for f in con.features:
+            if f.ssr == "concentric" and f.clearance is not None:
+                for end in (con.a, con.b):
+                    fits[end] = max(fits.get(end, 0.0), f.clearance)
+    need = {cid: 1.5 * (max(clearance, fits.get(cid, 0.0)) + erosion) / math.sin(MARGIN) for cid in present}
     if delta is None:
-        delta = max(DELTA * scale, 1.5 * (clearance + erosion) / math.sin(MARGIN))
+        move = {cid: max(DELTA * scale, need[cid]) for cid in present}
+        cap = {cid: 0.45 * float(part_size(meshes[cid])[2]) for cid in present}
+        move = {cid: min(move[cid], cap[cid]) if cap[cid] > 0 else move[cid] for cid in present}
+    else:
+        move = {cid: delta for cid in present}
     screw_axes: dict[str, list[np.ndarray]] = {}
     for con in data.assembly.connections:
         for f in con.features:
@@ -147,6 +161,10 @@ def verify_relation_graph(
             return bool(cdata.result.is_collision)
 
         c = cons[cid]
+        delta_c = move[cid]
+        # shorter than the clearance needs: a forbidden direction may move freely within
+        # the play, so only allowed directions are judged
+        judge_forbidden = delta_c >= need[cid] * (1 - 1e-9)
         own_rays = [np.array(r) for r in data.components[[x.id for x in data.components].index(cid)].space.extreme_rays]
         test = np.concatenate([AXIS_RAYS, np.array(own_rays).reshape(-1, 3), pick])
         strict = membership(c, test, tol)
@@ -161,19 +179,20 @@ def verify_relation_graph(
             if not judged[k]:
                 continue  # too close to the boundary, or along a thread
             n_tested += 1
-            collide = start_hit or hits(d * delta)
+            collide = start_hit or hits(d * delta_c)
             if k < 6 and not collide:
                 free_axes.append(AXES[k])
             if strict[k] and collide:
                 allowed_colliding += 1
-            elif not strict[k] and not collide:
+            elif not strict[k] and not collide and judge_forbidden:
                 forbidden_free += 1
             if strict[k] and not collide and k >= 6:
-                steps = np.linspace(2 * delta, reach, FAR_STEPS)
+                steps = np.linspace(2 * delta_c, reach, FAR_STEPS)
                 if any(hits(d * s) for s in steps):
                     blocked_far += 1
         model_axes = [a for a, m, j in zip(AXES, strict[:6], judged[:6]) if m and j]
-        ok = allowed_colliding == 0 and forbidden_free == 0 and model_axes == free_axes
+        same_axes = model_axes == free_axes if judge_forbidden else set(model_axes) <= set(free_axes)
+        ok = allowed_colliding == 0 and forbidden_free == 0 and same_axes
         out.append(
             VerifyComponent(
                 id=cid,

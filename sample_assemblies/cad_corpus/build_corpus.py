@@ -277,6 +277,29 @@ def valve_block():
     return Compound(children=parts, label="valve_block")
 
 
+def bad_inputs(out_dir: Path) -> list[Path]:
+    """Small broken STEP files for the bad-input tests: interpenetrating parts, a part
+    kilometres long (a wrong unit), a file with a face but no solid."""
+    from build123d import Align, Box, Compound, Pos, Rectangle, export_step
+
+    z0 = (Align.CENTER, Align.CENTER, Align.MIN)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    a = _solid(Box(40, 40, 10, align=z0), "plate")
+    b = _solid(Pos(5, 0, 8) * Box(10, 10, 10, align=z0), "block")  # 2 mm into the plate
+    cases = {
+        "overlap.step": Compound(children=[a, b], label="overlap"),
+        "kilometres.step": Compound(children=[_solid(Box(2e6, 40, 10, align=z0), "beam"),
+                                              _solid(Pos(0, 0, 10) * Box(40, 40, 10, align=z0), "cap")],
+                                    label="kilometres"),
+        "no_solid.step": Compound(children=[_solid(Rectangle(40, 40).faces()[0], "sheet")], label="no_solid"),
+    }
+    written = []
+    for name, shape in cases.items():
+        export_step(shape, str(out_dir / name))
+        written.append(out_dir / name)
+    return written
+
+
 BUILDERS = {"flange_joint": flange_joint, "gearbox_cover": gearbox_cover, "motor_bracket": motor_bracket,
             "valve_block": valve_block}
 
@@ -303,9 +326,13 @@ def main(argv=None) -> int:
     ap.add_argument("out_dir", type=Path)
     ap.add_argument("--only", action="append", choices=sorted(BUILDERS))
     ap.add_argument("--screws", type=int, default=None, help="flange joint with this many screw sets")
+    ap.add_argument("--bad", action="store_true", help="also write the bad-input files")
     args = ap.parse_args(argv)
     for p in build(args.out_dir, args.only, args.screws):
         print(p)
+    if args.bad:
+        for p in bad_inputs(args.out_dir):
+            print(p)
     return 0
 
 
