@@ -1,8 +1,9 @@
 """Compare the artifacts of two run folders, byte for byte apart from ``timing``.
 
 ``python -m tests.pipeline.artifact_diff A B`` prints one line per difference and exits
-1 when there is any. JSON/YAML artifacts are compared as their text with the top-level
-``timing`` object removed (the only part allowed to differ between two runs); other
+1 when there is any. JSON artifacts are compared as their text with the top-level
+``timing`` object removed (the only part allowed to differ between two runs), and the
+recorded hashes of upstream artifacts of the run taken without their timing; other
 files (program.mpl, scene.glb) byte for byte. ``report.html`` shows stage times and is
 compared with every number in its timing columns masked. Logs and the run manifest are
 the run's bookkeeping, not artifacts, and are left out.
@@ -10,6 +11,7 @@ the run's bookkeeping, not artifacts, and are left out.
 
 from __future__ import annotations
 
+import hashlib
 import json
 import re
 import sys
@@ -18,11 +20,22 @@ from pathlib import Path
 SKIP = {".maintplan-run.json", ".maintplan-run.json.lock"}
 
 
-def without_timing(text: str) -> str:
-    """An artifact's JSON text with its top-level ``timing`` emptied (the rest untouched)."""
+def without_timing(text: str, folder: Path | None = None) -> str:
+    """An artifact's JSON text with its top-level ``timing`` emptied (the rest untouched).
+
+    With ``folder`` (where the artifact lies), the recorded sha256 of an input that is
+    itself a JSON artifact of that folder is replaced by the hash of that input without
+    its timing: an upstream artifact's timing changes its bytes, and so its hash, on
+    every run, while everything else about it may be the same.
+    """
     doc = json.loads(text)
     if isinstance(doc, dict) and "timing" in doc:
         doc["timing"] = {}
+    if folder is not None and isinstance(doc, dict):
+        for ref in doc.get("inputs") or []:
+            up = (folder / str(ref.get("path", ""))).resolve()
+            if up.parent == folder.resolve() and up.suffix == ".json" and up.is_file():
+                ref["sha256"] = "timing-free:" + hashlib.sha256(without_timing(up.read_text(), folder).encode()).hexdigest()
     return json.dumps(doc, sort_keys=False, indent=2)
 
 
@@ -47,7 +60,7 @@ def differences(a: Path, b: Path) -> list[str]:
         if ba == bb:
             continue
         if name.endswith(".json"):
-            ta, tb = without_timing(ba.decode()), without_timing(bb.decode())
+            ta, tb = without_timing(ba.decode(), a), without_timing(bb.decode(), b)
             if ta == tb:
                 continue
             la, lb = ta.splitlines(), tb.splitlines()
