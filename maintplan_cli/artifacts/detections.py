@@ -294,11 +294,6 @@ def parse_frames(doc: Any, where: str) -> FrameColumns:
     return FrameColumns._build(times, frame, comp, P, has, X, Q, visible)
 
 
-def check_frames(doc: Any, where: str) -> None:
-    """Raise ArtifactError naming frame and component on bad frames (see :func:`parse_frames`)."""
-    parse_frames(doc, where)
-
-
 def _load(path: str | Path, fmt: str | None):
     from maintplan_cli.artifacts.io import _check_envelope, display, format_of, load_document
 

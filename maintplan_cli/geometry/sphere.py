@@ -64,15 +64,6 @@ def marsaglia_sphere(n: int, rng: np.random.Generator) -> np.ndarray:
     return out
 
 
-def normalize_rows(v: np.ndarray) -> np.ndarray:
-    """Unit rows of ``v`` (k, 3); rows of zero length raise ValueError."""
-    v = np.asarray(v, dtype=np.float64).reshape(-1, 3)
-    norm = np.linalg.norm(v, axis=1)
-    if np.any(norm <= 0) or not np.all(np.isfinite(norm)):
-        raise ValueError("zero or non-finite direction")
-    return v / norm[:, None]
-
-
 def ray_keys(rays: np.ndarray) -> np.ndarray:
     """Rounded copies of unit ``rays`` (k, 3) used as exact-equality keys (``-0.0`` folded to 0)."""
     return np.round(np.asarray(rays, dtype=np.float64), RAY_DECIMALS) + 0.0

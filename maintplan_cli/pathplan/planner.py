@@ -34,6 +34,7 @@ class PlanOptions:
     self_collision: bool = True
     smooth: bool = True
     orientation: bool = False  # hold the start TCP orientation in Cartesian arm planning
+    seed: int = 0  # the request's --seed: IK restarts, and the planners' generator when none is passed
 
 
 @dataclass
@@ -94,7 +95,7 @@ def resolve_state(robot, pmap, value, which: str, *, q_hint=None, options: PlanO
                                      self_collision=options.self_collision if options else True)
     free = cc.check(q[None])[0]
     if not free and branches and T is not None:
-        alt = _free_branch(robot, T, cc, q, orientation=v.size == 7)
+        alt = _free_branch(robot, T, cc, q, orientation=v.size == 7, seed=options.seed if options else 0)
         if alt is not None:  # (checked free by _free_branch)
             q, tcp, free = alt, robot.fk(alt)[0, :3, 3], True
     if not free:
@@ -108,12 +109,12 @@ def resolve_state(robot, pmap, value, which: str, *, q_hint=None, options: PlanO
     return tcp, q
 
 
-def _free_branch(robot, T, cc, q_near, *, orientation: bool):
+def _free_branch(robot, T, cc, q_near, *, orientation: bool, seed: int):
     """The collision-free IK solution of pose T nearest to ``q_near`` (joint distance weighted
-    by the joints' lever arms, so metres of robot motion) among seeded restarts (a fixed
-    generator: the same answer every run), or None. The nearest, not the first: a distant
-    branch would make the arm's change of branch at the start a large sweep."""
-    seeds = np.random.default_rng(0).uniform(robot.limits[:, 0], robot.limits[:, 1], (IK_SEEDS, robot.dof))
+    by the joints' lever arms, so metres of robot motion) among restarts drawn from ``seed``
+    (the request's: the same answer every run with it), or None. The nearest, not the first:
+    a distant branch would make the arm's change of branch at the start a large sweep."""
+    seeds = np.random.default_rng(seed).uniform(robot.limits[:, 0], robot.limits[:, 1], (IK_SEEDS, robot.dof))
     sols = []
     for s in seeds:
         try:
@@ -167,7 +168,7 @@ def plan_path(pmap, robot, start, goal, options: PlanOptions | None = None, rng:
     from maintplan_cli.pathplan.metrics import raw_and_smoothed
 
     o = options or PlanOptions()
-    rng = rng if rng is not None else np.random.default_rng(0)
+    rng = rng if rng is not None else np.random.default_rng(o.seed)
     if o.planner not in PLANNERS:
         raise UsageError(f"--planner {o.planner}: use one of {', '.join(PLANNERS)}")
     if o.space not in ("cartesian", "joint"):

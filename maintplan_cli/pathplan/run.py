@@ -87,7 +87,7 @@ def run_pathplan(req: PathplanRequest, log: Log = SILENT) -> StageResult:
     limit = resolve(req.time_limit, req.no_time_limit)
     opts = PlanOptions(planner=req.planner, step=req.step, space=req.space,
                        time_limit=math.inf if limit is None else limit,
-                       goal_bias=req.goal_bias, smooth=req.smooth)
+                       goal_bias=req.goal_bias, smooth=req.smooth, seed=req.seed)
     rng = np.random.default_rng(req.seed)
     inputs = [req.map, req.scene, req.queries, req.sequence]
     roles = ["map", "scene", "queries", "sequence"]

@@ -11,7 +11,6 @@ the page loads nothing from anywhere else and runs no script.
 from __future__ import annotations
 
 import html
-from pathlib import Path
 from typing import Any
 
 from maintplan_cli.pipeline import report_figures as figs
@@ -310,7 +309,3 @@ def write_outputs(ctx: RunContext, *, html: bool = True, glb: bool = True) -> di
         atomic_write_bytes(ctx.outdir / "scene.glb", payload)
         counts["glb_nodes"] = n
     return counts
-
-
-def report_path(outdir: Path) -> Path:
-    return outdir / "report.html"

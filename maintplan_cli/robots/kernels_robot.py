@@ -374,36 +374,6 @@ def motion_bound(qa, qb, M):
 
 
 @njit(cache=True)
-def advance_margin(q, M, E, F, P, C):
-    """How far (m of robot motion) every robot point may move from q with the motion
-    certainly valid: min(env clearance beyond radius - sqrt(3) res, self-pair gap / 2).
-
-    The distance field is 1-Lipschitz up to the voxel discretisation (sqrt(3) res), and
-    a pair's gap shrinks at most twice as fast as either sphere moves. <= 0: no
-    certificate (q may still be valid through stage 2).
-    """
-    if M[14][0] == 0.0:
-        return clearance_at(q[0], q[1], q[2], E) - M[8][0] - 1.7321 * E[3][0]
-    fk_frames(q, M, F, P)
-    sphere_centres(M, F, C)
-    srad = M[8]
-    m = 1e300
-    for k in range(C.shape[0]):
-        c = clearance_at(C[k, 0], C[k, 1], C[k, 2], E) - srad[k]
-        if c < m:
-            m = c
-    m -= 1.7321 * E[3][0]
-    pairs = M[9]
-    for p in range(pairs.shape[0]):
-        a, b = pairs[p, 0], pairs[p, 1]
-        d = np.sqrt((C[a, 0] - C[b, 0]) ** 2 + (C[a, 1] - C[b, 1]) ** 2 + (C[a, 2] - C[b, 2]) ** 2)
-        g = 0.5 * (d - srad[a] - srad[b])
-        if g < m:
-            m = g
-    return m
-
-
-@njit(cache=True)
 def advance_dt(q, Lk, M, E, F, P, C):
     """Largest fraction dt of the edge that is certainly valid from q (0: none).
 
