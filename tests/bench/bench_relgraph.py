@@ -4,7 +4,12 @@
   <= 1 ms; the paper's t_pre is 58 ms per component on an i5-6200U);
 * a generated 1,000-component, ~3,000-connection stack, all in (target <= 2 s);
 * growth over 100 / 1,000 / 10,000 components (should be linear: flat per-component);
-* contact extraction from the meshes of a generated 50-part stack (target <= 10 s).
+* contact extraction from the meshes of a generated 50-part stack (target <= 10 s);
+* a ~100-part STEP assembly (the corpus' flange joint with 25 screw sets, 103 parts) to
+  a relation graph, file read and tessellation included (target <= 10 s), beside the
+  6-screw joint: repeated instances cost almost nothing (per-part time falls);
+* pose and unit invariance with all 20 rotations (``tests/relgraph/test_invariance.py``
+  under ``MAINTPLAN_INVARIANCE_ROTATIONS=20``): pass/fail and time.
 
 Run alone: ``python -m tests.bench.run relgraph``. The machine is shared, so min and
 max are printed beside the medians.
@@ -86,6 +91,48 @@ def bench_mesh_extraction(n_parts: int, runs: int) -> dict:
             "cpu_s": CPU[0]}
 
 
+STEP_TARGET_S = 10.0
+
+
+def bench_step(runs: int) -> dict:
+    """STEP file -> relation graph (read, tessellate, contacts, Algorithm 1), in-process."""
+    from maintplan_cli.cad.model import load_step
+    from maintplan_cli.relgraph.sda import build_relation_graph
+
+    corpus = SAMPLES.parent / ".cache" / "corpus"
+    rows = {}
+    for name in ("flange_joint", "flange_joint_25"):
+        path = corpus / f"{name}.step"
+        if not path.is_file():
+            return {"missing": str(path), "hint": "make corpus"}
+        load_step(path)  # warm: OCP's and numba's first-call costs are not the assembly's
+
+        def once(path=path):
+            loaded = load_step(path)
+            return loaded, build_relation_graph(loaded.assembly, n_samples=10_000, rng=np.random.default_rng(0))
+
+        med, lo, hi, (loaded, rg) = _timed(once, runs)
+        n = len(rg.components)
+        rows[name] = {"parts": n, "prototypes": len({c.attributes.get("part") for c in loaded.assembly.components}),
+                      "connections": len(rg.connections), "total_s": med, "min_s": lo, "max_s": hi, "cpu_s": CPU[0],
+                      "per_part_ms": med * 1e3 / n}
+    return rows
+
+
+def bench_invariance() -> dict:
+    """The invariance test with 20 rotations per assembly (a subprocess running pytest)."""
+    import os
+    import subprocess
+    import sys
+
+    env = dict(os.environ, MAINTPLAN_INVARIANCE_ROTATIONS="20")
+    t = time.perf_counter()
+    res = subprocess.run([sys.executable, "-m", "pytest", "tests/relgraph/test_invariance.py", "-q", "-n", "0",
+                          "-p", "no:cacheprovider"], cwd=SAMPLES.parent, env=env, capture_output=True, text=True)
+    tail = (res.stdout.strip().splitlines() or [""])[-1]
+    return {"rotations": 20, "passed": res.returncode == 0, "summary": tail, "wall_s": time.perf_counter() - t}
+
+
 def run(quick: bool = False) -> dict:
     runs = 3 if quick else 7
     samples = bench_samples(runs)
@@ -107,6 +154,18 @@ def run(quick: bool = False) -> dict:
           f"{mesh['cpu_s']:.2f} s CPU (min {mesh['min_s']:.2f}, max {mesh['max_s']:.2f}; target <= {MESH_TARGET_S} s); "
           f"{mesh['connections_found']} connections found, model has {mesh['connections_model']}, "
           f"same pairs: {mesh['same_pairs']}")
+    step = bench_step(1 if quick else 3)
+    if "missing" in step:
+        print(f"\nSTEP: {step['missing']} missing ({step['hint']})")
+    else:
+        for name, r in step.items():
+            print(f"\nSTEP {name}: {r['parts']} parts ({r['prototypes']} distinct), {r['connections']} connections: "
+                  f"{r['total_s']:.2f} s wall, {r['cpu_s']:.2f} s CPU (min {r['min_s']:.2f}, max {r['max_s']:.2f}), "
+                  f"{r['per_part_ms']:.0f} ms/part (target <= {STEP_TARGET_S} s for ~100 parts)")
+    inv = bench_invariance() if not quick else None
+    if inv is not None:
+        print(f"\ninvariance, 20 rotations + unit + scale, 8 assemblies: {'pass' if inv['passed'] else 'FAIL'} "
+              f"({inv['summary']}, {inv['wall_s']:.0f} s)")
     worst = max(r["per_component_ms"] for r in samples.values())
     return {
         "samples": samples,
@@ -116,4 +175,7 @@ def run(quick: bool = False) -> dict:
         "per_component_ok": worst <= PER_COMPONENT_TARGET_MS,
         "stack_1000_ok": big["total_s"] <= STACK_TARGET_S,
         "mesh_50_ok": mesh["total_s"] <= MESH_TARGET_S,
+        "step": step,
+        "step_100_ok": "flange_joint_25" in step and step["flange_joint_25"]["total_s"] <= STEP_TARGET_S,
+        "invariance": inv,
     }
