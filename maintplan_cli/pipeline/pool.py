@@ -5,7 +5,7 @@
 ``multiprocessing`` process with its own pipe; the parent waits on the pipes and the
 process sentinels together, kills a worker whose job exceeds the timeout, records the
 job as failed and starts a fresh worker. Workers come from a ``forkserver`` that has
-imported the CLI and numpy once (``PRELOAD``): a fresh or replacement worker starts in
+imported numpy and the runners of the default stages once (``PRELOAD``): a fresh or replacement worker starts in
 milliseconds, and nothing is forked from the parent, which runs threads (rich's
 progress refresh).
 """
@@ -20,8 +20,7 @@ from collections.abc import Callable, Iterable
 from multiprocessing.connection import wait
 from typing import Any
 
-PRELOAD = ["numpy", "maintplan_cli.cli.main", "maintplan_cli.pipeline.batch", "maintplan_cli.artifacts.relgraph",
-           "maintplan_cli.artifacts.mpset"]
+PRELOAD = ["numpy", "maintplan_cli.pipeline.batch", "maintplan_cli.relgraph.run", "maintplan_cli.mp_plan.run"]
 
 
 # One thread per worker process: the batch is parallel across processes, and BLAS/OpenMP/numba
