@@ -105,8 +105,8 @@ def _pose_matrix(p, where: str) -> np.ndarray:
 
 
 def _obstacle(name: str, shape: dict, T: np.ndarray, where: str):
-    from maintplan_cli.artifacts.scene import SceneMesh
     from maintplan_cli.artifacts.common import Pose
+    from maintplan_cli.artifacts.scene import SceneMesh
 
     pose = Pose.from_matrix(T)
     kind = shape.get("type")
@@ -132,8 +132,8 @@ def _obstacle(name: str, shape: dict, T: np.ndarray, where: str):
 
 
 def _mesh(name: str, m: dict, T: np.ndarray, where: str):
-    from maintplan_cli.artifacts.scene import SceneMesh
     from maintplan_cli.artifacts.common import Pose
+    from maintplan_cli.artifacts.scene import SceneMesh
 
     V = [_vec(v, 3, "xyz", f"{where}.vertices[{i}]") for i, v in enumerate(m.get("vertices") or [])]
     F = []

@@ -22,8 +22,8 @@ def _rot(rng):
 
 def _random_scene(rng, k=6):
     """SceneMesh obstacles (boxes, cylinders, spheres) around the arm, and their fcl twins."""
-    from maintplan_cli.artifacts.scene import SceneMesh
     from maintplan_cli.artifacts.common import Pose
+    from maintplan_cli.artifacts.scene import SceneMesh
 
     out, twins = [], []
     for i in range(k):
@@ -83,8 +83,8 @@ def test_primitive_distances_match_fcl():
 def test_mesh_obstacle_matches_its_primitive():
     """A box given as triangles: outside distances are the box's (the BVH's branch and bound
     finds the nearest triangle)."""
-    from maintplan_cli.artifacts.scene import SceneMesh
     from maintplan_cli.artifacts.common import Pose
+    from maintplan_cli.artifacts.scene import SceneMesh
     from maintplan_cli.robots.obstacles import Obstacles
 
     rng = np.random.default_rng(5)
@@ -145,8 +145,8 @@ def test_arm_validity_matches_fcl_with_yourdfpy_kinematics():
 def test_motion_check_is_continuous():
     """A motion whose end states are free but which sweeps the hand through a thin plate is
     refused; motions accepted among random obstacles stay free at 400 samples each (fcl)."""
-    from maintplan_cli.artifacts.scene import SceneMesh
     from maintplan_cli.artifacts.common import Pose
+    from maintplan_cli.artifacts.scene import SceneMesh
     from maintplan_cli.robots.obstacles import ObstacleChecker, Obstacles
 
     arm = _arm()
