@@ -59,7 +59,7 @@ def solve_sequence_astar(
         return Exact(None, float("inf"), False, 0.0, reason=f"more than {MAX_NODES} nodes")
     predm = pred_masks(problem)
     m = problem.n - 2
-    # at most 2^m * m distinct (set, last) states exist: allocate no more than that
+    # at most 2^m * m distinct (set, last) states exist
     cap = max_states if m > 40 else int(min(max_states, (1 << m) * max(m, 1) + 16))
     kind = HEURISTICS[heuristic]
     path, cost, expanded, generated, stop = K.astar(problem.costs, predm, kind, cap, deadline(time_limit),

@@ -119,27 +119,61 @@ def _pop(hf, hg, hs, size):
 
 
 @njit(cache=True)
+def _hash(mask, last, cap):
+    h = (mask * np.int64(-7046029254386353131)) ^ (last * np.int64(0x9E3779B1))
+    return (h ^ (h >> 29)) & (cap - 1)
+
+
+@njit(cache=True)
+def _rehash(smask, slast, nstates, cap):
+    """The open-addressing table (``cap`` slots, a power of 2) of the first ``nstates`` states."""
+    tm = np.full(cap, -1, dtype=np.int64)
+    for t in range(nstates):
+        h = _hash(smask[t], slast[t], cap)
+        while tm[h] != -1:
+            h = (h + 1) & (cap - 1)
+        tm[h] = t
+    return tm
+
+
+@njit(cache=True)
+def _grown_i(a, n):
+    b = np.empty(n, dtype=np.int64)
+    b[: len(a)] = a
+    return b
+
+
+@njit(cache=True)
+def _grown_f(a, n):
+    b = np.empty(n)
+    b[: len(a)] = a
+    return b
+
+
+@njit(cache=True)
 def astar(c, predm, kind, max_states, deadline, clock_every):
     """A* from ``({0}, 0)`` to ``(all, n-1)``; returns ``(path, cost, expanded, generated, stop)``.
 
     ``path`` is empty unless ``stop`` is STOP_FOUND: STOP_INFEASIBLE (no feasible path),
     STOP_STATES (more than ``max_states`` states) or STOP_TIME (``deadline``, a
     time.perf_counter() value, passed; <= 0 for none; the clock is read every
-    ``clock_every`` expansions).
+    ``clock_every`` expansions). The state arrays, the table and the heap start small and
+    double when full (allocating for ``max_states`` up front took 0.15 s of a 0.01 s limit).
     """
     n = c.shape[0]
     end = n - 1
     sym = np.minimum(c, c.T)
-    cap = 1 << 12
-    while cap < 2 * max_states:
+    scap = min(max_states, 1 << 12)
+    cap = 1 << 13
+    while cap < 2 * scap:
         cap *= 2
     tm = np.full(cap, -1, dtype=np.int64)  # table: state id per slot
-    smask = np.empty(max_states + 1, dtype=np.int64)
-    slast = np.empty(max_states + 1, dtype=np.int64)
-    sg = np.empty(max_states + 1)
-    spar = np.empty(max_states + 1, dtype=np.int64)
-    closed = np.zeros(max_states + 1, dtype=np.bool_)
-    hcap = 4 * max_states + 16
+    smask = np.empty(scap + 1, dtype=np.int64)
+    slast = np.empty(scap + 1, dtype=np.int64)
+    sg = np.empty(scap + 1)
+    spar = np.empty(scap + 1, dtype=np.int64)
+    closed = np.zeros(scap + 1, dtype=np.bool_)
+    hcap = 4 * scap + 16
     hf = np.empty(hcap)
     hg = np.empty(hcap)
     hs = np.empty(hcap, dtype=np.int64)
@@ -181,15 +215,29 @@ def astar(c, predm, kind, max_states, deadline, clock_every):
                 continue
             ng = g + c[last, j]
             nm = mask if j == end else mask | (np.int64(1) << j)
-            h = (nm * np.int64(-7046029254386353131)) ^ (j * np.int64(0x9E3779B1))
-            h = (h ^ (h >> 29)) & (cap - 1)
+            h = _hash(nm, j, cap)
             while tm[h] != -1 and not (smask[tm[h]] == nm and slast[tm[h]] == j):
                 h = (h + 1) & (cap - 1)
             generated += 1
             t = tm[h]
             if t == -1:
-                if nstates >= max_states or hsize >= hcap:
+                if nstates >= max_states:
                     return np.empty(0, dtype=np.int64), np.inf, expanded, generated, STOP_STATES
+                if nstates >= scap:  # the state arrays and the table double
+                    scap = min(2 * scap, max_states)
+                    smask = _grown_i(smask, scap + 1)
+                    slast = _grown_i(slast, scap + 1)
+                    spar = _grown_i(spar, scap + 1)
+                    sg = _grown_f(sg, scap + 1)
+                    cl = np.zeros(scap + 1, dtype=np.bool_)
+                    cl[: len(closed)] = closed
+                    closed = cl
+                    while cap < 2 * scap:
+                        cap *= 2
+                    tm = _rehash(smask, slast, nstates, cap)
+                    h = _hash(nm, j, cap)
+                    while tm[h] != -1:
+                        h = (h + 1) & (cap - 1)
                 t = nstates
                 nstates += 1
                 tm[h] = t
@@ -200,5 +248,10 @@ def astar(c, predm, kind, max_states, deadline, clock_every):
             sg[t] = ng
             spar[t] = s
             closed[t] = False
+            if hsize >= hcap:  # the heap doubles
+                hcap *= 2
+                hf = _grown_f(hf, hcap)
+                hg = _grown_f(hg, hcap)
+                hs = _grown_i(hs, hcap)
             hsize = _push(hf, hg, hs, hsize, ng + heuristic(c, sym, predm, nm, j, n, kind, inr, key), ng, t)
     return np.empty(0, dtype=np.int64), np.inf, expanded, generated, STOP_INFEASIBLE
