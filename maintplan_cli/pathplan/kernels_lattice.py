@@ -45,6 +45,11 @@ _BAD = -2  # a lattice point whose state is invalid
 _DENSE_MAX = 1 << 22  # lattice points for the dense index (16 MB of int32)
 TIE = 1e-6  # g's weight is 1 - TIE: equal f to the deeper node; paths stay within 1e-6 of optimal
 CLOCK_EVERY = 1024  # expansions between two reads of the clock (a read leaves compiled code: ~1 us)
+# an arm's expansion solves IK for each neighbour (50-150 us): 1,024 of them overran a 0.01 s
+# limit by 0.16 s; 16 keep the reads ~1 ms apart at under 0.2 % of the search
+CLOCK_EVERY_ARM = 16
+# (the clock is also read at the first expansion: a time-limited warm-up query, however small,
+# then readies the clock's object-mode block, whose first run took 0.6 s inside a first query)
 
 
 @njit(cache=True)
@@ -166,7 +171,7 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, d
 
     An empty result means no path: the open list ran empty, or ``max_exp`` expansions were
     made, or the ``deadline`` passed (a time.perf_counter() value, <= 0 for none; the clock
-    is read every CLOCK_EVERY expansions). ``out_stats`` (5,) receives [expanded, generated,
+    is read every CLOCK_EVERY expansions, CLOCK_EVERY_ARM for an arm). ``out_stats`` (5,) receives [expanded, generated,
     closest distance to the goal reached (m), success, why it stopped (STOP_*)].
     ``grid``: the dense index (int32, every entry _EMPTY, :func:`dense_size` entries) or
     one entry for the hash table; the entries the search wrote are _EMPTY again on return,
@@ -191,6 +196,7 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, d
     # bound edge_valid uses for one ball) of its ends overlap along it: every point of the
     # edge then lies in one of them. 0.4 -> 0.1 us per neighbour on the reference problems.
     point = M[14][0] == 0.0
+    clock_every = CLOCK_EVERY if point else CLOCK_EVERY_ARM
     rad = M[8][0]
     marg = 1.7321 * E[3][0]
     CL = np.empty(cap)
@@ -253,7 +259,7 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, d
             stop = STOP_FOUND
             break
         expanded += 1
-        if deadline > 0.0 and expanded % CLOCK_EVERY == 0 and past(deadline):
+        if deadline > 0.0 and (expanded == 1 or expanded % clock_every == 0) and past(deadline):
             stop = STOP_TIME
             break
         xi = X[i]

@@ -216,7 +216,8 @@ def plan_path(pmap, robot, start, goal, options: PlanOptions | None = None, rng:
                 "collision-free change of branch at the start was found (try --space joint or --planner birrt, whose "
                 "trees meet in joint space)") if blocked and q_from is qs else ""
         raise NoSolution(f"{o.planner} ({o.step} step) found no path from {_fmt(xs)} to {_fmt(xg)}: {why}; "
-                         f"closest distance reached {stats['closest']:.4f} m after {stats['vertices']} vertices{hint}")
+                         f"closest distance reached {stats['closest']:.4f} m after {stats['vertices']} vertices "
+                         f"and {t_p:.3f} s of search{hint}")
     P = Q if mode == POINT else X
     raw_tcp = np.asarray(P, float) if mode != JOINT else robot.fk(Q)[:, :3, 3]
     t1 = time.perf_counter()

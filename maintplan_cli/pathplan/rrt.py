@@ -86,6 +86,15 @@ def _branch(tree, i):
     return X[idx], Q[idx]
 
 
+# iterations per kernel call, doubling from the first to the last size: the clock is read
+# between calls, so a call's length bounds the overrun of a time limit. The sizes do not depend
+# on the clock (the random stream, drawn per call, and so the paths stay the same for a seed).
+# A point robot's iteration takes ~1 us (a call's argument checks tens of us); an arm's solves
+# IK, 30-100 us: 4,096 of them overran a 0.01 s limit by 0.1-0.4 s, 64 take 2-6 ms.
+CHUNKS_POINT = (256, 1024)
+CHUNKS_ARM = (16, 64)
+
+
 def search(pm, M, E, mode, robot, xs, qs, xg, qg, *, bidirectional: bool, time_limit: float, goal_bias: float, rng):
     """Returns (planning states (k, D), configurations (k, dof), stats)."""
     dof = len(qs)
@@ -123,7 +132,8 @@ def search(pm, M, E, mode, robot, xs, qs, xg, qg, *, bidirectional: bool, time_l
     kernel = birrt_chunk if bidirectional else rrt_chunk
     if bidirectional:  # the kernel writes the path here when the trees meet
         PX, PQ = np.empty((2 * cap, D)), np.empty((2 * cap, dof))
-    chunk, t0 = 256, time.perf_counter()
+    chunk, chunk_max = CHUNKS_POINT if point else CHUNKS_ARM
+    t0 = time.perf_counter()
     status = 0
     while True:
         U = rng.random((chunk, D + (0 if bidirectional else 1)))
@@ -150,7 +160,7 @@ def search(pm, M, E, mode, robot, xs, qs, xg, qg, *, bidirectional: bool, time_l
             continue
         if time.perf_counter() - t0 > time_limit:
             break
-        chunk = min(chunk * 2, 4096)
+        chunk = min(chunk * 2, chunk_max)
     n_a = int(cnt[0])
     verts = n_a + (int(cnt[1]) if bidirectional else 0)
     if status != 1:

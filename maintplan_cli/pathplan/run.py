@@ -131,6 +131,9 @@ def run_pathplan(req: PathplanRequest, log: Log = SILENT) -> StageResult:
 
     timing = {"t_pre": pm.t_pre}
     _compile_notice(req.planner, progress)
+    from maintplan_cli.warmup import load_planner
+
+    timing["t_load"] = round(load_planner(req.planner), 4)  # (kernels loaded before the first query's clock)
     if req.pairwise:
         return _pairwise(req, pm, robot, mp, placement, seq if req.sequence else None, opts, rng, inputs, roles,
                          params, timing, progress)

@@ -204,7 +204,7 @@ def astar(c, predm, kind, max_states, deadline, clock_every):
                 k -= 1
             return path, g, expanded, generated, STOP_FOUND
         expanded += 1
-        if deadline > 0.0 and expanded % clock_every == 0 and past(deadline):
+        if deadline > 0.0 and (expanded == 1 or expanded % clock_every == 0) and past(deadline):
             return np.empty(0, dtype=np.int64), np.inf, expanded, generated, STOP_TIME
         if mask == full:
             cands = np.array([end], dtype=np.int64)

@@ -248,7 +248,12 @@ def warm_up(solver: str = "auto") -> float:
         solve_sequence_dp(p, incumbent=path, time_limit=1.0, max_states=10)  # overflows: loads layer_bound too
         solve_sequence_dp(p, incumbent=path)
     if solver in _ASTAR:
-        from maintplan_cli.sequence.astar import solve_sequence_astar
+        from maintplan_cli.sequence import kernels_astar as K
+        from maintplan_cli.sequence.astar import HEURISTICS, solve_sequence_astar
+        from maintplan_cli.sequence.dp import pred_masks
 
         solve_sequence_astar(p, heuristic=_ASTAR[solver])
+        # a deadline already past, the clock read at the first expansion: the clock's object-mode
+        # block is made ready here too (its first run took 0.6 s, inside a first time limit)
+        K.astar(p.costs, pred_masks(p), HEURISTICS[_ASTAR[solver]], 64, 1e-9, 1)
     return time.perf_counter() - t

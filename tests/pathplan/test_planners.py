@@ -134,7 +134,8 @@ def test_search_planners_say_why_they_stopped(planner):
     assert exhausted > 3 * CLOCK_EVERY
     with pytest.raises(NoSolution, match=r"the expansion limit \(500\) was reached; .* after 500 vertices"):
         plan_path(closed, robot, START, GOAL, PlanOptions(**{**o, "max_expansions": 500}))
-    with pytest.raises(NoSolution, match=rf"the time limit \(1e-09 s\) was reached; .* after {CLOCK_EVERY} vertices"):
+    # (the clock is read at the first expansion, then every CLOCK_EVERY)
+    with pytest.raises(NoSolution, match=r"the time limit \(1e-09 s\) was reached; .* after 1 vertices"):
         plan_path(closed, robot, START, GOAL, PlanOptions(**{**o, "time_limit": 1e-9}))
 
 
