@@ -122,8 +122,6 @@ def user_errors(quiet: bool = False) -> Iterator[None]:
         text = str(exc).replace("\n", " ")
         label = "no solution" if getattr(exc, "exit_code", 1) == 3 else "error"
         if _CONSOLE is not None or _styled():
-            from rich.markup import escape
-
             # user text may hold [x, y, z]: not markup
             _console().print(f"[red]{label}:[/] {escape(text)}", markup=True, highlight=False, emoji=False)
         else:
@@ -165,10 +163,19 @@ def progress(quiet: bool = False):
     )
 
 
+_ESCAPE = re.compile(r"(\\*)(\[[a-z#/@][^[]*?])")
+
+
+def escape(text: str) -> str:
+    """``text`` safe inside markup: what rich.markup.escape does, without importing rich."""
+    text = _ESCAPE.sub(lambda m: f"{m[1]}{m[1]}\\{m[2]}", text)
+    if text.endswith("\\") and not text.endswith("\\\\"):
+        return text + "\\"
+    return text
+
+
 def cli_log():
     """The runner log of a command: notes and warnings on stderr (none with --quiet), plain text."""
-    from rich.markup import escape
-
     from maintplan_cli.runner import Log
 
     class CliLog(Log):

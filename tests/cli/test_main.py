@@ -65,3 +65,16 @@ def test_plain_matches_what_rich_prints_without_colour(markup):
     c = Console(file=io.StringIO(), highlight=False, soft_wrap=True, emoji=False)
     c.print(markup)
     assert plain(markup) == c.file.getvalue().rstrip("\n")
+
+
+@pytest.mark.parametrize("text", ["pose [0.1, 0.2]", "[red]not a tag[/]", "a \\[b] c", "x\\\\[bold]y",
+                                  "[link=https://x]z[/link] [@click] [#fff]"])
+def test_escape_matches_rich_and_plain_undoes_it(text):
+    from rich.markup import escape as rich_escape
+
+    from maintplan_cli.cli.common import escape
+
+    assert escape(text) == rich_escape(text)
+    c = Console(file=io.StringIO(), highlight=False, soft_wrap=True, emoji=False)
+    c.print(escape(text))
+    assert plain(escape(text)) == c.file.getvalue().rstrip("\n") == text
