@@ -37,6 +37,8 @@ KERNELS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("asd.kernels_division", ("stages",)),
     ("robots.kernels_ik", ("robot",)),
     ("robots.kernels_robot", ("robot",)),
+    ("robots.kernels_primitives", ("exact",)),
+    ("pathplan.kernels_connect", ("exact",)),
     ("pathplan.kernels_lattice", ("lattice",)),
     ("pathplan.kernels_rrt", ("rrt", "birrt")),
 )

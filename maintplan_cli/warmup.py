@@ -71,6 +71,32 @@ def _planner(name: str) -> None:
         pass
 
 
+def _exact() -> None:
+    """Exact obstacles (pathplan-set): validity, motion and clearance of an arm against a box and
+    a sphere, and the joint-space RRT-Connect between two configurations."""
+    import numpy as np
+
+    from maintplan_cli.errors import NoSolution
+    from maintplan_cli.pathplan.connect import ConnectOptions, plan_connect
+    from maintplan_cli.robots.load import load_robot
+    from maintplan_cli.robots.obstacles import ObstacleChecker, Obstacles
+
+    T = np.eye(4)
+    T[:3, 3] = [0.5, 0.4, 0.3]
+    obs = Obstacles(kind=np.array([0, 2], np.int64), pose=np.stack([T, T]),
+                    size=np.array([[0.05, 0.05, 0.05], [0.08, 0.0, 0.0]]), names=["box", "ball"])
+    robot = load_robot("ur5")
+    cc = ObstacleChecker(robot, obs)
+    q0 = robot.home()
+    q1 = q0 + 0.3
+    Q = np.stack([q0, q1])
+    cc.check(Q), cc.check_motion(Q), cc.clearance(Q)
+    try:
+        plan_connect(cc, q0, q1, ConnectOptions(time_limit=5.0), np.random.default_rng(0))
+    except NoSolution:
+        pass
+
+
 _LOADED: set[str] = set()
 
 
@@ -127,9 +153,9 @@ def _stages() -> None:
     _mapping()
 
 
-JOBS = {"robot": _robot, "stages": _stages, "lattice": _lattice, "birrt": _birrt, "rrt": _rrt}
+JOBS = {"robot": _robot, "stages": _stages, "lattice": _lattice, "birrt": _birrt, "rrt": _rrt, "exact": _exact}
 # stage 1 compiles what the planners of stage 2 call; within a stage the jobs share nothing
-STAGES = (("robot", "stages"), ("lattice", "birrt", "rrt"))
+STAGES = (("robot", "stages"), ("lattice", "birrt", "rrt", "exact"))
 
 
 def _run(name: str) -> tuple[str, float]:

@@ -13,7 +13,7 @@ def register(app: typer.Typer) -> None:
     @app.command("warmup")
     def warmup_cmd(
         jobs: Annotated[Optional[list[str]], typer.Argument(
-            help="Kernel families: robot, stages, lattice, birrt, rrt (default: all).")] = None,
+            help="Kernel families: robot, stages, lattice, birrt, rrt, exact (default: all).")] = None,
         workers: Annotated[Optional[int], typer.Option("--workers", "-j", min=1,
                                                        help="Processes at a time (default: the CPU count).")] = None,
         quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No messages.")] = False,
