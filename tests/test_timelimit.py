@@ -37,6 +37,7 @@ def test_no_limit_wins_and_deadlines():
 @pytest.mark.parametrize("command", [
     ["sequence", "--tsplib", "../shared/data/tsplib/sop/ESC07.sop"],
     ["pathplan", "../shared/data/scenes/bin_1cm.json"],
+    ["pathplan-set", "tests/pathplan/data"],
 ])
 def test_every_command_refuses_them_in_one_line_with_exit_2(tmp_path, command, value):
     out = tmp_path / "o.json"

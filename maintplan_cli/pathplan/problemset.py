@@ -24,7 +24,7 @@ from typing import Optional
 
 import numpy as np
 
-from maintplan_cli.errors import InputError, NoSolution
+from maintplan_cli.errors import InputError, NoSolution, UsageError
 
 
 @dataclass
@@ -146,8 +146,8 @@ def run_problemset(req: ProblemSetRequest, progress: Callable[[str], None] = lam
     from maintplan_cli.pathplan.connect import ConnectOptions
     from maintplan_cli.pathplan.metrics import path_metrics
 
-    if req.time_limit <= 0:
-        raise InputError(f"--time-limit {req.time_limit}: give a positive time in s")
+    if not req.time_limit > 0:  # (math.inf: no limit; the command line checks with maintplan_cli.timelimit)
+        raise UsageError(f"--time-limit {req.time_limit}: give a positive time in s")
     if req.range <= 0:
         raise InputError(f"--range {req.range}: give a positive joint-space step in rad")
     if req.clearance < 0:
