@@ -16,6 +16,26 @@ import numpy as np
 _INDEXES: dict[int, np.ndarray] = {}
 
 
+def _index_size(pm, unit: float | None = None) -> int:
+    """Entries of the lattice index of ``pm`` (1: the kernel's own hash table)."""
+    from maintplan_cli.pathplan import kernels_lattice as kl
+
+    if unit is None:
+        unit = pm.fixed_step if pm.fixed_step > 0 else pm.s_min
+    n = kl.dense_size(pm.shape, pm.resolution, unit)
+    return 1 if n > kl._DENSE_MAX else n
+
+
+def reserve(pm) -> None:
+    """Make the lattice index of ``pm`` ready before a query's clock starts: a first query's
+    allocation (up to 16 MB) is set-up, not search (it made a first bin query 2.5x the next)."""
+    from maintplan_cli.pathplan import kernels_lattice as kl
+
+    n = _index_size(pm)
+    if n not in _INDEXES:
+        _INDEXES[n] = np.full(n, kl._EMPTY, np.int32)
+
+
 def search(pm, M, E, xs, qs, xg, qg, *, greedy: bool, max_expansions: int, time_limit: float = 0.0):
     """Returns (positions (k, 3), configurations (k, dof), stats dict); ``time_limit`` in s
     (<= 0: none). Without a path, stats["stop"] says why the search ended."""
@@ -25,9 +45,7 @@ def search(pm, M, E, xs, qs, xg, qg, *, greedy: bool, max_expansions: int, time_
     unit = fixed if fixed > 0 else pm.s_min
     lmax = 0 if fixed > 0 else int(round(np.log2(pm.s_max / pm.s_min)))
     stats = np.zeros(5)
-    n = kl.dense_size(pm.shape, pm.resolution, unit)
-    if n > kl._DENSE_MAX:
-        n = 1  # the kernel's hash table
+    n = _index_size(pm, unit)
     # taken out while in use: an exception inside the kernel leaves it out (written to), not back
     grid = _INDEXES.pop(n, None)
     if grid is None:

@@ -189,6 +189,8 @@ def plan_path(pmap, robot, start, goal, options: PlanOptions | None = None, rng:
 
     M = model(qs)  # (set-up, outside t_p: 10-15 us, a tenth of a bin bi-RRT query)
     E = env_tuple(pm)
+    if o.planner in ("greedy", "astar"):
+        lattice.reserve(pm)  # (set-up too: the lattice index of this map)
     t0 = time.perf_counter()
     # (bi-RRT needs no change of branch first: its trees meet in joint space)
     q_from, blocked = qs, False
