@@ -166,18 +166,72 @@ class ASDResult:
         lookup_leaves(p, self.origin, 1.0 / self.resolution, *self.axis_cell, self.lut, leaf)
         return leaf
 
-    def step_at(self, points: np.ndarray, outside: float = np.nan) -> np.ndarray:
-        """(n,) float64 stepsize s_Delta (m) at each of the (n, 3) points; ``outside`` beyond the map.
+    def step_at(self, points: np.ndarray) -> np.ndarray:
+        """(n,) float64 stepsize s_Delta (m) at each of the (n, 3) points.
 
-        O(1) per point (lookup grid), vectorised: call it with many points at once.
+        The one edge rule of the stepsize field, the compiled planners' too
+        (``robots.kernels_robot.step_at``): a point beyond the map takes the step of the
+        map's voxel nearest to it (its index clamped to the grid). O(1) per point through
+        the leaf lookup (no full-size grid), vectorised: call it with many points at once.
         """
-        leaf = self.leaf_at(points)
-        s = self.step.take(leaf, mode="clip")
-        s[leaf < 0] = outside
-        return s
+        p = np.atleast_2d(np.asarray(points, dtype=np.float64))
+        idx = np.floor((p - self.origin) / self.resolution)
+        idx = np.clip(idx, 0, np.asarray(self.shape) - 1)
+        leaf = self.leaf_at(self.origin + (idx + 0.5) * self.resolution)  # the clamped voxel's centre
+        return self.step[leaf].astype(np.float64)
+
+    def step_grid(self) -> np.ndarray:
+        """(nx, ny, nz) float32: every voxel's stepsize s_Delta (m), its leaf's; the field planners read.
+
+        Built once per result (the leaves tile the map, so every voxel is painted).
+        """
+        grid = self.__dict__.get("_step_grid")
+        if grid is None:
+            grid = np.empty(tuple(int(n) for n in self.shape), np.float32)
+            for lo, hi, s in zip(self.index_min, self.index_max, self.step):
+                grid[lo[0]:hi[0], lo[1]:hi[1], lo[2]:hi[2]] = s
+            self.__dict__["_step_grid"] = grid
+        return grid
+
+    def fixed_step(self, mode: str | float) -> float:
+        """The step (m) of ``--step min|max|<m>``; 0.0 for ``adaptive`` (the per-voxel field).
+
+        ``min`` is the finest leaf step s_min, ``max`` the root's s_max; a number is metres.
+        """
+        return fixed_step(mode, self.s_min, self.s_max)
+
+    def step_variant(self, mode: str | float) -> np.ndarray:
+        """The step grid of ``--step mode``: the adaptive field, or a constant one (float32)."""
+        s = self.fixed_step(mode)
+        if s == 0.0:
+            return self.step_grid()
+        cache = self.__dict__.setdefault("_fixed_grids", {})
+        if s not in cache:  # a full-size array per fixed step: built once, as benchmarks ask per query
+            cache[s] = np.full(tuple(int(n) for n in self.shape), s, np.float32)
+        return cache[s]
 
     def cell_occupancy(self, leaf: int) -> float:
         return float(self.occupancy[leaf])
+
+
+def fixed_step(mode: str | float, s_min: float, s_max: float) -> float:
+    """The step (m) of ``--step min|max|<m>`` for a map with these leaf steps; 0.0 for ``adaptive``.
+
+    InputError for anything else (a step must be a positive number of metres).
+    """
+    if mode == "adaptive":
+        return 0.0
+    if mode == "min":
+        return float(s_min)
+    if mode == "max":
+        return float(s_max)
+    try:
+        s = float(mode)
+    except (TypeError, ValueError):
+        s = float("nan")
+    if not (s > 0 and np.isfinite(s)):
+        raise InputError(f"--step {mode}: use min, max, adaptive or a positive step in m")
+    return s
 
 
 def to_asdmap_data(result: ASDResult, voxelmap_ref: str):

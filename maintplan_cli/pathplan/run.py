@@ -80,6 +80,8 @@ def run_pathplan(req: PathplanRequest, log: Log = SILENT) -> StageResult:
         pm, ref_meta = load_reference_problem(Path(req.map).with_suffix(".json"))
     else:
         pm = load_map(req.map, unknown=req.unknown)
+        if pm.note:
+            progress(pm.note)
     spec = req.robot or (scene.data.robot if scene else None) or "sphere:0.03"
     robot = load_robot(spec, base=base)
     if not robot.is_point and (req.tool_length or req.part_radius):

@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 from scipy import ndimage
 
+from maintplan_cli.asd.lookup import fixed_step
 from maintplan_cli.errors import InputError
 
 
@@ -29,8 +30,10 @@ class PlanningMap:
     ----------
     clear : (nx, ny, nz) float32, ``edt_m - 0.5 res``: a sphere of radius r centred in a
         voxel is free iff ``clear > r``.
-    step : (nx, ny, nz) float32, the local exploration stepsize s_Delta (m).
+    step : (nx, ny, nz) float32, the local exploration stepsize s_Delta (m): the ASD
+        result's field (``leaves.step_grid()``, or ``leaves.step_variant(step_mode)``).
     s_min, s_max : the finest and the root stepsize (m); ``step_mode`` min|max|adaptive|<m>.
+    note : how the division was made when the map was not an asdmap (said to the user).
     """
 
     occupied: np.ndarray
@@ -47,6 +50,7 @@ class PlanningMap:
     leaves: object = field(repr=False, default=None)
     adaptive: np.ndarray = field(repr=False, default=None)
     unknown: np.ndarray | None = field(repr=False, default=None)  # unknown voxels counted as occupied, if any
+    note: str = ""
 
     @property
     def shape(self) -> tuple[int, int, int]:
@@ -80,42 +84,25 @@ class PlanningMap:
         out[ok] = self.clear[idx[ok, 0], idx[ok, 1], idx[ok, 2]]
         return out
 
-    def step_at(self, points) -> np.ndarray:
-        idx = np.clip(self.voxel_of(points), 0, np.asarray(self.shape) - 1)
-        return self.step[idx[:, 0], idx[:, 1], idx[:, 2]].astype(float)
-
     def with_step(self, mode: str | float) -> PlanningMap:
-        """The same map with ``--step min|max|adaptive`` or a fixed step in metres."""
+        """The same map with ``--step min|max|adaptive`` or a fixed step in metres (ASD's variants)."""
         if mode == "adaptive":
             return self if self.step_mode == "adaptive" else replace(self, step=self.adaptive, step_mode="adaptive")
-        if mode == "min":
-            s = self.s_min
-        elif mode == "max":
-            s = self.s_max
-        else:
-            s = float(mode)
-            if not s > 0:
-                raise InputError(f"--step {mode}: use min, max, adaptive or a positive step in m")
-        # one constant-step map per mode and map: its step grid is a full-size array (7 MB at
-        # 120^3 voxels, ~2 ms to fill), and a benchmark or --pairwise asks for it per query
-        cache = self.__dict__.setdefault("_fixed_maps", {})
+        s = fixed_step(mode, self.s_min, self.s_max)
+        cache = self.__dict__.setdefault("_fixed_maps", {})  # a benchmark or --pairwise asks per query
         key = (str(mode), s)
         if key not in cache:
-            cache[key] = replace(self, step=np.full(self.shape, s, np.float32), step_mode=str(mode))
+            cache[key] = replace(self, step=self.leaves.step_variant(mode), step_mode=str(mode))
         return cache[key]
 
     @property
     def fixed_step(self) -> float:
-        """The step of a constant-step map (0 for adaptive)."""
-        if self.step_mode == "adaptive":
-            return 0.0
-        # the step as given, in float64: the float32 grid's 0.03999999910593033 put lattice
-        # points that should lie on a voxel face (0.4 m at 2 cm voxels) inside the voxel below
-        if self.step_mode == "min":
-            return self.s_min
-        if self.step_mode == "max":
-            return self.s_max
-        return float(self.step_mode)
+        """The step of a constant-step map (0 for adaptive), in float64 as given.
+
+        (The float32 grid's 0.03999999910593033 put lattice points that should lie on a voxel
+        face, 0.4 m at 2 cm voxels, inside the voxel below.)
+        """
+        return fixed_step(self.step_mode, self.s_min, self.s_max)
 
 
 def build_map(occupied, origin, resolution, *, s_max: float | None = None, rho_limit: float | None = None,
@@ -138,9 +125,7 @@ def build_map(occupied, origin, resolution, *, s_max: float | None = None, rho_l
         rho = float(occ.mean())
         rho_limit = default_rho_limit(rho) if rho_limit is None else float(rho_limit)
         leaves = divide_octree(occ, origin, res, s_max=s_max, rho_limit=rho_limit, max_depth=max_depth)
-    step = np.empty(occ.shape, np.float32)
-    for lo, hi, s in zip(leaves.index_min, leaves.index_max, leaves.step):
-        step[lo[0]:hi[0], lo[1]:hi[1], lo[2]:hi[2]] = s
+    step = leaves.step_grid()
     pm = PlanningMap(occupied=occ, origin=np.asarray(origin, float).reshape(3), resolution=res, clear=clear,
                      step=step, s_min=float(leaves.s_min), s_max=float(leaves.s_max), max_depth=int(leaves.max_depth),
                      source=source, leaves=leaves, adaptive=step)
@@ -182,7 +167,18 @@ def load_map(path: str | Path, *, unknown: str = "occupied", **kw) -> PlanningMa
         from maintplan_cli.mapping.grid import VoxelGrid
 
         g = VoxelGrid.load(p)
-        pm = build_map(g.occupied(unknown), g.origin, g.resolution, source=str(p), **kw)
+        if kw:  # a caller's own division parameters (benchmarks)
+            pm = build_map(g.occupied(unknown), g.origin, g.resolution, source=str(p), **kw)
+        else:  # the asd stage's own division, with the stage's defaults, as `maintplan asd` would write it
+            from maintplan_cli.asd.division import divide_grid
+            from maintplan_cli.asd.request import AsdRequest
+
+            depth = AsdRequest.model_fields["max_depth"].default
+            leaves = divide_grid(g, max_depth=depth, unknown=unknown)
+            pm = build_map(g.occupied(unknown), g.origin, g.resolution, leaves=leaves, source=str(p))
+            pm.note = (f"{p.name} is a voxel map: divided by asd with the stage's defaults (max_depth {depth}, "
+                       f"s_max {leaves.s_max:.4g} m, rho_limit {leaves.rho_limit:.4g}); run `maintplan asd` "
+                       "to choose them")
         pm.unknown = _unknown_as_occupied(g, unknown)
         return pm
     if kind == "maintplan.asdmap":

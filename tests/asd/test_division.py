@@ -85,13 +85,19 @@ def test_step_at_agrees_with_a_scan_of_the_leaves():
     for p, s, lf in zip(pts, got, leaf):
         idx = np.floor((p - origin) / res)
         inside = np.all((idx >= 0) & (idx < occ.shape))
-        if not inside:
-            assert np.isnan(s) and lf == -1
+        if not inside:  # beyond the map: the step of the nearest voxel of the map (the planners' rule)
+            assert lf == -1
+            idx = np.clip(idx, 0, np.array(occ.shape) - 1)
+            box = np.flatnonzero(np.all((r.index_min <= idx) & (idx < r.index_max), axis=1))
+            assert len(box) == 1 and s == r.step[box[0]]
             continue
         box = np.flatnonzero(np.all((r.index_min <= idx) & (idx < r.index_max), axis=1))
         assert len(box) == 1 and box[0] == lf and s == r.step[lf]
         assert np.all(lo[lf] <= p + 1e-12) and np.all(p < hi[lf] + 1e-12)
-    assert r.step_at(pts[:3], outside=0.0).min() >= 0.0
+    grid = r.step_grid()  # the field planners read: every voxel's leaf step
+    idx = np.clip(np.floor((pts - origin) / res).astype(int), 0, np.array(occ.shape) - 1)
+    assert np.array_equal(grid[idx[:, 0], idx[:, 1], idx[:, 2]], got.astype(np.float32))
+    assert np.all(r.step_variant("min") == np.float32(r.s_min)) and r.fixed_step("0.05") == 0.05
 
 
 def test_artifact_round_trip_keeps_the_lookup():
