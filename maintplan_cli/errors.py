@@ -32,3 +32,21 @@ class NoSolution(MaintplanError):
     """The inputs are fine but the stage found no solution; the message says why (exit 3)."""
 
     exit_code = 3
+
+
+def did_you_mean(word: str, known) -> str:
+    """`` (did you mean 'valve'?)`` for the known name closest to ``word`` (case-insensitive), or ''."""
+    import difflib
+
+    def norm(x: str) -> str:
+        return str(x).lower().replace("-", "_")
+
+    names = sorted(str(k) for k in known)
+    lower = {norm(n): n for n in names}
+    w = norm(word)
+    if w in lower:
+        return f" (did you mean {lower[w]!r}?)"
+    close = difflib.get_close_matches(w, list(lower), n=1, cutoff=0.6)
+    if not close:  # a command's name for its config key (simulate-detections -> simulate)
+        close = sorted((k for k in lower if len(k) >= 3 and (w.startswith(k) or k.startswith(w))), key=len)[-1:]
+    return f" (did you mean {lower[close[0]]!r}?)" if close else ""

@@ -233,13 +233,44 @@ _HINTS = {
 }
 
 
-def describe_validation(where: str, exc: ValidationError) -> str:
-    """One line for a pydantic error: the first problem and how many more there are."""
+def _fields_at(model: Any, loc: tuple) -> list[str]:
+    """The field names of the model found by following ``loc`` from ``model`` (through
+    Optional, list and dict annotations), or [] where the path leaves the models."""
+    import typing
+
+    def models_in(ann):
+        if isinstance(ann, type) and issubclass(ann, BaseModel):
+            return [ann]
+        return [m for a in typing.get_args(ann) for m in models_in(a)]
+
+    cls = model
+    for part in loc:
+        if isinstance(part, int) or cls is None:
+            continue
+        field = getattr(cls, "model_fields", {}).get(part)
+        found = models_in(field.annotation) if field is not None else []
+        cls = found[0] if found else None
+    return list(getattr(cls, "model_fields", {})) if cls is not None else []
+
+
+def describe_validation(where: str, exc: ValidationError, model: Any = None) -> str:
+    """One line for a pydantic error: the first problem and how many more there are
+    (an unknown key: the closest known one, when ``model`` is given)."""
     errors = exc.errors(include_url=False)
     first = errors[0]
-    loc = _loc(tuple(p for p in first["loc"] if not (isinstance(p, str) and p.startswith("function-"))))
+    parts = tuple(p for p in first["loc"] if not (isinstance(p, str) and p.startswith("function-")))
+    loc = _loc(parts)
     msg = first["msg"]
     hint = _HINTS.get(first["type"])
+    if first["type"] == "extra_forbidden" and model is not None and parts:
+        from maintplan_cli.errors import did_you_mean
+
+        known = _fields_at(model, parts[:-1])
+        close = did_you_mean(str(parts[-1]), known).strip(" ()")
+        if close:
+            hint = close
+        elif known:
+            hint = f"known keys: {', '.join(known)}"
     more = f" (+{len(errors) - 1} more)" if len(errors) > 1 else ""
     text = f"{where}: {loc}: {msg}"
     if hint:
@@ -257,7 +288,7 @@ def validate_document(doc: Any, model: type[M], where: str, *, parsed: bool = Fa
     try:
         return model.model_validate(doc)
     except ValidationError as exc:
-        raise ArtifactError(describe_validation(where, exc)) from None
+        raise ArtifactError(describe_validation(where, exc, model)) from None
     except (ValueError, TypeError) as exc:  # validators that raise outside pydantic's wrapping
         raise ArtifactError(f"{where}: {exc}") from None
 

@@ -69,13 +69,31 @@ class LazyGroup(TyperGroup):
         return cmd
 
 
+def _flags_without_metavar() -> None:
+    """Typer's rich help prints a flag's type as its value (``--quiet -q <bool>``), and a user who
+    follows it gets "unexpected extra argument (true)": a flag takes no value, so show none."""
+    from typer.core import TyperOption
+
+    shown = TyperOption.display_type_rich
+    if getattr(shown, "_maintplan", False):
+        return
+
+    def display_type_rich(self, ctx):
+        return None if self.is_flag else shown(self, ctx)
+
+    display_type_rich._maintplan = True
+    TyperOption.display_type_rich = display_type_rich
+
+
+_flags_without_metavar()
+
 app = typer.Typer(
     name="maintplan",
     cls=LazyGroup,
     help="Plan robot maintenance jobs from CAD and vision: relation graph, manipulation "
     "primitives, fusion, sequencing, voxel maps, adaptive space division, paths and a DSL program.",
     no_args_is_help=True,
-    add_completion=False,
+    add_completion=True,  # --install-completion / --show-completion (bash, zsh, fish, PowerShell)
     pretty_exceptions_enable=False,
     rich_markup_mode=RICH_MARKUP,
     context_settings={"help_option_names": ["-h", "--help"]},

@@ -31,7 +31,7 @@ def register(app: typer.Typer) -> None:
         sequence: Annotated[Optional[Path], typer.Option("--sequence", help="maintplan.sequence: plan its legs and primitive motions.")] = None,
         mpset: Annotated[Optional[Path], typer.Option("--mpset", help="The sequence's MP set (default: from the sequence's inputs).")] = None,
         scene: Annotated[Optional[Path], typer.Option("--scene", help="maintplan.scene: robot, base, assembly placement, queries.")] = None,
-        planner: Annotated[str, typer.Option("--planner", help="greedy | astar | rrt | birrt.")] = "birrt",
+        planner: Annotated[str, typer.Option("--planner", help="greedy | astar | rrt | birrt (OMPL's RRTConnect, RRT too).")] = "birrt",
         step: Annotated[str, typer.Option("--step", help="min | max | adaptive | a fixed step in m.")] = "adaptive",
         space: Annotated[str, typer.Option("--space", help="cartesian | joint.")] = "cartesian",
         time_limit: Annotated[str, time_limit_option(

@@ -93,8 +93,12 @@ class Planner:
     def __init__(self, query: RelationQuery, kb: KnowledgeBase, target: str, *, max_group: int = 4,
                  anchors: frozenset[str] = frozenset()):
         if target not in query.comps:
-            known = ", ".join(sorted(query.comps)[:8])
-            raise InputError(f"--target: unknown component {target!r} (the assembly has {known}, ...)")
+            from maintplan_cli.errors import did_you_mean
+
+            names = sorted(query.comps)
+            known = ", ".join(names[:12]) + (", ..." if len(names) > 12 else "")
+            raise InputError(f"--target: unknown component {target!r}{did_you_mean(target, names)} "
+                             f"(the assembly has {known})")
         self.q = query
         self.kb = kb
         self.target = target

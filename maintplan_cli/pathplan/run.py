@@ -19,8 +19,40 @@ from maintplan_cli.runner import SILENT, Log, StageResult
 from maintplan_cli.timelimit import resolve
 
 
+#: OMPL's planner names (and other common spellings) for ours, compared case-insensitively
+PLANNER_ALIASES = {"rrtconnect": "birrt", "bi-rrt": "birrt", "birrt": "birrt", "rrt": "rrt", "astar": "astar",
+                   "a*": "astar", "greedy": "greedy", "gbfs": "greedy"}
+CHOICES = {"planner": ("greedy", "astar", "rrt", "birrt"), "space": ("cartesian", "joint"),
+           "unknown": ("occupied", "free")}
+
+
+def planner_of(name: str) -> str:
+    """Our planner for a name or an OMPL alias (``RRTConnect`` -> ``birrt``); UsageError otherwise."""
+    p = PLANNER_ALIASES.get(str(name).lower())
+    if p is None:
+        from maintplan_cli.errors import did_you_mean
+
+        raise UsageError(f"--planner {name}: use one of {', '.join(CHOICES['planner'])} or OMPL's RRTConnect, RRT"
+                         f"{did_you_mean(name, [*CHOICES['planner'], 'RRTConnect', 'RRT'])}")
+    return p
+
+
 def check_request(req: PathplanRequest) -> None:
-    """Options that do not fit together (UsageError)."""
+    """Options that do not fit together, or choices that are none of theirs (UsageError, exit 2),
+    checked before any file is read."""
+    from maintplan_cli.errors import did_you_mean
+
+    planner_of(req.planner)
+    if req.space not in CHOICES["space"]:
+        raise UsageError(f"--space {req.space}: use cartesian or joint{did_you_mean(req.space, CHOICES['space'])}")
+    if req.step not in ("min", "max", "adaptive"):
+        try:
+            ok = float(req.step) > 0
+        except ValueError:
+            ok = False
+        if not ok:
+            raise UsageError(f"--step {req.step}: use min, max, adaptive or a positive step in m"
+                             f"{did_you_mean(req.step, ('min', 'max', 'adaptive'))}")
     if req.unknown not in ("occupied", "free"):
         raise UsageError(f"--unknown {req.unknown}: use occupied or free")
     if (req.start is None) != (req.goal is None):
@@ -53,6 +85,7 @@ def _mpset_path(req: PathplanRequest, seq_art) -> Path:
 def run_pathplan(req: PathplanRequest, log: Log = SILENT) -> StageResult:
     """Plan every query of the request and write the paths (or, ``pairwise``, a cost matrix)."""
     check_request(req)
+    req = req.model_copy(update={"planner": planner_of(req.planner)})
     progress = log.info
     from maintplan_cli.artifacts.io import read_artifact, refs, write_artifact
     from maintplan_cli.pathplan import queries as qmod

@@ -56,7 +56,10 @@ def prepare(config_file: Path, outdir: Path, *, create: bool = True) -> RunConte
     ids = component_ids(ctx.src(cfg.data.assembly))
     if cfg.data.target not in ids:
         shown = ", ".join(ids[:12]) + (", ..." if len(ids) > 12 else "")
-        raise InputError(f"{where}: data.target: {cfg.data.target!r} is not a component of {cfg.data.assembly} ({shown})")
+        from maintplan_cli.errors import did_you_mean
+
+        raise InputError(f"{where}: data.target: {cfg.data.target!r} is not a component of {cfg.data.assembly}"
+                         f"{did_you_mean(cfg.data.target, ids)} ({shown})")
     if cfg.data.scene:
         ctx.scene_robot = _scene_robot(ctx.src(cfg.data.scene))
     ctx.enabled = enabled_stages(cfg.data)
