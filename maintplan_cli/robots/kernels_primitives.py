@@ -12,6 +12,13 @@ Obstacles reach the kernels as the *obstacle* tuple ``Ob`` built by
                     first, count]; count > 0 a leaf of tri[first:first + count], else children
                     first and first + 1
     3 info  (4,)    [margin m, use the voxel map (1/0), -, -]
+    4 gidx  (m,)    the robot's spheres grouped by link (indices, link by link)     } appended by
+    5 gstart (L+1,) group g holds gidx[gstart[g]:gstart[g + 1]]                     } ObstacleChecker
+    6 gpair (q, 2)  link pairs with self-collision sphere pairs                      } (robot_groups):
+    7 gpst  (q+1,)  their sphere pairs are spairs[gpst[i]:gpst[i + 1]]              } a two-level
+    8 spairs (p, 2) the self-collision sphere pairs, ordered by link pair           } hierarchy
+    9 gbox  (L, 6)  scratch: each group's bounding box this state
+    10 zero (m,)    zeros (no motion: a state's own check)
 
 Every function takes sphere centres ``C`` (m, 3) (from :func:`kernels_robot.sphere_centres`)
 and radii; distances are exact Euclidean (signed: negative inside a primitive), so a state is
@@ -197,6 +204,65 @@ def _self_free(C, srad, pairs):
 
 
 @njit(cache=True)
+def _groups_free(C, srad, Lk, h, Ob):
+    """The hierarchy's test: each link's spheres (grown by ``Lk[k] h`` + the margin) get a
+    bounding box; only links whose box meets an obstacle's test their spheres against it, and
+    only link pairs whose boxes meet test their self-collision sphere pairs. Early exit."""
+    rows = Ob[0]
+    marg = Ob[3][0]
+    gidx, gstart, gpair, gpst, spairs, gbox = Ob[4], Ob[5], Ob[6], Ob[7], Ob[8], Ob[9]
+    has_mesh = Ob[2].shape[0] > 0
+    p = np.empty(3)
+    for g in range(gstart.shape[0] - 1):
+        lo0 = lo1 = lo2 = 1e300
+        hi0 = hi1 = hi2 = -1e300
+        for t in range(gstart[g], gstart[g + 1]):
+            k = gidx[t]
+            rr = srad[k] + Lk[k] * h
+            lo0 = min(lo0, C[k, 0] - rr)
+            lo1 = min(lo1, C[k, 1] - rr)
+            lo2 = min(lo2, C[k, 2] - rr)
+            hi0 = max(hi0, C[k, 0] + rr)
+            hi1 = max(hi1, C[k, 1] + rr)
+            hi2 = max(hi2, C[k, 2] + rr)
+        gbox[g, 0], gbox[g, 1], gbox[g, 2], gbox[g, 3], gbox[g, 4], gbox[g, 5] = lo0, lo1, lo2, hi0, hi1, hi2
+        for o in range(rows.shape[0]):
+            if lo0 - marg > rows[o, 19] or lo1 - marg > rows[o, 20] or lo2 - marg > rows[o, 21] \
+                    or hi0 + marg < rows[o, 16] or hi1 + marg < rows[o, 17] or hi2 + marg < rows[o, 18]:
+                continue
+            for t in range(gstart[g], gstart[g + 1]):
+                k = gidx[t]
+                x, y, z = C[k, 0], C[k, 1], C[k, 2]
+                rr = srad[k] + marg + Lk[k] * h
+                if x < rows[o, 16] - rr or y < rows[o, 17] - rr or z < rows[o, 18] - rr or x > rows[o, 19] + rr \
+                        or y > rows[o, 20] + rr or z > rows[o, 21] + rr:
+                    continue
+                if prim_sd(rows, o, x, y, z) <= rr:
+                    return False
+        if has_mesh:
+            for t in range(gstart[g], gstart[g + 1]):
+                k = gidx[t]
+                rr = srad[k] + marg + Lk[k] * h
+                p[0], p[1], p[2] = C[k, 0], C[k, 1], C[k, 2]
+                if mesh_dist(p, Ob, rr) < rr:
+                    return False
+    for i in range(gpair.shape[0]):
+        a, b = gpair[i, 0], gpair[i, 1]
+        if gbox[a, 0] > gbox[b, 3] or gbox[a, 1] > gbox[b, 4] or gbox[a, 2] > gbox[b, 5] \
+                or gbox[b, 0] > gbox[a, 3] or gbox[b, 1] > gbox[a, 4] or gbox[b, 2] > gbox[a, 5]:
+            continue
+        for t in range(gpst[i], gpst[i + 1]):
+            u, v = spairs[t, 0], spairs[t, 1]
+            dx = C[u, 0] - C[v, 0]
+            dy = C[u, 1] - C[v, 1]
+            dz = C[u, 2] - C[v, 2]
+            rr = srad[u] + srad[v] + (Lk[u] + Lk[v]) * h
+            if dx * dx + dy * dy + dz * dz <= rr * rr:
+                return False
+    return True
+
+
+@njit(cache=True)
 def valid_prim(q, M, Ob, E, F, P, C):
     """Validity of one arm configuration: joint limits, spheres against the obstacles,
     self-collision pairs ``M[9]``, and (``Ob[3][1]``) the two-stage voxel-map check."""
@@ -207,9 +273,7 @@ def valid_prim(q, M, Ob, E, F, P, C):
     E[5][0] += 1
     fk_frames(q, M, F, P)
     sphere_centres(M, F, C)
-    if not spheres_free(C, M[8], Ob):
-        return False
-    if not _self_free(C, M[8], M[9]):
+    if not _groups_free(C, M[8], Ob[10], 0.0, Ob):
         return False
     if Ob[3][1] != 0.0:
         return valid_arm(q, M, E, F, P, C)
@@ -252,34 +316,7 @@ def _free_swept(q, M, Ob, F, P, C, Lk, h):
     radius + margin + ``Lk[k] h`` (and a self pair by the sum of both motions). Early exit."""
     fk_frames(q, M, F, P)
     sphere_centres(M, F, C)
-    srad = M[8]
-    rows = Ob[0]
-    marg = Ob[3][0]
-    has_mesh = Ob[2].shape[0] > 0
-    p = np.empty(3)
-    for k in range(C.shape[0]):
-        x, y, z = C[k, 0], C[k, 1], C[k, 2]
-        rr = srad[k] + marg + Lk[k] * h
-        for o in range(rows.shape[0]):
-            if x < rows[o, 16] - rr or y < rows[o, 17] - rr or z < rows[o, 18] - rr or x > rows[o, 19] + rr \
-                    or y > rows[o, 20] + rr or z > rows[o, 21] + rr:
-                continue
-            if prim_sd(rows, o, x, y, z) <= rr:
-                return False
-        if has_mesh:
-            p[0], p[1], p[2] = x, y, z
-            if mesh_dist(p, Ob, rr) < rr:
-                return False
-    pairs = M[9]
-    for t in range(pairs.shape[0]):
-        a, b = pairs[t, 0], pairs[t, 1]
-        dx = C[a, 0] - C[b, 0]
-        dy = C[a, 1] - C[b, 1]
-        dz = C[a, 2] - C[b, 2]
-        rr = srad[a] + srad[b] + (Lk[a] + Lk[b]) * h
-        if dx * dx + dy * dy + dz * dz <= rr * rr:
-            return False
-    return True
+    return _groups_free(C, M[8], Lk, h, Ob)
 
 
 @njit(cache=True)

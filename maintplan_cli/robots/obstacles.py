@@ -146,6 +146,30 @@ class Obstacles:
         return np.array([sphere_clear(p[0], p[1], p[2], 0.0, Ob, 1e9) for p in P]) if len(self) else np.full(len(P), np.inf)
 
 
+def robot_groups(M) -> tuple:
+    """The robot half of the checker tuple (entries 4-10 of :mod:`.kernels_primitives`' ``Ob``):
+    spheres grouped by their link column, the self-collision pairs ``M[9]`` ordered by link pair."""
+    link = M[7][:, 6].astype(np.int64)
+    m = len(link)
+    gidx = np.argsort(link, kind="stable").astype(np.int64)
+    ids, counts = np.unique(link, return_counts=True)
+    gstart = np.concatenate(([0], np.cumsum(counts))).astype(np.int64)
+    gof = np.searchsorted(ids, link)
+    pairs = np.asarray(M[9], np.int64).reshape(-1, 2)
+    ga, gb = gof[pairs[:, 0]], gof[pairs[:, 1]]
+    lo, hi = np.minimum(ga, gb), np.maximum(ga, gb)
+    order = np.lexsort((hi, lo))
+    sp = np.ascontiguousarray(pairs[order])
+    key = np.stack((lo[order], hi[order]), axis=1)
+    if len(key):
+        first = np.concatenate(([True], np.any(key[1:] != key[:-1], axis=1)))
+        gpair = np.ascontiguousarray(key[first])
+        gpst = np.concatenate((np.flatnonzero(first), [len(key)])).astype(np.int64)
+    else:
+        gpair, gpst = np.zeros((0, 2), np.int64), np.zeros(1, np.int64)
+    return (gidx, gstart, gpair, gpst, sp, np.zeros((len(ids), 6)), np.zeros(m))
+
+
 def empty_env() -> tuple:
     """An env tuple with no voxel map (the kernels' signature needs one; nothing reads it)."""
     z = np.zeros((1, 1, 1), np.float32)
@@ -167,7 +191,7 @@ class ObstacleChecker:
             raise InputError(f"--clearance {margin}: give a margin >= 0 m")
         self.robot, self.obstacles, self.map = robot, obstacles, pmap
         self.M = robot_model(robot, JOINT, self_collision=self_collision)
-        self.Ob = obstacles.pack(margin=margin, use_map=pmap is not None)
+        self.Ob = obstacles.pack(margin=margin, use_map=pmap is not None) + robot_groups(self.M)
         self.E = env_tuple(pmap) if pmap is not None else empty_env()
         n = self.M[0].shape[0]
         self._F, self._P = np.empty((n + 2, 4, 4)), np.empty((n + 2, 4, 4))
