@@ -137,28 +137,20 @@ def paper_scenario1_ur5() -> None:
 
 
 def paper_scenario2_ur5() -> None:
-    """Scenario 2 for the paper's experiment: an occupied space (a field of posts) the wrist crosses."""
-    posts, x0, x1, y0, y1, h, post, gap = [], 0.35, 0.65, -0.2, 0.2, 0.26, 0.05, 0.08
-    pitch = post + gap
-    for i, x in enumerate(np.arange(x0, x1 + 1e-9, pitch)):
-        for j, y in enumerate(np.arange(y0, y1 + 1e-9, pitch)):
-            xo = x + (0.5 * pitch if j % 2 else 0.0)
-            if xo + post > x1 + 1e-9:
-                continue
-            posts.append(box(f"post_{len(posts)}", [xo, y, 0.0], [xo + post, y + post, h]))
+    """Scenario 2 for the paper's experiment: an occupied space between start and goal that the arm
+    must get past: a block standing on the table, 43 x 16 x 55 cm, like a machine in the cell."""
     data = {"name": "paper_scenario2_ur5", "robot": "ur5",
             "base": {"position": [0.0, 0.0, 0.0], "quaternion": [0.0, 0.0, 0.0, 1.0]},
             "workspace": {"min": [-0.3, -0.7, 0.0], "max": [0.9, 0.7, 1.1]}, "resolution": 0.01,
-            "static": posts,
-            # tool pointing down at (0.5, -0.42, 0.15) -> (0.5, 0.42, 0.15), across the posts' field
+            "static": [box("occupied_block", [0.25, -0.08, 0.0], [0.68, 0.08, 0.55])],
+            # tool pointing down at (0.5, -0.45, 0.15) -> (0.5, 0.45, 0.15), either side of the block
             "queries": [{"name": "cross",
-                         "start": [-0.5307, -2.1241, -1.6082, -0.9801, 1.5708, -2.1015],
-                         "goal": [0.8666, -2.1241, -1.6081, -0.9802, 1.5708, -0.7042]}]}
+                         "start": [-0.5698, -2.1634, -1.5413, -1.0077, 1.5708, -2.1406],
+                         "goal": [0.8958, -2.1635, -1.5412, -1.0077, 1.5708, -0.675]}]}
     write(HERE / "paper_scenario2_ur5.yaml",
           "Scenario 2 of the paper's experiment (Fig. 8 second row, Table III) with the UR5: an occupied\n"
-          "space to move through: staggered 5 x 5 cm posts, 26 cm tall, 8 cm apart, x in [0.35, 0.65],\n"
-          "y in [-0.2, 0.2]; the tool, pointing down at 15 cm, crosses from y = -0.42 to y = 0.42 between\n"
-          "or over them, the forearm above.", data)
+          "space between start and goal: a block x in [0.25, 0.68], y in [-0.08, 0.08], 55 cm tall;\n"
+          "the tool, pointing down at 15 cm, goes from y = -0.45 to y = 0.45 around or over it.", data)
 
 
 def valve_scene() -> None:

@@ -271,17 +271,19 @@ def directions(name: str, res: dict) -> list[tuple[bool, str]]:
         ok = r <= A_STAR_GOAL[name]
         out.append((ok, f"A* t_p(s_D) / t_p(s_min) = {r:.2f} (paper {PAPER_TABLES[name]['t_p'][4] / PAPER_TABLES[name]['t_p'][3]:.2f}, "
                     f"goal <= {A_STAR_GOAL[name]:.2f})" + ("" if ok else
-                    " -- against the goal: the posts' cells take the fine step, and A* with s_min explores the free "
-                    "space around them hardly more than s_D does, since the search front stays near the obstacles")))
+                    " -- against the goal: the ASD refines every cell the obstacle touches to s_min, and A*'s flood "
+                    "in front of the block lies mostly in those cells, so s_D saves only the part of it further out "
+                    "(the vertex ratio, which does not depend on the machine, is the paper's)")))
     if name == "scenario2":
         gm, ga, am = c.get(("greedy", "max")), c.get(("greedy", "adaptive")), c.get(("astar", "max"))
         if gm and ga:
             ok = gm["success"] == 0 and ga["success"] == 1
             out.append((ok, f"Greedy S: s_max {gm['success']:.2f}, s_D {ga['success']:.2f} (paper 0 and 1)" + ("" if ok else
-                        " -- against the paper: our scene's 0.16 m lattice has a way over the posts (the forearm above "
-                        "them), and our Greedy is complete on the finite lattice (best-first with a closed list), so it "
-                        "finds it; the paper's Greedy failing where its A* succeeds on the same lattice points to an "
-                        "incomplete Greedy or a scene whose coarse way we could not rebuild from the paper's text")))
+                        " -- against the paper: the 0.16 m lattice that A* s_max uses has a way around the block, and our "
+                        "Greedy is complete on the finite lattice (best-first with a closed list), so it finds that way "
+                        "too; the paper's Greedy failing where its A* succeeds on the same lattice points to an "
+                        "incomplete Greedy (no backtracking) or a scene whose coarse way we could not rebuild from the "
+                        "paper's text")))
         if am:
             out.append((am["success"] == 1, f"A* S with s_max: {am['success']:.2f} (paper 1)"))
     return out
