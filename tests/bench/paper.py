@@ -273,7 +273,10 @@ def directions(name: str, res: dict) -> list[tuple[bool, str]]:
                     f"goal <= {A_STAR_GOAL[name]:.2f})" + ("" if ok else
                     " -- against the goal: the ASD refines every cell the obstacle touches to s_min, and A*'s flood "
                     "in front of the block lies mostly in those cells, so s_D saves only the part of it further out "
-                    "(the vertex ratio, which does not depend on the machine, is the paper's)")))
+                    f"(|V| ratio {a['vertices'] / b['vertices']:.2f} against the paper's "
+                    f"{PAPER_TABLES[name]['vertices'][4] / PAPER_TABLES[name]['vertices'][3]:.2f}); and an s_D "
+                    f"expansion costs more than an s_min one ({1e3 * a['t_p'] / a['vertices']:.2f} against "
+                    f"{1e3 * b['t_p'] / b['vertices']:.2f} ms: longer edges to check)")))
     if name == "scenario2":
         gm, ga, am = c.get(("greedy", "max")), c.get(("greedy", "adaptive")), c.get(("astar", "max"))
         if gm and ga:
