@@ -313,7 +313,7 @@ def figure_nine(results: dict, path: Path) -> None:
             ax.set_ylabel(lbl)
             ax.tick_params(axis="x", labelsize=7)
             if i == 0:
-                ax.set_title(SCENES[name][1].split(": ")[0] + " - " + SCENES[name][1].split(", ", 1)[1])
+                ax.set_title(SCENES[name][1].split(". ", 1)[0] + ": " + SCENES[name][1].split(", ", 1)[1], fontsize=10)
     fig.suptitle("Fig. 9 (ours): planning time, deviation from the optimal path, explored vertices")
     fig.tight_layout()
     fig.savefig(path, dpi=90)
