@@ -48,9 +48,13 @@ PAPER_TABLE_I = {
 
 
 def _invoke(argv: list[str]) -> tuple[int, str, str]:
-    from maintplan_cli.pipeline.run import invoke
+    """A maintplan command in-process: (exit code, stdout, stderr)."""
+    from typer.testing import CliRunner
 
-    return invoke(argv)
+    from maintplan_cli.cli.main import app
+
+    r = CliRunner().invoke(app, argv)
+    return r.exit_code, r.stdout, r.stderr if r.stderr_bytes is not None else ""
 
 
 def table_one() -> dict:
