@@ -18,7 +18,6 @@ from maintplan_cli.pathplan.request import PathplanRequest
 from maintplan_cli.runner import SILENT, Log, StageResult
 from maintplan_cli.timelimit import resolve
 
-
 #: OMPL's planner names (and other common spellings) for ours, compared case-insensitively
 PLANNER_ALIASES = {"rrtconnect": "birrt", "bi-rrt": "birrt", "birrt": "birrt", "rrt": "rrt", "astar": "astar",
                    "a*": "astar", "greedy": "greedy", "gbfs": "greedy"}
