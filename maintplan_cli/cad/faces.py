@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 PLANE, CYLINDER, CONE, OTHER, ROUND = "plane", "cylinder", "cone", "other", "round"
-_THREAD = re.compile(r"\bM(\d+(?:\.\d+)?)(?:\s*[x×-]\s*\d+(?:\.\d+)?)?", re.IGNORECASE)
+_THREAD = re.compile(r"(?<![A-Za-z0-9])M(\d+(?:\.\d+)?)(?![0-9.])")  # ISO: a capital M
 #: ISO 261 coarse series: nominal diameters (mm) a fitted diameter is matched to
 ISO_COARSE = (1.6, 2, 2.5, 3, 4, 5, 6, 8, 10, 12, 14, 16, 20, 24, 30, 36, 42, 48)
 

@@ -420,6 +420,18 @@ def _feature_moved(feats: list[dict], mat: np.ndarray) -> list[dict]:
     return out
 
 
+def _snap_fasteners(fasteners: dict, connections: list[dict]) -> None:
+    """A fastener's axis taken from its screwed feature (fitted on the thread's contact,
+    merged with the model's directions) rather than from the whole part's fit."""
+    for cid, (thread, _a, _c) in list(fasteners.items()):
+        for con in connections:
+            if cid in (con["a"], con["b"]):
+                for f in con["features"]:
+                    if f["ssr"] == "screwed":
+                        e = np.asarray(f["axis"], dtype=float)
+                        fasteners[cid] = (thread, e / np.linalg.norm(e), np.asarray(f["origin"], dtype=float))
+
+
 def assembly_scale(meshes: dict) -> float:
     """The assembly's scale L, m: the median of the parts' largest principal extents."""
     if not meshes:
@@ -492,7 +504,22 @@ def extract_assembly(
             surf[cid] = sample_part(meshes[cid], spacing, rng, fine=fine)
     # the smaller part of a pair is ``a``: volume of the principal box (pose-invariant)
     vol = {i: float(np.prod(np.maximum(sizes[i], 1e-12 * scale))) for i in ids}
-    components = [{"id": i, "type": (types or {}).get(i) or part_type(i)} for i in ids]
+    # fasteners by their geometry (a designation in the name gives the thread), else by
+    # the words of the name (screw, bolt, nut), as the hand-made samples have them
+    fasteners: dict = {}
+    geo_types: dict = {}
+    if types is None:
+        from maintplan_cli.relgraph.screws import fastener_from_samples
+
+        threads = dict(threads or {})
+        for cid in surf:
+            kind, thread, axis = fastener_from_samples(surf[cid], cid, meshes[cid].vertices)
+            if kind != "part":
+                geo_types[cid] = kind
+                threads.setdefault(cid, thread)
+                if kind == "screw" and axis is not None:
+                    fasteners[cid] = (thread, *axis)
+    components = [{"id": i, "type": (types or geo_types).get(i) or part_type(i)} for i in ids]
     for c in components:
         if mesh_paths and c["id"] in mesh_paths:
             c["mesh"] = mesh_paths[c["id"]]
@@ -523,6 +550,11 @@ def extract_assembly(
     merge_directions(connections)
     merge_axes(connections, dist=tol.radial_clearance * 2.5)
     mark_screwed(components, connections, meshes)
+    if fasteners:
+        from maintplan_cli.relgraph.screws import clearance_fits
+
+        _snap_fasteners(fasteners, connections)
+        clearance_fits(connections, surf, fasteners, [(ids[i], ids[j]) for i, j in pairs], tol.contact_area)
     for con in connections:
         for f in con["features"]:
             if f["ssr"] == "screwed" and threads:

@@ -173,3 +173,126 @@ def mark_screwed(components: list[dict], connections: list[dict], meshes: dict) 
         for ci, fi in chosen:
             connections[ci]["features"][fi]["ssr"] = "screwed"
             connections[ci]["features"][fi]["fg"] = "line"
+
+
+#: a hole coaxial with a fastener, no wider than this x the thread's nominal radius, is
+#: its clearance hole (ISO 273 coarse: M5 5.8 mm, M12 14.5 mm); as ``cad.model``'s
+CLEARANCE_FIT = 1.25
+
+
+def _axis_of(S):
+    """(axis, point) of a part's surface of revolution from its curved samples, or None."""
+    from maintplan_cli.relgraph.surface import fit_rotation_axis
+
+    sel = np.flatnonzero(S.on_curved)
+    if len(sel) < 12:
+        return None
+    if len(sel) > 4000:
+        sel = sel[np.linspace(0, len(sel) - 1, 4000).astype(np.int64)]
+    fit = fit_rotation_axis(S.points[sel], S.normals[sel])
+    if fit is None:
+        return None
+    return unit(fit.axis), fit.point
+
+
+def fastener_from_samples(S, name: str, vertices) -> tuple[str, str | None, tuple | None]:
+    """(``screw`` | ``nut`` | ``part``, thread, (axis, point)) of a meshed part by its
+    geometry (the rules of ``cad.faces.fastener_kind``): a surface of revolution about
+    one axis (its faces' normal lines meet the axis, or are parallel to it), with an ISO
+    designation in its name for the thread (a simple mesh models none), longer along
+    the axis than across its head for a screw, short with a bore for a nut."""
+    from maintplan_cli.cad.faces import thread_of_name
+
+    thread = thread_of_name(name)
+    got = _axis_of(S)
+    if thread is None or got is None:
+        return "part", None, got
+    a, c = got
+    rel = S.points - c
+    t = rel @ a
+    radial = rel - np.outer(t, a)
+    r = np.linalg.norm(radial, axis=1)
+    nxa = np.cross(S.normals, a)
+    w = np.linalg.norm(nxa, axis=1)
+    # facet normals of a tessellated cylinder tilt up to ~0.1 rad off the radial direction
+    meets = np.abs(np.einsum("ij,ij->i", nxa, rel)) <= 0.15 * np.maximum(r, 1e-12) * np.maximum(w, 1e-12)
+    on_axis = (w < 0.05) | ((w > 0.2) & meets)
+    revolution = float(S.area[on_axis].sum() / max(S.area.sum(), 1e-300))
+    cyl = (np.abs(S.normals @ a) < 0.1) & on_axis
+    if not cyl.any():
+        return "part", None, got
+    r_small = float(np.percentile(r[cyl], 2))
+    v = np.asarray(vertices) - c
+    tv = v @ a
+    axial = float(np.ptp(tv))
+    across = 2.0 * float(np.max(np.linalg.norm(v - np.outer(tv, a), axis=1)))
+    if revolution >= 0.6 and axial >= 3 * r_small and across > 2.2 * r_small and axial >= 0.9 * across:
+        return "screw", thread, got
+    if axial < 0.3 * across:
+        return "part", None, got
+    if revolution >= 0.6 and axial < 5 * r_small:
+        return "nut", thread, got
+    return "part", None, got
+
+
+def clearance_fits(connections: list[dict], surf: dict, fasteners: dict, pairs, contact_area: float) -> None:
+    """Concentric features between a meshed fastener and the parts its shank passes
+    through with a clearance (in place; ``cad.model._clearance_fits`` for meshes).
+
+    Parameters
+    ----------
+    surf : id -> PartSurface
+    fasteners : id -> (thread, axis, point) of the parts typed screw
+    pairs : candidate (id, id) pairs (the broad phase)
+    """
+    index = {frozenset((c["a"], c["b"])): c for c in connections}
+    for sid, (thread, a, c) in fasteners.items():
+        rn = 0.5e-3 * float(thread[1:])
+        S = surf.get(sid)
+        if S is None:
+            continue
+        ts = (S.points - c) @ a
+        lo_s, hi_s = float(ts.min()), float(ts.max())
+        for x, y in pairs:
+            if sid not in (x, y):
+                continue
+            oid = y if x == sid else x
+            Q = surf.get(oid)
+            if Q is None:
+                continue
+            rel = Q.points - c
+            t = rel @ a
+            radial = rel - np.outer(t, a)
+            r = np.linalg.norm(radial, axis=1)
+            u = radial / np.maximum(r, 1e-300)[:, None]
+            sel = ((t >= lo_s) & (t <= hi_s) & (r >= rn * 0.999) & (r <= CLEARANCE_FIT * rn)
+                   & (np.einsum("ij,ij->i", Q.normals, u) < -math.cos(math.radians(10.0))))
+            if sel.sum() < 6 or float(Q.area[sel].sum()) < contact_area:
+                continue
+            ref = np.cross(a, [1.0, 0, 0]) if abs(a[0]) < 0.9 else np.cross(a, [0, 1.0, 0])
+            ref /= np.linalg.norm(ref)
+            ang = np.sort(np.arctan2(u[sel] @ np.cross(a, ref), u[sel] @ ref))
+            if np.diff(np.concatenate([ang, [ang[0] + 2 * math.pi]])).max() >= math.radians(120.0):
+                continue
+            con = index.get(frozenset((sid, oid)))
+            feats = [] if con is None else con["features"]
+            if any(f["ssr"] in ("concentric", "screwed") and abs(abs(float(np.dot(unit(f["axis"]), a))) - 1) < 1e-3
+                   and np.linalg.norm(np.cross(np.asarray(f["origin"]) - c, a)) < 0.2 * rn for f in feats):
+                continue
+            r_hole = float(np.median(r[sel]))
+            ss = (np.abs(S.normals @ a) < 0.1) & (ts >= t[sel].min()) & (ts <= t[sel].max())
+            rs = np.linalg.norm((S.points - c) - np.outer(ts, a), axis=1)
+            r_shank = float(np.percentile(rs[ss], 2)) if ss.any() else rn
+            away = S.centre - Q.centre
+            e = a if float(a @ away) >= 0 else -a
+            mid = 0.5 * (float(t[sel].min()) + float(t[sel].max()))
+            feat = {"ssr": "concentric", "fg": "line", "origin": _r(c + a * mid), "axis": _r(e),
+                    "radius": round(r_hole, 9), "extent": round(float(np.ptp(t[sel])), 9),
+                    "clearance": round(max(r_hole - r_shank, 0.0), 9)}
+            if con is None:
+                con = {"a": sid, "b": oid, "features": []}
+                connections.append(con)
+                index[frozenset((sid, oid))] = con
+            elif con["a"] != sid:
+                feat["axis"] = _r(-e)
+            con["features"].append(feat)

@@ -177,3 +177,24 @@ def test_bad_step_inputs(corpus, tmp_path):
     line = _cli_bad(corpus / "kilometres.step", tmp_path)
     assert "part beam is 2000 m long" in line
     assert "contradicts" in _cli_bad(corpus / "valve_block.step", tmp_path, "--unit", "m")
+
+
+@pytest.mark.parametrize("name", sorted(GOLDEN_SDOF))
+def test_corpus_golden_from_tessellated_meshes(corpus, name, tmp_path):
+    """The mesh route on the STEP's tessellation (one STL per instance, named as the
+    instances) gives the same connections, sdof and plan as the STEP route."""
+    from maintplan_cli.mp_plan.build import plan_primitives
+    from maintplan_cli.relgraph.io import load_mesh_folder
+
+    step = _load(corpus, name)
+    folder = tmp_path / name
+    folder.mkdir()
+    for cid, mesh in step.meshes.items():
+        mesh.export(folder / f"{cid}.stl")
+    meshes = load_mesh_folder(folder, unit="m")
+    pairs = {frozenset((c.a, c.b)) for c in meshes.assembly.connections}
+    assert pairs == {frozenset((c.a, c.b)) for c in step.assembly.connections}
+    rg = _graph(meshes.assembly)
+    assert {c.id: c.sdof for c in rg.components} == GOLDEN_SDOF[name]
+    target, plan = GOLDEN_PLAN[name]
+    assert [p.id for p in plan_primitives(rg, target, meshes=meshes.meshes).primitives] == plan
