@@ -32,6 +32,7 @@ def register(app: typer.Typer) -> None:
             "Per problem, s: a problem not solved by then is a failure with its reason.")] = "5",
         no_time_limit: NoTimeLimitOpt = False,
         range_: Annotated[float, typer.Option("--range", help="RRT-Connect step, rad of joint motion (Euclidean).")] = 1.0,
+        map_: Annotated[Optional[Path], typer.Option("--map", help="A voxel map (maintplan.asdmap / .voxelmap): its occupied voxels are obstacles in every problem too (camera data).")] = None,
         clearance: Annotated[float, typer.Option("--clearance", help="Margin every robot sphere keeps from the obstacles, m.")] = 0.0,
         only: Annotated[Optional[str], typer.Option("--only", help="Comma-separated name parts: plan only the problems whose name contains one (e.g. cage,box).")] = None,
         limit: Annotated[Optional[int], typer.Option("--limit", help="Plan at most this many problems (in name order).")] = None,
@@ -58,6 +59,6 @@ def register(app: typer.Typer) -> None:
             req = ProblemSetRequest(problems=problems, output=output, robot=robot, srdf=srdf,
                                     time_limit=math.inf if seconds is None else seconds,
                                     range=range_, clearance=clearance, smooth=smooth, seed=seed, limit=limit,
-                                    fmt=fmt, names=names)
+                                    map=map_, fmt=fmt, names=names)
             summary = run_problemset(req, progress=info)
             emit_summary(json_, summary, output)

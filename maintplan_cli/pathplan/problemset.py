@@ -46,6 +46,7 @@ class ProblemSetRequest:
     smooth: bool = True
     seed: int = 0
     limit: Optional[int] = None
+    map: Optional[Path] = None
     fmt: Optional[str] = None
     names: list[str] = field(default_factory=list)
 
@@ -101,10 +102,11 @@ def load_problem_robot(spec: str, srdf: Path | None = None):
 
 
 def plan_problems(problems: list[Problem], robot, *, options=None, seed: int = 0, clearance: float = 0.0,
-                  progress: Callable[[str], None] = lambda s: None) -> tuple[list[dict], dict]:
+                  pmap=None, progress: Callable[[str], None] = lambda s: None) -> tuple[list[dict], dict]:
     """Plan every problem; returns (results, timing). A result: {problem, scene, request, success,
     reason | path fields}; timing: ``<name>.t_p`` / ``.t_smooth`` / ``.t_setup`` (reading the files,
-    building the obstacles and the checker)."""
+    building the obstacles and the checker). ``pmap``: a voxel map (camera data) whose occupied
+    voxels are obstacles in every problem, besides its scene's."""
     from maintplan_cli.pathplan.connect import ConnectOptions, plan_connect
     from maintplan_cli.pathplan.moveit import read_motion_request, read_planning_scene
     from maintplan_cli.robots.obstacles import ObstacleChecker, Obstacles
@@ -119,7 +121,7 @@ def plan_problems(problems: list[Problem], robot, *, options=None, seed: int = 0
             sc = read_planning_scene(pb.scene)
             rq = read_motion_request(pb.request)
             qs, qg = rq.vectors(robot.joint_names, str(pb.request))
-            cc = ObstacleChecker(robot, Obstacles.from_scene(sc.obstacles, pb.scene.parent), margin=clearance)
+            cc = ObstacleChecker(robot, Obstacles.from_scene(sc.obstacles, pb.scene.parent), pmap, margin=clearance)
             item.update(start=qs, goal=qg)
             timing[f"{pb.name}.t_setup"] = time.perf_counter() - t0
             # one generator per problem, from (seed, index): a problem's path does not depend on the others'
@@ -164,8 +166,13 @@ def run_problemset(req: ProblemSetRequest, progress: Callable[[str], None] = lam
     t0 = time.perf_counter()
     robot = load_problem_robot(req.robot, req.srdf)
     t_robot = time.perf_counter() - t0
+    pm = None
+    if req.map is not None:
+        from maintplan_cli.pathplan.world import load_map
+
+        pm = load_map(req.map)
     opts = ConnectOptions(range=req.range, time_limit=req.time_limit, smooth=req.smooth)
-    results, timing = plan_problems(probs, robot, options=opts, seed=req.seed, clearance=req.clearance,
+    results, timing = plan_problems(probs, robot, options=opts, seed=req.seed, clearance=req.clearance, pmap=pm,
                                     progress=progress)
     out_dir = Path(req.output).resolve().parent
     paths = []
@@ -193,10 +200,14 @@ def run_problemset(req: ProblemSetRequest, progress: Callable[[str], None] = lam
     timing.update(t_robot=t_robot, t_total=time.perf_counter() - t_all)
     params = {"robot": req.robot, "srdf": str(req.srdf) if req.srdf else None, "planner": "rrt-connect",
               "range": req.range, "time_limit": req.time_limit, "clearance": req.clearance, "smooth": req.smooth,
-              "seed": req.seed, "problems": len(paths), "limit": req.limit, "only": req.names}
+              "seed": req.seed, "problems": len(paths), "limit": req.limit, "only": req.names,
+              "map": str(req.map) if req.map is not None else None}
     files = [f for it in results for f in (it["problem"].scene, it["problem"].request)]
     roles = [r for _ in results for r in ("scene", "request")]
-    art = Paths(data={"robot": robot.name, "map": "", "paths": paths}, inputs=refs(req.output, *files, roles=roles),
+    if req.map is not None:
+        files, roles = [req.map, *files], ["map", *roles]
+    map_ref = refs(req.output, req.map)[0].path if req.map is not None else ""
+    art = Paths(data={"robot": robot.name, "map": map_ref, "paths": paths}, inputs=refs(req.output, *files, roles=roles),
                 params=params, timing=timing)
     write_artifact(req.output, art, fmt=req.fmt)
     tp = [timing[f"{p['name']}.t_p"] for p in paths if p["metrics"]["success"]]

@@ -130,3 +130,23 @@ def test_problem_set_bad_input(tmp_path):
     (tmp_path / "request0001.yaml").write_text("start_state: {}\n")
     r = _run([tmp_path, "-o", tmp_path / "o.json"], tmp_path)
     assert r.exit_code == 1 and "scene0001.yaml is not beside it" in r.output
+
+
+def test_problem_set_with_a_voxel_map(tmp_path):
+    """--map: a voxel map's occupied voxels are obstacles in every problem, besides its scene's:
+    a slab where the arm starts turns problem 1 into a failure naming the map."""
+    import json
+
+    occ = np.zeros((100, 100, 60), np.uint8)  # -1..1 m x -1..1 m x 0..1.2 m
+    occ[70:72, 30:70, 10:40] = 1  # x = 0.40..0.44 m: the outstretched arm of the start passes it
+    np.save(tmp_path / "cam.npy", occ)
+    (tmp_path / "cam.json").write_text(json.dumps({"name": "cam", "resolution": 0.02, "origin": [-1.0, -1.0, 0.0],
+                                                   "shape": [100, 100, 60], "occupied_value": 1}))
+    out = tmp_path / "p.json"
+    r = _run([DATA / "shelf" / "request0001.yaml", "--robot", ROBOTS / "arm3_spherized.urdf", "--map",
+              tmp_path / "cam.json", "-o", out], tmp_path)
+    assert r.exit_code == 0, r.output
+    d = json.loads(out.read_text())
+    (p,) = d["data"]["paths"]
+    assert not p["metrics"]["success"] and "voxel map" in p["reason"]
+    assert d["data"]["map"] == "cam.json" and d["inputs"][0]["role"] == "map"

@@ -197,3 +197,30 @@ def test_srdf_naming_an_unknown_link(tmp_path):
     bad.write_text('<robot name="x"><disable_collisions link1="link1" link2="gripper"/></robot>')
     with pytest.raises(InputError, match="bad.srdf:1: <disable_collisions> names link 'gripper'"):
         sphere_model(load_urdf(URDF, geometry=False), URDF, bad)
+
+
+def test_voxel_map_is_one_more_obstacle_source():
+    """Exact primitives and a voxel map together: a state clear of the primitives but inside an
+    occupied voxel slab is in collision, and so is a motion through the slab; without the map
+    both are free."""
+    from maintplan_cli.artifacts.common import Pose
+    from maintplan_cli.artifacts.scene import SceneMesh
+    from maintplan_cli.pathplan.world import build_map
+    from maintplan_cli.robots.obstacles import ObstacleChecker, Obstacles
+
+    arm = _arm()
+    far = Obstacles.from_scene([SceneMesh(name="far", box=[0.1, 0.1, 0.1], pose=Pose(position=[-0.8, -0.8, 0.9]))])
+    res = 0.02
+    occ = np.zeros((100, 100, 60), bool)  # -1..1 m x -1..1 m x 0..1.2 m
+    occ[70:72, 30:70, 10:40] = True  # a slab at x = 0.40..0.44 m, |y| < 0.4, z = 0.2..0.8 m
+    pm = build_map(occ, [-1.0, -1.0, 0.0], res, s_max=0.16, rho_limit=0.02, max_depth=3)
+    reach = np.array([0.0, 0.0, 0.0])  # arm straight along +x through the slab
+    back = np.array([2.5, 0.0, 0.0])  # turned away
+    side_a, side_b = np.array([-1.2, 0.0, 0.0]), np.array([1.2, 0.0, 0.0])  # a sweep through +x
+    plain = ObstacleChecker(arm, far)
+    both = ObstacleChecker(arm, far, pm)
+    assert plain.check(np.stack((reach, back))).all()
+    assert both.check(np.stack((reach, back))).tolist() == [False, True]
+    assert both.check(np.stack((side_a, side_b))).all()
+    assert plain.check_motion(np.stack((side_a, side_b)))
+    assert not both.check_motion(np.stack((side_a, side_b)))
