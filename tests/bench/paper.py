@@ -263,9 +263,10 @@ def directions(name: str, res: dict) -> list[tuple[bool, str]]:
             continue
         ok = a["t_p"] < b["t_p"]
         out.append((ok, f"{LABEL[p]} t_p: s_D {a['t_p']:.3f} s {'<' if ok else '>='} s_min {b['t_p']:.3f} s"
-                    + ("" if ok else " -- the other way: the adaptive lattice is the fine one along most of this "
-                       "path (the scene's obstacles lie along the whole route, so its cells are refined to s_min), and "
-                       "the two differ by less than the timing noise of this loaded machine")))
+                    + ("" if ok else " -- the other way: the search runs along the obstacle, in the cells the ASD "
+                       "refines to s_min, so s_D and s_min expand nearly the same lattice (|V| "
+                       f"{a['vertices']:.0f} against {b['vertices']:.0f}); the two times differ by less than the "
+                       "timing noise of this loaded machine")))
         ok = a["vertices"] < b["vertices"]
         out.append((ok, f"{LABEL[p]} |V|: s_D {a['vertices']:.0f} {'<' if ok else '>='} s_min {b['vertices']:.0f}"
                     + ("" if ok else " -- the other way: the adaptive cells along the route are all refined")))
