@@ -7,11 +7,11 @@ from typing import Annotated, Optional
 
 import typer
 
-from maintplan_cli.cli.common import FormatOpt, JsonOpt, OutputOpt, QuietOpt, SeedOpt, call_stage
+from maintplan_cli.cli.common import OutputOpt, stage_command
 
 
 def register(app: typer.Typer) -> None:
-    @app.command("asd")
+    @stage_command(app, "asd", "asd.run:run_asd", "asd.request:AsdRequest")
     def asd_cmd(
         voxelmap: Annotated[Path, typer.Argument(help="A maintplan.voxelmap artifact.")],
         output: OutputOpt,
@@ -23,13 +23,5 @@ def register(app: typer.Typer) -> None:
         max_depth: Annotated[int, typer.Option("--max-depth", help="Deepest tree level (paper: 3).")] = 3,
         unknown: Annotated[str, typer.Option("--unknown", help="occupied|free: how unknown voxels count.")] = "occupied",
         plot: Annotated[Optional[Path], typer.Option("--plot", help="Folder for PNG slices (Fig. 7-8).")] = None,
-        seed: SeedOpt = 0,
-        fmt: FormatOpt = None,
-        quiet: QuietOpt = False,
-        json_: JsonOpt = False,
     ) -> None:
         """Divide the map into octree cells by occupancy; each leaf gets a stepsize s_d = s_max * 0.5^d."""
-        opts = dict(locals())
-        from maintplan_cli.asd.run import AsdRequest, run_asd
-
-        call_stage(run_asd, AsdRequest, opts)

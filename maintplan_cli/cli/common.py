@@ -205,3 +205,58 @@ def call_stage(runner: Any, request: Any, options: dict[str, Any], formats: tupl
         check_format(opts.get("fmt"), formats)
         res = runner(make_request(request, opts), log=cli_log())
         emit_summary(json_, res.summary, res.output)
+
+
+def stage_command(app: typer.Typer, name: str, runner: str, request: str, *,
+                  formats: tuple[str, ...] = ("json", "yaml"), rename: dict[str, str] | None = None):
+    """Register a stage command whose body is the one runner call: options -> request -> runner.
+
+    The decorated function declares the stage's own arguments and options (its body is
+    never run); ``--seed``, ``--format``, ``--quiet`` and ``--json`` are added unless it
+    declares them itself (``--seed`` and ``--format`` only where the request has the field).
+    ``runner`` and ``request`` are ``module:attribute`` names under ``maintplan_cli``,
+    imported when the command runs (start-up stays light). ``rename`` maps a parameter
+    name to its request field (``map_`` -> ``map``).
+    """
+    import inspect
+    import typing
+
+    def deco(fn):
+        sig = inspect.signature(fn)
+        hints = typing.get_type_hints(fn, include_extras=True)
+        params = [p.replace(annotation=hints.get(p.name, p.annotation)) for p in sig.parameters.values()]
+        have = {p.name for p in params}
+        shared = typing.get_type_hints(_Common, include_extras=True)
+        fields = _load(request).model_fields
+        for pname, default in (("seed", 0), ("fmt", None), ("quiet", False), ("json_", False)):
+            if pname not in have and (pname in ("quiet", "json_") or pname in fields):
+                params.append(inspect.Parameter(pname, inspect.Parameter.KEYWORD_ONLY, default=default,
+                                                annotation=shared[pname]))
+
+        def command(**options: Any) -> None:
+            for old, new in (rename or {}).items():
+                options[new] = options.pop(old)
+            call_stage(_load(runner), _load(request), options, formats)
+
+        command.__signature__ = inspect.Signature(params, return_annotation=None)
+        command.__annotations__ = {p.name: p.annotation for p in params}
+        command.__name__, command.__doc__ = fn.__name__, fn.__doc__
+        return app.command(name)(command)
+
+    return deco
+
+
+class _Common:
+    """The annotations of the options every stage command shares (resolved by get_type_hints)."""
+
+    seed: SeedOpt
+    fmt: FormatOpt
+    quiet: QuietOpt
+    json_: JsonOpt
+
+
+def _load(ref: str) -> Any:
+    import importlib
+
+    module, _, attr = ref.partition(":")
+    return getattr(importlib.import_module(f"maintplan_cli.{module}"), attr)

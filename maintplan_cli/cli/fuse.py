@@ -7,11 +7,11 @@ from typing import Annotated, Optional
 
 import typer
 
-from maintplan_cli.cli.common import FormatOpt, JsonOpt, OutputOpt, QuietOpt, SeedOpt, call_stage
+from maintplan_cli.cli.common import OutputOpt, stage_command
 
 
 def register(app: typer.Typer) -> None:
-    @app.command("fuse")
+    @stage_command(app, "fuse", "fuse.run:run_fuse", "fuse.request:FuseRequest")
     def fuse_cmd(
         mpset: Annotated[Path, typer.Argument(help="Manipulation primitives (maintplan.mpset, from mp-plan).")],
         detections: Annotated[Path, typer.Argument(help="Detection frames (maintplan.detections; camera or simulate-detections).")],
@@ -32,13 +32,5 @@ def register(app: typer.Typer) -> None:
         camera: Annotated[Optional[str], typer.Option("--camera", help="Scene camera name (default: the detections' camera, else the scene's first).")] = None,
         admit_unseen: Annotated[bool, typer.Option("--admit-unseen", help="Judge a component no frame saw on its CAD pose (default: excluded as unseen).")] = False,
         allow_excluded: Annotated[bool, typer.Option("--allow-excluded", help="Write the beliefs (exit 0) even when a primitive stays excluded.")] = False,
-        seed: SeedOpt = 0,
-        fmt: FormatOpt = None,
-        quiet: QuietOpt = False,
-        json_: JsonOpt = False,
     ) -> None:
         """Fuse CAD with vision detections (binary Bayes filter, Eq. 6-7) and keep the primitives the robot can see and reach."""
-        opts = dict(locals())
-        from maintplan_cli.fuse.run import FuseRequest, run_fuse
-
-        call_stage(run_fuse, FuseRequest, opts)

@@ -7,11 +7,11 @@ from typing import Annotated, Optional
 
 import typer
 
-from maintplan_cli.cli.common import JsonOpt, QuietOpt, call_stage
+from maintplan_cli.cli.common import stage_command
 
 
 def register(app: typer.Typer) -> None:
-    @app.command("mp-plan")
+    @stage_command(app, "mp-plan", "mp_plan.run:run_mp_plan", "mp_plan.request:MpPlanRequest", formats=("json", "yaml", "text"))
     def mp_plan_cmd(
         relgraph: Annotated[Path, typer.Argument(help="Relation graph (maintplan.relgraph, from `maintplan relgraph`).")],
         target: Annotated[str, typer.Option("--target", "-t", help="C_da: id of the component to free.")],
@@ -41,11 +41,5 @@ def register(app: typer.Typer) -> None:
             Optional[str],
             typer.Option("--format", help="json|yaml|text (default: from the output's extension; text on stdout)."),
         ] = None,
-        quiet: QuietOpt = False,
-        json_: JsonOpt = False,
     ) -> None:
         """Plan the manipulation primitives that free TARGET (paper §III.A.1, Eq. 2-5, Table I)."""
-        opts = dict(locals())
-        from maintplan_cli.mp_plan.run import MpPlanRequest, run_mp_plan
-
-        call_stage(run_mp_plan, MpPlanRequest, opts, ("json", "yaml", "text"))

@@ -7,20 +7,11 @@ from typing import Annotated, Optional
 
 import typer
 
-from maintplan_cli.cli.common import (
-    FormatOpt,
-    JsonOpt,
-    NoTimeLimitOpt,
-    OutputOpt,
-    QuietOpt,
-    SeedOpt,
-    call_stage,
-    time_limit_option,
-)
+from maintplan_cli.cli.common import NoTimeLimitOpt, OutputOpt, stage_command, time_limit_option
 
 
 def register(app: typer.Typer) -> None:
-    @app.command("pathplan")
+    @stage_command(app, "pathplan", "pathplan.run:run_pathplan", "pathplan.request:PathplanRequest", rename={"map_": "map"})
     def pathplan_cmd(
         map_: Annotated[Path, typer.Argument(metavar="MAP", help="maintplan.asdmap or .voxelmap, or a reference problem .json/.npy.")],
         output: OutputOpt,
@@ -46,14 +37,5 @@ def register(app: typer.Typer) -> None:
         png: Annotated[Optional[Path], typer.Option("--png", help="Also draw the paths among the occupied voxels (three views) into this PNG.")] = None,
         ompl_log: Annotated[Optional[Path], typer.Option("--ompl-log", help="Also write OMPL's benchmark log of "
                             "the queries (one run each; ompl_benchmark_statistics makes a Planner Arena database).")] = None,
-        seed: SeedOpt = 0,
-        fmt: FormatOpt = None,
-        quiet: QuietOpt = False,
-        json_: JsonOpt = False,
     ) -> None:
         """Plan collision-free motions in the voxel map, step adapted by ASD (paper §III.D.2-3)."""
-        opts = dict(locals())
-        from maintplan_cli.pathplan.run import PathplanRequest, run_pathplan
-
-        opts["map"] = opts.pop("map_")
-        call_stage(run_pathplan, PathplanRequest, opts)

@@ -7,11 +7,11 @@ from typing import Annotated, Optional
 
 import typer
 
-from maintplan_cli.cli.common import FormatOpt, JsonOpt, OutputOpt, QuietOpt, call_stage
+from maintplan_cli.cli.common import OutputOpt, stage_command
 
 
 def register(app: typer.Typer) -> None:
-    @app.command("relgraph")
+    @stage_command(app, "relgraph", "relgraph.run:run_relgraph", "relgraph.request:RelgraphRequest")
     def relgraph_cmd(
         model: Annotated[
             Path, typer.Argument(help="Relational model (assembly.yaml/.json) or a folder of part meshes.")
@@ -38,12 +38,5 @@ def register(app: typer.Typer) -> None:
         plot: Annotated[
             Optional[Path], typer.Option("--plot", help="Write one PNG per component (sphere + allowed region).")
         ] = None,
-        fmt: FormatOpt = None,
-        quiet: QuietOpt = False,
-        json_: JsonOpt = False,
     ) -> None:
         """Compute every component's disassembly space and sdof (paper §III.A.1, Algorithm 1)."""
-        opts = dict(locals())
-        from maintplan_cli.relgraph.run import RelgraphRequest, run_relgraph
-
-        call_stage(run_relgraph, RelgraphRequest, opts)

@@ -7,16 +7,7 @@ from typing import Annotated, Optional
 
 import typer
 
-from maintplan_cli.cli.common import (
-    FormatOpt,
-    JsonOpt,
-    NoTimeLimitOpt,
-    OutputOpt,
-    QuietOpt,
-    SeedOpt,
-    call_stage,
-    time_limit_option,
-)
+from maintplan_cli.cli.common import NoTimeLimitOpt, OutputOpt, stage_command, time_limit_option
 
 SOLVER_HELP = (
     "auto (prove optimal where possible within --time-limit, else best found), dp (bounded bitmask DP), "
@@ -25,7 +16,7 @@ SOLVER_HELP = (
 
 
 def register(app: typer.Typer) -> None:
-    @app.command("sequence")
+    @stage_command(app, "sequence", "sequence.run:run_sequence", "sequence.request:SequenceRequest")
     def sequence_cmd(
         output: OutputOpt,
         mpset: Annotated[Optional[Path], typer.Argument(help="MP set (maintplan.mpset).", show_default=False)] = None,
@@ -42,13 +33,5 @@ def register(app: typer.Typer) -> None:
         no_time_limit: NoTimeLimitOpt = False,
         speed: Annotated[float, typer.Option("--speed", help="Travel speed for the distance estimate, m/s.")] = 0.25,
         start_tool: Annotated[Optional[str], typer.Option("--start-tool", help="Tool mounted at the start (default: none, first change free).")] = None,
-        seed: SeedOpt = 0,
-        fmt: FormatOpt = None,
-        quiet: QuietOpt = False,
-        json_: JsonOpt = False,
     ) -> None:
         """Order the primitives for the shortest execution time (travel + tool changes) under precedences."""
-        opts = dict(locals())
-        from maintplan_cli.sequence.run import SequenceRequest, run_sequence
-
-        call_stage(run_sequence, SequenceRequest, opts)

@@ -7,11 +7,11 @@ from typing import Annotated, Optional
 
 import typer
 
-from maintplan_cli.cli.common import FormatOpt, JsonOpt, OutputOpt, QuietOpt, SeedOpt, call_stage
+from maintplan_cli.cli.common import OutputOpt, stage_command
 
 
 def register(app: typer.Typer) -> None:
-    @app.command("simulate-detections")
+    @stage_command(app, "simulate-detections", "fuse.run:run_simulate_detections", "fuse.request:SimulateRequest")
     def simulate_cmd(
         model: Annotated[Path, typer.Argument(help="Assembly model (assembly.yaml) or an mpset/relgraph that names it.")],
         output: OutputOpt,
@@ -32,13 +32,5 @@ def register(app: typer.Typer) -> None:
         absent: Annotated[Optional[str], typer.Option("--absent", help="Comma-separated components that are not really there.")] = None,
         table: Annotated[bool, typer.Option("--table", help="Write the frames as columns (data.table): compact, fast to read.")] = False,
         displace: Annotated[Optional[list[str]], typer.Option("--displace", help="COMP:dx,dy,dz - component really sits shifted by this, m (repeatable).")] = None,
-        seed: SeedOpt = 0,
-        fmt: FormatOpt = None,
-        quiet: QuietOpt = False,
-        json_: JsonOpt = False,
     ) -> None:
         """Simulate a camera: ray-cast which components it sees, write noisy detection frames (seeded)."""
-        opts = dict(locals())
-        from maintplan_cli.fuse.run import SimulateRequest, run_simulate_detections
-
-        call_stage(run_simulate_detections, SimulateRequest, opts)

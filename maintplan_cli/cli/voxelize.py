@@ -7,11 +7,11 @@ from typing import Annotated, Optional
 
 import typer
 
-from maintplan_cli.cli.common import FormatOpt, JsonOpt, OutputOpt, QuietOpt, SeedOpt, call_stage
+from maintplan_cli.cli.common import OutputOpt, stage_command
 
 
 def register(app: typer.Typer) -> None:
-    @app.command("voxelize")
+    @stage_command(app, "voxelize", "mapping.run:run_voxelize", "mapping.request:VoxelizeRequest")
     def voxelize_cmd(
         output: OutputOpt,
         scene: Annotated[Optional[Path], typer.Option("--scene", help="Scene file: workspace box, resolution, "
@@ -55,13 +55,5 @@ def register(app: typer.Typer) -> None:
                                                           "OctoMap .bt (occupied/free) or .ot (exact log-odds) of the "
                                                           "known voxels (extra: maintplan[octomap]).")] = None,
         unknown: Annotated[str, typer.Option("--unknown", help="occupied|free: unknown voxels in exports.")] = "occupied",
-        seed: SeedOpt = 0,
-        fmt: FormatOpt = None,
-        quiet: QuietOpt = False,
-        json_: JsonOpt = False,
     ) -> None:
         """Build a probabilistic voxel map (OctoMap sensor model) from a scene, meshes, clouds and imports."""
-        opts = dict(locals())
-        from maintplan_cli.mapping.run import VoxelizeRequest, run_voxelize
-
-        call_stage(run_voxelize, VoxelizeRequest, opts)
