@@ -13,8 +13,12 @@ from __future__ import annotations
 import html
 from typing import Any
 
+import numpy as np
+
 from maintplan_cli.pipeline import report_figures as figs
 from maintplan_cli.pipeline.stages import CHAIN, RunContext
+
+DEVIATION_MIN_DISTANCE = 0.005  # m: |Δp*| of a path whose ends lie closer is not shown
 
 SECTIONS = ("relgraph", "mpset", "beliefs", "sequence", "asd", "paths", "metrics", "program")
 
@@ -202,7 +206,8 @@ def symbolic_motions(mp: Any, seq: Any, placement: Any) -> list[Any]:
     return lines
 
 
-def paths_section(paths: Any, vox: Any, mp: Any = None, seq: Any = None, placement: Any = None) -> str:
+def paths_section(paths: Any, vox: Any, mp: Any = None, seq: Any = None, placement: Any = None,
+                  robot: Any = None) -> str:
     obstacles = figs.occupied_points(vox) if vox is not None else None
     if paths is None:
         if mp is None:
@@ -217,11 +222,39 @@ def paths_section(paths: Any, vox: Any, mp: Any = None, seq: Any = None, placeme
     d = paths.data
     legend = table(["path", "kind", "planner", "step", "points"],
                    [[p.name, p.kind, p.planner, p.step, len(p.smoothed)] for p in d.paths], {4})
+    arm = figs.robot_along(d.paths, obstacles, robot) if robot is not None else None
+    from maintplan_cli.pathplan.plot import ROBOT_POSES
+
     return (
         f"<p>{len(d.paths)} paths for robot <code>{esc(d.robot)}</code> (smoothed; circles start, triangles goal; "
         "grey: occupied voxels). The 3D scene is also in <code>scene.glb</code>.</p>"
-        + img(figs.paths_3d(d.paths, obstacles), "paths in 3D") + legend
+        + img(figs.paths_3d(d.paths, obstacles), "paths in 3D")
+        + (f"<p>The robot's links at {ROBOT_POSES} poses evenly along the whole motion (later poses darker), "
+           "with the paths in colour.</p>" + img(arm, "the robot along its motion") if arm else "") + legend
     )
+
+
+def _robot(ctx: RunContext, paths: Any) -> Any:
+    """The robot the paths were planned for, on the scene's base (tool as planned), or None."""
+    if paths is None:
+        return None
+    from maintplan_cli.errors import MaintplanError
+    from maintplan_cli.robots.load import load_robot
+
+    prm = paths.params or {}
+    base = None
+    if ctx.data.scene:
+        from maintplan_cli.artifacts.io import read_artifact
+        from maintplan_cli.artifacts.scene import Scene
+
+        base = read_artifact(ctx.src(ctx.data.scene), Scene).data.base.matrix()
+    try:
+        robot = load_robot(str(prm.get("robot") or paths.data.robot), base=base)
+        if not robot.is_point and (prm.get("tool_length") or prm.get("part_radius")):
+            robot = robot.attach(length=prm.get("tool_length") or None, part_radius=prm.get("part_radius") or None)
+    except MaintplanError:
+        return None  # a robot file moved since: the paths are drawn without it
+    return robot
 
 
 def _placement(ctx: RunContext) -> Any:
@@ -240,12 +273,26 @@ def metrics_section(found: dict[str, Any], manifest_summary: dict[str, Any]) -> 
     paths = found.get("pathplan")
     if paths is not None:
         rows = []
+        timing = paths.timing or {}
         for p in paths.data.paths:
             m = p.metrics
-            rows.append([p.name, "yes" if m.success else "no", m.length, m.deviation, m.smoothness, m.vertices,
-                         p.metrics.model_dump().get("t_p")])
-        out += "<h3>Paths (Tables II-III)</h3>" + table(
-            ["path", "success", "|p| (m)", "|Δp*|", "κ (rad)", "|V|", "t_p (s)"], rows, {2, 3, 4, 5, 6})
+            # |Δp*| = |p| / |goal - start| means something only where they differ: a primitive's
+            # out-and-back motion ends near its start (the ratio ran to 4e7)
+            ends = p.smoothed or p.raw
+            apart = float(np.linalg.norm(np.subtract(ends[-1][:3], ends[0][:3]))) if len(ends) > 1 else 0.0
+            dev = m.deviation if m.deviation is not None and apart >= DEVIATION_MIN_DISTANCE else None
+            duration = None
+            if p.trajectory is not None and p.trajectory.points:
+                t = p.trajectory.points[-1].time_from_start
+                duration = t.sec + t.nanosec * 1e-9
+            rows.append([p.name, p.kind, "yes" if m.success else "no", m.length, duration, dev, m.smoothness,
+                         m.vertices, timing.get(f"{p.name}.t_p")])
+        out += ("<h3>Paths (Tables II-III)</h3><p>|p|: length of the smoothed path; duration: its trajectory under "
+                "the robot's velocity and acceleration limits; |Δp*| = |p| / |goal − start| (– where start and goal "
+                f"lie within {DEVIATION_MIN_DISTANCE * 1e3:g} mm); κ: total turning angle; |V|: expanded or tree "
+                "nodes; t_p: planning time (a primitive's straight motion is checked, not searched).</p>"
+                + table(["path", "kind", "success", "|p| (m)", "duration (s)", "|Δp*|", "κ (rad)", "|V|", "t_p (s)"],
+                        rows, {3, 4, 5, 6, 7, 8}))
     rows = []
     for st in CHAIN:
         art = found.get(st.name)
@@ -274,7 +321,7 @@ def build_html(ctx: RunContext, found: dict[str, Any], manifest_summary: dict[st
         "sequence": ("Sequence", sequence_section(seq)),
         "asd": ("Adaptive space division", asd_section(found.get("asd"))),
         "paths": ("Paths", paths_section(found.get("pathplan"), found.get("voxelize"), found.get("mp-plan"), seq,
-                                         _placement(ctx))),
+                                         _placement(ctx), _robot(ctx, found.get("pathplan")))),
         "metrics": ("Metrics", metrics_section(found, manifest_summary)),
         "program": ("Program", program_section(found.get("compile-dsl"))),
     }

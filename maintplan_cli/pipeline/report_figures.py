@@ -132,7 +132,18 @@ def occupied_points(voxelmap: Any, limit: int | None = None) -> np.ndarray:
 def paths_3d(paths: list[Any], obstacles: np.ndarray | None) -> str:
     """Three rendered views of the smoothed paths among the occupied voxels (paper Fig. 9-10)."""
     return to_data_uri(paths_figure([np.asarray(p.smoothed if p.smoothed else p.raw, dtype=float) for p in paths],
-                                    obstacles))
+                                    obstacles), dpi=80)
+
+
+def robot_along(paths: list[Any], obstacles: np.ndarray | None, robot: Any) -> str | None:
+    """The robot's links at poses along the whole motion, in its cell (None for a sphere robot)."""
+    from maintplan_cli.pathplan.plot import robot_figure, robot_skeletons
+
+    arms = robot_skeletons(robot, [p.smoothed_joints for p in paths if getattr(p, "smoothed_joints", None)])
+    if not arms:
+        return None
+    return to_data_uri(robot_figure(arms, [np.asarray(p.smoothed, float) for p in paths if p.smoothed], obstacles),
+                       dpi=80)
 
 
 def histogram(values: list[float], xlabel: str, title: str) -> str:

@@ -76,3 +76,47 @@ def test_chromium_renders_report(report, chromium, tmp_path):
 
     pixels = np.asarray(Image.open(shot).convert("L"), dtype=float)
     assert pixels.std() > 5, "the screenshot is blank"
+
+
+def test_path_metrics_mean_something():
+    """Duration from the trajectory, t_p from the timing, |Δp*| only where the path's ends differ
+    (an out-and-back primitive gave 4e7)."""
+    import numpy as np
+
+    from maintplan_cli.pathplan.trajectory import trajectory_for
+    from maintplan_cli.pipeline.report import metrics_section
+    from maintplan_cli.robots.load import load_robot
+
+    art = EXAMPLES["maintplan.paths"]()
+    line = art.data.paths[0]
+    back = [[0.4, 0.0, 0.1], [0.4, 0.0, 0.05], [0.4, 0.0, 0.1 + 1e-9]]  # approach, target, retreat
+    from maintplan_cli.artifacts.paths import Trajectory
+
+    traj = trajectory_for(load_robot("sphere:0.03"), np.array(back))
+    prim = line.model_copy(update={"name": "pull:peg", "kind": "primitive", "smoothed": back, "raw": back,
+                                   "trajectory": Trajectory.model_validate(traj), "metrics": line.metrics.model_copy(
+                                       update={"length": 0.1, "deviation": 4.31e7, "smoothness": np.pi})})
+    art = art.model_copy(update={"data": art.data.model_copy(update={"paths": [line, prim]}),
+                                 "timing": {"q.t_p": 0.0123, "pull:peg.t_p": 0.0004}})
+    html = metrics_section({"pathplan": art}, {})
+    rows = {m.group(1): m.group(0) for m in re.finditer(r"<tr><td>([^<]+)</td>.*?</tr>", html, re.S)}
+    assert "4.31e+07" not in html and "–" in rows["pull:peg"]
+    assert "0.0123" in rows["q"] and "0.0004" in rows["pull:peg"]
+    t = traj["points"][-1]["time_from_start"]
+    assert f"{t['sec'] + t['nanosec'] * 1e-9:.3g}" in rows["pull:peg"]
+
+
+def test_robot_drawn_along_the_motion():
+    import numpy as np
+
+    from maintplan_cli.pathplan.plot import ROBOT_POSES, robot_skeletons
+    from maintplan_cli.robots.load import load_robot
+
+    ur5 = load_robot("ur5")
+    q0 = ur5.home()
+    paths = [np.linspace(q0, q0 + 0.3, 50), np.linspace(q0 + 0.3, q0 - 0.2, 80)]
+    arms = robot_skeletons(ur5, paths)
+    assert len(arms) == ROBOT_POSES and all(a.shape == (ur5.dof + 2, 3) for a in arms)
+    np.testing.assert_allclose(arms[0][-1], ur5.fk(q0)[0, :3, 3])  # first pose: the start, its TCP last
+    np.testing.assert_allclose(arms[-1][-1], ur5.fk(q0 - 0.2)[0, :3, 3])
+    assert robot_skeletons(load_robot("sphere:0.03"), paths) == []
