@@ -6,7 +6,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 OUT ?= demo_out
 
-.PHONY: install demo test lint bench schemas grammar paper clean corpus
+.PHONY: install demo report-picture test lint bench schemas grammar paper clean corpus
 
 # the install compiles every numba kernel once (maintplan warmup: one family per process, a
 # few minutes of CPU on a fresh machine), so no command compiles during a user's planning
@@ -60,6 +60,10 @@ $(OUT)/program.mpl: $(OUT)/sequence.json $(OUT)/paths.json
 	$(STAGE) compile-dsl
 $(OUT)/report.html: $(OUT)/program.mpl
 	$(STAGE) report
+
+# the picture beside the valve sample (README): the demo's report, as headless Chromium shows it
+report-picture: demo
+	$(BIN)/python -m maintplan_cli.pipeline.snapshot $(OUT)/report.html sample_assemblies/valve/report.png 1000 1400
 
 lint: $(STAMP)
 	$(BIN)/ruff check maintplan_cli tests
