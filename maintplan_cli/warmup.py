@@ -19,17 +19,7 @@ from concurrent.futures import ProcessPoolExecutor
 from multiprocessing import get_context
 from pathlib import Path
 
-
-def _tiny_map():
-    """A 0.6 m box at 2 cm voxels with a wall that has a hole: every planner finds a path."""
-    import numpy as np
-
-    from maintplan_cli.pathplan.world import build_map
-
-    occ = np.zeros((30, 30, 30), bool)
-    occ[14:16] = True
-    occ[14:16, 11:19, 11:19] = False
-    return build_map(occ, [0.0, 0.0, 0.0], 0.02, s_max=0.16, rho_limit=0.02, max_depth=3)
+from maintplan_cli.pathplan.load import plan_tiny, tiny_map
 
 
 def _robot() -> None:
@@ -41,7 +31,7 @@ def _robot() -> None:
     from maintplan_cli.robots.load import load_robot
     from maintplan_cli.robots.pack import CARTESIAN, POINT, env_tuple, robot_model
 
-    pm = _tiny_map()
+    pm = tiny_map()
     E = env_tuple(pm)
     rng = np.random.default_rng(0)
     for spec, mode in (("sphere:0.03", POINT), ("ur5", CARTESIAN)):
@@ -55,20 +45,6 @@ def _robot() -> None:
         M = robot_model(robot, mode, target=None if robot.is_point else robot.fk(q0)[0])
         smoothing.smooth(Q, M, E, pm.resolution, rng)
         smoothing.densify(Q, M, pm.resolution)
-
-
-def _planner(name: str) -> None:
-    import numpy as np
-
-    from maintplan_cli.errors import NoSolution
-    from maintplan_cli.pathplan.planner import PlanOptions, plan_path
-    from maintplan_cli.robots.load import load_robot
-
-    try:  # (the point robot's kernel signature is the arms' too: one compilation serves both)
-        plan_path(_tiny_map(), load_robot("sphere:0.03"), [0.1, 0.3, 0.3], [0.5, 0.3, 0.3],
-                  PlanOptions(planner=name, time_limit=5.0), np.random.default_rng(0))
-    except NoSolution:
-        pass
 
 
 def _exact() -> None:
@@ -97,32 +73,16 @@ def _exact() -> None:
         pass
 
 
-_LOADED: set[str] = set()
-
-
-def load_planner(name: str) -> float:
-    """Load the kernels of planner ``name`` into this process (from the cache; compiling them
-    only where ``maintplan warmup`` has not) by planning one query on a tiny map; returns the
-    seconds. A stage calls it before its first query and reports the seconds as ``t_load``,
-    so no query's ``t_p`` holds the loading (30-160 ms against 0.08-10 ms per bin query)."""
-    if name in _LOADED:
-        return 0.0
-    t = time.perf_counter()
-    _planner(name)
-    _LOADED.add(name)
-    return time.perf_counter() - t
-
-
 def _lattice() -> None:
-    _planner("astar")
+    plan_tiny("astar")
 
 
 def _rrt() -> None:
-    _planner("rrt")
+    plan_tiny("rrt")
 
 
 def _birrt() -> None:
-    _planner("birrt")
+    plan_tiny("birrt")
 
 
 def _mapping() -> None:

@@ -165,7 +165,7 @@ def run_pathplan(req: PathplanRequest, log: Log = SILENT) -> StageResult:
 
     timing = {"t_pre": pm.t_pre}
     _compile_notice(req.planner, progress)
-    from maintplan_cli.warmup import load_planner
+    from maintplan_cli.pathplan.load import load_planner
 
     timing["t_load"] = round(load_planner(req.planner), 4)  # (kernels loaded before the first query's clock)
     if req.pairwise:
