@@ -62,7 +62,7 @@ def run_relgraph(req: RelgraphRequest, log: Log = SILENT) -> StageResult:
     if req.plot is not None:
         from maintplan_cli.relgraph.plots import plot_spaces  # matplotlib: only when asked
 
-        written = plot_spaces(data, req.plot)
+        written = plot_spaces(data, req.plot, meshes=loaded.meshes)
         log.info(f"wrote {len(written)} plots to {req.plot}")
     counts: dict[str, int] = {}
     for c in data.components:
