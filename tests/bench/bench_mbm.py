@@ -275,7 +275,10 @@ def run(quick: bool = False) -> dict:
             os.symlink(f.resolve(), d / f.name)
     out = OUT / "mbm_paths.json"
     env = dict(os.environ, PYTHONPATH=str(Path(__file__).resolve().parents[2]))
-    subprocess.run([sys.executable, "-m", "maintplan_cli", "warmup"], env=env, capture_output=True)
+    # warm: one problem in a process of its own compiles (first run) or loads the kernels, off the clock
+    first = next(iter(sorted(work.iterdir())))
+    subprocess.run([sys.executable, "-m", "maintplan_cli", "pathplan-set", str(first), "--limit", "1", "-o",
+                    str(OUT / "mbm_warm.json"), "--quiet"], env=env, capture_output=True)
     t0 = time.perf_counter()
     cp = subprocess.run([sys.executable, "-m", "maintplan_cli", "pathplan-set", str(work), "-o", str(out),
                          "--time-limit", "10", "--quiet", "--json"], env=env, capture_output=True, text=True)
