@@ -18,20 +18,31 @@ def register(app: typer.Typer) -> None:
         write_dir: Annotated[
             Optional[Path], typer.Option("--write-dir", help="Write every kind's schema into this folder.")
         ] = None,
+        quiet: Annotated[bool, typer.Option("--quiet", "-q", help="With --write-dir: no list of written files.")] = False,
+        json_: Annotated[bool, typer.Option("--json", help="--list / --write-dir: a JSON list on stdout.")] = False,
     ) -> None:
         """Print the JSON Schema of KIND (or list kinds, or write them all with --write-dir)."""
-        with user_errors():
+        import json
+
+        with user_errors(quiet):
             from maintplan_cli.artifacts import schemas
             from maintplan_cli.artifacts.registry import known_kinds
             from maintplan_cli.errors import InputError
 
             if list_:
+                if json_:
+                    typer.echo(json.dumps(known_kinds()))
+                    return
                 for k in known_kinds():
                     typer.echo(k)
                 return
             if write_dir is not None:
-                for p in schemas.write_all(write_dir):
-                    typer.echo(str(p))
+                written = [str(p) for p in schemas.write_all(write_dir)]
+                if json_:
+                    typer.echo(json.dumps({"written": written}))
+                elif not quiet:
+                    for p in written:
+                        typer.echo(p)
                 return
             if kind is None:
                 raise typer.BadParameter("give a KIND or --list", param_hint="KIND")

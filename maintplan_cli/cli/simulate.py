@@ -19,7 +19,8 @@ def register(app: typer.Typer) -> None:
         dt: Annotated[float, typer.Option("--dt", help="Time between frames, s.")] = 0.1,
         eye: Annotated[Optional[str], typer.Option("--eye", help="Camera position x,y,z in the assembly frame, m (default: above and to the side).")] = None,
         look_at: Annotated[Optional[str], typer.Option("--look-at", help="Point the camera looks at, x,y,z (default: the assembly's centre).")] = None,
-        fov_deg: Annotated[float, typer.Option("--fov-deg", help="Full opening angle of the view cone, degrees.")] = 60.0,
+        fov_deg: Annotated[float, typer.Option("--fov", "--fov-deg", help="Full opening angle of the view cone, degrees "
+                                                                "(--fov-deg: the old spelling).")] = 60.0,
         scene: Annotated[Optional[Path], typer.Option("--scene", help="Take the camera from this scene (world frame, via the assembly placement).")] = None,
         camera: Annotated[Optional[str], typer.Option("--camera", help="Scene camera name (default: the first).")] = None,
         p_hit: Annotated[float, typer.Option("--p-hit", help="Mean P(C|z) a true detection reports.")] = 0.85,

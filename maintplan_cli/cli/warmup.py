@@ -6,7 +6,7 @@ from typing import Annotated, Optional
 
 import typer
 
-from maintplan_cli.cli.common import info, progress, user_errors
+from maintplan_cli.cli.common import emit_summary, info, progress, user_errors
 
 
 def register(app: typer.Typer) -> None:
@@ -18,6 +18,7 @@ def register(app: typer.Typer) -> None:
                                                        help="Processes at a time (default: the CPU count).")] = None,
         quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No messages.")] = False,
         force: Annotated[bool, typer.Option("--force", help="Run every job, also those done for these kernel sources.")] = False,
+        json_: Annotated[bool, typer.Option("--json", help="Print a machine-readable summary on stdout.")] = False,
     ) -> None:
         """Compile (or, when cached, load) every kernel once, one family per process.
 
@@ -35,13 +36,18 @@ def register(app: typer.Typer) -> None:
             todo = (list(jobs) if jobs else kernel_jobs()) if force else pending(jobs)
             if not todo:
                 info("kernels already compiled for these sources (--force to run again)")
+                emit_summary(json_, {"compiled": [], "seconds": {}})
                 return
             with progress(quiet) as bar:
                 task = bar.add_task("compiling kernels", total=len(todo))
 
+                took: dict[str, float] = {}
+
                 def ended(name: str, seconds: float) -> None:
                     bar.advance(task)
+                    took[name] = round(seconds, 3)
                     info(f"  {name:8} {seconds:6.1f} s")
 
                 done = warm(todo, workers, ended)
             info(f"{len(done)} kernel families ready")
+            emit_summary(json_, {"compiled": sorted(done), "seconds": took})

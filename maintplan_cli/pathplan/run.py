@@ -241,6 +241,9 @@ def run_pathplan(req: PathplanRequest, log: Log = SILENT) -> StageResult:
     if req.ompl_log is not None:
         _write_ompl_log(req, runs, inputs)
         summary["ompl_log"] = str(req.ompl_log)
+    extra = "".join(f", {k} {summary[k]}" for k in ("png", "ompl_log") if k in summary)
+    log.done("ok", f"{len(out_paths)} path{'s' * (len(out_paths) != 1)}, {summary['length']:.3f} m in all"
+                   f"{extra} -> {req.output}")
     return StageResult(Path(req.output), art, summary)
 
 

@@ -75,3 +75,26 @@ def test_run_config_key_and_target_hints(tmp_path, samples):
     (tmp_path / "b.yaml").write_text(yaml.safe_dump(cfg))
     r = runner.invoke(app, ["run", str(tmp_path / "b.yaml"), "-o", str(tmp_path / "out")])
     assert r.exit_code == 1 and "did you mean 'valve'" in r.stderr
+
+
+def test_schema_and_warmup_have_quiet_and_json(tmp_path):
+    r = runner.invoke(app, ["schema", "--list", "--json"])
+    assert r.exit_code == 0 and "maintplan.paths" in json.loads(r.stdout)
+    r = runner.invoke(app, ["schema", "--write-dir", str(tmp_path), "-q"])
+    assert r.exit_code == 0 and r.stdout == "" and (tmp_path / "maintplan.paths.v1.json").exists()
+    r = runner.invoke(app, ["warmup", "--help"])
+    assert "--json" in r.output and "--quiet" in r.output
+
+
+def test_simulate_takes_fov_like_voxelize():
+    for cmd in ("simulate-detections", "voxelize"):
+        assert "--fov" in runner.invoke(app, [cmd, "--help"], terminal_width=200).output
+
+
+def test_pathplan_closes_with_an_ok_line(tmp_path):
+    from tests.pathplan.helpers import write_problem
+
+    r = runner.invoke(app, ["pathplan", str(write_problem(tmp_path)), "-o", str(tmp_path / "p.json"),
+                            "--planner", "astar"])
+    assert r.exit_code == 0 and r.stderr.strip().splitlines()[-1].startswith("ok 1 path")
+    assert r.stderr.strip().endswith(f"-> {tmp_path / 'p.json'}")
