@@ -43,14 +43,17 @@ def snapshot(page: Path, picture: Path, size: tuple[int, int] = (1000, 1400)) ->
 
 
 def main(argv: list[str]) -> int:
-    from maintplan_cli.cli.common import user_errors
+    from maintplan_cli.errors import MaintplanError
 
     if len(argv) not in (2, 4):
         sys.stderr.write("usage: python -m maintplan_cli.pipeline.snapshot REPORT.html PICTURE.png [WIDTH HEIGHT]\n")
         return 2
     size = (int(argv[2]), int(argv[3])) if len(argv) == 4 else (1000, 1400)
-    with user_errors():
+    try:
         snapshot(Path(argv[0]), Path(argv[1]), size)
+    except MaintplanError as e:  # the one-line error style of the CLI, without importing it
+        sys.stderr.write(f"error: {e}\n")
+        return getattr(e, "exit_code", 1)
     print(f"ok {argv[1]}")
     return 0
 
