@@ -1,4 +1,5 @@
-"""scene.glb: the run's 3D scene (static meshes, the placed assembly, the paths) via trimesh.
+"""scene.glb: the run's 3D scene (static meshes, the placed assembly, the paths, the robot and its
+motion as a glTF animation) via trimesh.
 
 World frame = robot base frame, z up, metres (glTF viewers show +y up; the file keeps
 maintplan's frame and says so in its node names only, no axis swap, so coordinates
@@ -96,7 +97,113 @@ def scene_glb(ctx: RunContext, found: dict[str, Any]) -> tuple[bytes, int]:
             if len(pts) < 2:
                 continue
             scene.add_geometry(trimesh.load_path(pts), node_name=f"path:{i}:{p.name}", geom_name=f"path:{i}:{p.name}")
+    motion = None
+    if paths is not None:
+        from maintplan_cli.pipeline.report import _robot
+
+        robot = _robot(ctx, paths)
+        motion = robot_motion(paths, robot)
+    links = []
+    if motion is not None:
+        times, qs = motion
+        F = robot.frames(qs)  # (k, n+2, 4, 4) world frames along the whole motion
+        for name, mesh, i in _link_meshes(robot, qs[0]):
+            scene.add_geometry(mesh, node_name=name, geom_name=name, transform=F[0, i])
+            links.append((name, i))
     if len(scene.geometry) == 0:
         # an empty scene is still a valid GLB: a marker at the origin keeps viewers happy
         scene.add_geometry(trimesh.creation.axis(origin_size=0.01), node_name="origin", geom_name="origin")
-    return scene.export(file_type="glb"), len(scene.geometry)
+    payload = scene.export(file_type="glb")
+    if links:  # the robot moves along its trajectories: one glTF animation a viewer plays
+        payload = add_animation(payload, {name: F[:, i] for name, i in links}, times)
+    return payload, len(scene.geometry)
+
+
+# ---------------------------------------------------------------------------- robot animation
+#: link radius drawn for an arm (m): a picture of the links, not their collision model
+LINK_RADIUS = 0.03
+
+
+def _link_meshes(robot, q0) -> list[tuple[str, Any, int]]:
+    """(node name, mesh in its frame, frame index): a cylinder from each frame's origin to the next."""
+    import trimesh
+
+    F = robot.frames(np.asarray(q0, float)[None])[0]
+    out = []
+    for i in range(len(F) - 1):
+        p = np.linalg.inv(F[i]) @ np.append(F[i + 1][:3, 3], 1.0)
+        if np.linalg.norm(p[:3]) < 1e-6:
+            continue
+        mesh = trimesh.creation.cylinder(radius=LINK_RADIUS, segment=[[0.0, 0.0, 0.0], p[:3]], sections=12)
+        out.append((f"robot:link{i}", _coloured(mesh, [60, 60, 60, 255]), i))
+    return out
+
+
+def robot_motion(paths, robot) -> tuple[np.ndarray, np.ndarray] | None:
+    """(times (k,), configurations (k, dof)) of the whole motion: every path's trajectory points
+    one after another (its time_from_start offset by the paths before it)."""
+    times, qs, offset = [], [], 0.0
+    for p in paths.data.paths:
+        if p.trajectory is None or not p.trajectory.points:
+            continue
+        for pt in p.trajectory.points:
+            t = pt.time_from_start
+            times.append(offset + t.sec + t.nanosec * 1e-9)
+            qs.append(pt.positions)
+        offset = times[-1] + 1e-3  # the next motion starts a millisecond later (strictly increasing times)
+    if len(times) < 2 or robot is None or robot.is_point or len(qs[0]) != robot.dof:
+        return None
+    return np.asarray(times, float), np.asarray(qs, float)
+
+
+def add_animation(glb: bytes, frames: dict[str, np.ndarray], times: np.ndarray, name: str = "motion") -> bytes:
+    """The GLB with one glTF animation: nodes named in ``frames`` (node name -> (k, 4, 4) world
+    poses at ``times``) get translation and rotation channels (LINEAR), their matrix replaced by TRS."""
+    import json
+    import struct
+
+    from scipy.spatial.transform import Rotation
+
+    magic, version, _ = struct.unpack_from("<III", glb, 0)
+    jlen, jtype = struct.unpack_from("<II", glb, 12)
+    doc = json.loads(glb[20:20 + jlen])
+    rest = glb[20 + jlen:]
+    blen, btype = struct.unpack_from("<II", rest, 0)
+    binary = bytearray(rest[8:8 + blen])
+    index = {n.get("name"): i for i, n in enumerate(doc["nodes"])}
+
+    def put(arr: np.ndarray, kind: str) -> int:
+        while len(binary) % 4:
+            binary.append(0)
+        data = np.ascontiguousarray(arr, dtype="<f4")
+        doc.setdefault("bufferViews", []).append({"buffer": 0, "byteOffset": len(binary), "byteLength": data.nbytes})
+        binary.extend(data.tobytes())
+        acc = {"bufferView": len(doc["bufferViews"]) - 1, "componentType": 5126, "count": int(len(data)),
+               "type": kind}
+        if kind == "SCALAR":
+            acc["min"], acc["max"] = [float(data.min())], [float(data.max())]
+        doc.setdefault("accessors", []).append(acc)
+        return len(doc["accessors"]) - 1
+
+    t_acc = put(np.asarray(times, float), "SCALAR")
+    samplers, channels = [], []
+    for node_name, poses in frames.items():
+        node = doc["nodes"][index[node_name]]
+        node.pop("matrix", None)
+        node["translation"] = [float(v) for v in poses[0][:3, 3]]
+        quats = Rotation.from_matrix(poses[:, :3, :3]).as_quat()  # x, y, z, w: glTF's order
+        for k in range(1, len(quats)):  # the short way round between samples
+            if np.dot(quats[k], quats[k - 1]) < 0:
+                quats[k] = -quats[k]
+        node["rotation"] = [float(v) for v in quats[0]]
+        for path, values, kind in (("translation", poses[:, :3, 3], "VEC3"), ("rotation", quats, "VEC4")):
+            samplers.append({"input": t_acc, "output": put(values, kind), "interpolation": "LINEAR"})
+            channels.append({"sampler": len(samplers) - 1, "target": {"node": index[node_name], "path": path}})
+    doc.setdefault("animations", []).append({"name": name, "samplers": samplers, "channels": channels})
+    while len(binary) % 4:
+        binary.append(0)
+    doc["buffers"][0]["byteLength"] = len(binary)
+    text = json.dumps(doc, separators=(",", ":")).encode()
+    text += b" " * (-len(text) % 4)
+    body = struct.pack("<II", len(text), 0x4E4F534A) + text + struct.pack("<II", len(binary), 0x004E4942) + bytes(binary)
+    return struct.pack("<III", magic, version, 12 + len(body)) + body
