@@ -223,14 +223,18 @@ def paths_section(paths: Any, vox: Any, mp: Any = None, seq: Any = None, placeme
     legend = table(["path", "kind", "planner", "step", "points"],
                    [[p.name, p.kind, p.planner, p.step, len(p.smoothed)] for p in d.paths], {4})
     arm = figs.robot_along(d.paths, obstacles, robot) if robot is not None else None
-    from maintplan_cli.pathplan.plot import ROBOT_POSES
+    from maintplan_cli.pathplan.plot import ROBOT_POSES, robot_skeletons
+    from maintplan_cli.pipeline.viewer import viewer_html
+
+    arms = robot_skeletons(robot, [p.smoothed_joints for p in d.paths if p.smoothed_joints]) if robot else []
+    view = viewer_html(obstacles, d.paths, arms)
 
     return (
         f"<p>{len(d.paths)} paths for robot <code>{esc(d.robot)}</code> (smoothed; circles start, triangles goal; "
         "grey: occupied voxels). The 3D scene is also in <code>scene.glb</code>.</p>"
         + img(figs.paths_3d(d.paths, obstacles), "paths in 3D")
         + (f"<p>The robot's links at {ROBOT_POSES} poses evenly along the whole motion (later poses darker), "
-           "with the paths in colour.</p>" + img(arm, "the robot along its motion") if arm else "") + legend
+           "with the paths in colour.</p>" + img(arm, "the robot along its motion") if arm else "") + view + legend
     )
 
 

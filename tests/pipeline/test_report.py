@@ -120,3 +120,30 @@ def test_robot_drawn_along_the_motion():
     np.testing.assert_allclose(arms[0][-1], ur5.fk(q0)[0, :3, 3])  # first pose: the start, its TCP last
     np.testing.assert_allclose(arms[-1][-1], ur5.fk(q0 - 0.2)[0, :3, 3])
     assert robot_skeletons(load_robot("sphere:0.03"), paths) == []
+
+
+def test_interactive_view_is_drawn_in_chromium(report, chromium, tmp_path):
+    """The report's 3D view (a canvas and its script, nothing loaded from elsewhere) draws in
+    headless Chromium: its script marks what it drew, and a screenshot of it is not blank."""
+    import numpy as np
+    from PIL import Image
+
+    html = report.read_text()
+    assert '<canvas id="view3d"' in html and 'id="scene3d"' in html
+    base = [chromium, *FLAGS, f"--user-data-dir={tmp_path / 'profile'}"]
+    dom = subprocess.run([*base, "--dump-dom", report.resolve().as_uri()], capture_output=True, text=True, timeout=120)
+    m = re.search(r'<canvas id="view3d"[^>]*data-drawn="(\d+)"', dom.stdout)
+    assert m and int(m.group(1)) >= 1, "the view's script did not draw"  # (the example: one path)
+    i = html.index('<canvas id="view3d"')
+    j = html.index("</script>", html.index("<script>", i)) + len("</script>")
+    page = tmp_path / "view.html"
+    page.write_text(f'<!DOCTYPE html><html><body style="margin:0">{html[i:j]}</body></html>')
+    shot = tmp_path / "view.png"
+    res = subprocess.run([*base, "--hide-scrollbars", f"--screenshot={shot}", "--window-size=900,600", page.as_uri()],
+                         capture_output=True, text=True, timeout=120)
+    assert res.returncode == 0 and shot.exists(), res.stderr[-2000:]
+    px = np.asarray(Image.open(shot).convert("RGB"), dtype=int)
+    drawn = np.any(px < 235, axis=2)  # anything darker than the white background
+    assert drawn.mean() > 0.002, "the canvas is blank"
+    blue = np.all(np.abs(px - [31, 119, 180]) < 40, axis=2)  # the first path's colour (tab:blue)
+    assert blue.sum() > 20, "no path drawn"
