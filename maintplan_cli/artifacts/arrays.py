@@ -13,12 +13,13 @@ the array (fixed chunk size and level), so equal arrays give byte-identical arti
 from __future__ import annotations
 
 import base64
+import math
 import zlib
 from concurrent.futures import ThreadPoolExecutor
 from typing import Literal
 
 import numpy as np
-from pydantic import Field, field_validator
+from pydantic import Field, PrivateAttr, field_validator, model_validator
 
 from maintplan_cli.artifacts.envelope import Strict
 
@@ -32,6 +33,20 @@ _CHUNK = 1 << 23  # 8 MiB per thread task
 # uncompressed: zlib runs at ~35 MB/s on incompressible float data
 _PROBE = 1 << 14
 _WORTH = 0.9
+
+
+class _Decoded:
+    """The array decoded at validation; derived from the fields, so never part of equality."""
+
+    __slots__ = ("array",)
+
+    def __init__(self, array: np.ndarray | None = None):
+        self.array = array
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, _Decoded)
+
+    __hash__ = None  # type: ignore[assignment]
 
 
 class EncodedArray(Strict):
@@ -56,6 +71,20 @@ class EncodedArray(Strict):
         if any(s < 0 for s in v):
             raise ValueError("shape entries must be >= 0")
         return v
+
+    _decoded: _Decoded = PrivateAttr(default_factory=_Decoded)
+
+    @model_validator(mode="after")
+    def _payload(self) -> EncodedArray:
+        # decoded once here, so that a payload that disagrees with dtype and shape (or holds NaN)
+        # is an error of the file being read, not a crash of the stage that uses it later;
+        # decode_array returns this array, so the work is not done twice
+        arr = _decode(self)
+        if arr.dtype.kind == "f" and arr.size and not np.isfinite(arr).all():
+            raise ValueError(f"array payload holds NaN or infinity ({int((~np.isfinite(arr)).sum())} entries)")
+        arr.flags.writeable = False
+        self._decoded = _Decoded(arr)
+        return self
 
     def to_numpy(self) -> np.ndarray:
         """Decode into a new, writeable array; raises ValueError when the payload does not match."""
@@ -89,13 +118,16 @@ def _bytes_view(arr: np.ndarray) -> memoryview:
 
 def _encode(arr: np.ndarray, pool: ThreadPoolExecutor | None, probe: bool) -> EncodedArray:
     name = "bool" if arr.dtype == np.bool_ else arr.dtype.name
+    if name not in _DTYPES:
+        raise ValueError(f"cannot encode dtype {name!r} (use one of {sorted(_DTYPES)})")
     buf = _bytes_view(arr)
     head = buf[:_PROBE]
     if probe and len(buf) > _PROBE and len(zlib.compress(head, _LEVEL)) > _WORTH * len(head):
-        return EncodedArray(encoding="base64", dtype=name, shape=list(arr.shape),
-                            data=base64.b64encode(buf).decode("ascii"))
-    return EncodedArray(dtype=name, shape=list(arr.shape),
-                        data=base64.b64encode(_zlib_stream(buf, pool)).decode("ascii"))
+        return EncodedArray.model_construct(encoding="base64", dtype=name, shape=list(arr.shape),
+                                            data=base64.b64encode(buf).decode("ascii"))
+    # built from an array: nothing to check (the payload check decodes, which is for files read)
+    return EncodedArray.model_construct(encoding="zlib+base64", dtype=name, shape=list(arr.shape),
+                                        data=base64.b64encode(_zlib_stream(buf, pool)).decode("ascii"))
 
 
 def encode_array(arr: np.ndarray) -> EncodedArray:
@@ -114,14 +146,31 @@ def decode_array(enc: EncodedArray) -> np.ndarray:
 
     Raises ValueError when the payload is corrupt or does not match dtype and shape.
     """
+    cached = getattr(enc, "_decoded", None)
+    if cached is not None and cached.array is not None:
+        return cached.array
+    return _decode(enc)
+
+
+# the largest array an artifact may hold: 2^31 entries (a 1290^3 voxel grid, 8 GB as float32)
+MAX_ENTRIES = 1 << 31
+
+
+def _decode(enc: EncodedArray) -> np.ndarray:
+    dt = np.dtype(np.uint8 if enc.dtype == "bool" else enc.dtype).newbyteorder("<")
+    entries = math.prod(enc.shape)
+    if entries > MAX_ENTRIES:
+        raise ValueError(f"array shape {enc.shape} has {entries:.3g} entries, more than the limit {MAX_ENTRIES:.3g}")
+    expected = entries * dt.itemsize
     try:
         raw = base64.b64decode(enc.data.encode("ascii"), validate=True)
         if enc.encoding == "zlib+base64":
-            raw = zlib.decompress(raw)
+            z = zlib.decompressobj()
+            raw = z.decompress(raw, expected + 1)  # never inflate beyond what the shape needs
+            if not z.eof and len(raw) <= expected:
+                raise zlib.error("the stream ends early")
     except Exception as exc:  # binascii.Error, zlib.error
         raise ValueError(f"array payload is corrupt ({exc})") from None
-    dt = np.dtype(np.uint8 if enc.dtype == "bool" else enc.dtype).newbyteorder("<")
-    expected = int(np.prod(enc.shape, dtype=np.int64)) * dt.itemsize
     if len(raw) != expected:
         raise ValueError(f"array payload has {len(raw)} bytes, shape {enc.shape} needs {expected}")
     arr = np.frombuffer(raw, dtype=dt).reshape(enc.shape)

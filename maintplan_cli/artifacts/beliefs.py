@@ -14,30 +14,39 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import Field
+from pydantic import Field, model_validator
 
-from maintplan_cli.artifacts.common import Pose
+from maintplan_cli.artifacts.common import Pose, Probability, duplicate
 from maintplan_cli.artifacts.envelope import Envelope, Strict
 from maintplan_cli.artifacts.mpset import SymbolicPose
 
 
 class ComponentBelief(Strict):
     id: str
-    probability: list[float] = Field(description="bel after every frame, as a probability")
+    probability: list[Probability] = Field(description="bel after every frame, as a probability")
     log_odds: list[float] = Field(description="the same in log-odds")
     state: Literal["accepted", "rejected", "uncertain"] = Field(
         description="accepted once bel reaches p_trust, rejected once it falls to p_reject, uncertain if it "
         "reached neither; with latching (default) the last threshold reached counts, else the final belief"
     )
-    p_trust: float
+    p_trust: float = Field(ge=0, le=1)
     pose_source: Literal["cad", "fused"]
     pose: Pose = Field(description="pose to use downstream, assembly frame")
-    prior: float = Field(default=0.5, description="bel(C_i^-), also the initial belief")
+    prior: float = Field(default=0.5, ge=0, le=1, description="bel(C_i^-), also the initial belief")
     updates: int = Field(default=0, ge=0, description="frames that updated this belief (detections and misses)")
     first_accepted: int | None = Field(default=None, description="index of the first frame with bel >= p_trust")
     pose_offset: list[float] | None = Field(
         default=None, description="[position m, angle rad] of the fused detections' mean from the CAD pose"
     )
+
+    @model_validator(mode="after")
+    def _lengths(self) -> ComponentBelief:
+        if len(self.probability) != len(self.log_odds):
+            raise ValueError(f"{self.id}: probability has {len(self.probability)} entries, log_odds "
+                             f"{len(self.log_odds)} (one per frame each)")
+        if self.first_accepted is not None and not 0 <= self.first_accepted < max(len(self.probability), 1):
+            raise ValueError(f"{self.id}: first_accepted {self.first_accepted} is not a frame index")
+        return self
 
 
 class Exclusion(Strict):
@@ -101,6 +110,34 @@ class BeliefsData(Strict):
     checks: dict[str, str] = Field(
         default_factory=dict, description="how visibility and accessibility were judged (camera, robot, tools)"
     )
+
+
+    @model_validator(mode="after")
+    def _consistent(self) -> BeliefsData:
+        dup = duplicate([c.id for c in self.components])
+        if dup is not None:
+            raise ValueError(f"components: {dup!r} listed twice")
+        for name in ("visible", "accessible"):
+            dup = duplicate(getattr(self, name))
+            if dup is not None:
+                raise ValueError(f"{name}: {dup!r} listed twice")
+        vis = set(self.visible)
+        for pid in self.accessible:
+            if pid not in vis:
+                raise ValueError(f"accessible: {pid!r} is not in visible (MP_acc is a subset of MP_vis)")
+        stay_out = {e.primitive for e in self.excluded if not e.resolved}
+        for pid in self.accessible:
+            if pid in stay_out:
+                raise ValueError(f"accessible: {pid!r} is also in excluded (a primitive is one or the other)")
+        for i, pr in enumerate(self.precedences):
+            if pr.before == pr.after:
+                raise ValueError(f"precedences[{i}]: {pr.before!r} before itself")
+        if any(b < a for a, b in zip(self.times, self.times[1:])):
+            raise ValueError("times: frame time stamps must not decrease")
+        for c in self.components:
+            if self.times and len(c.probability) != len(self.times):
+                raise ValueError(f"components: {c.id}: {len(c.probability)} beliefs for {len(self.times)} frames")
+        return self
 
 
 class Beliefs(Envelope[BeliefsData]):

@@ -2,13 +2,18 @@
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Annotated, Literal
 
 import numpy as np
 from pydantic import Field, field_validator
 
 from maintplan_cli.artifacts.envelope import Strict
 from maintplan_cli.geometry.poses import pose_matrix
+
+# numbers in their range (every artifact field with a meaning that bounds it uses one)
+Probability = Annotated[float, Field(ge=0, le=1)]
+NonNegative = Annotated[float, Field(ge=0)]
+Positive = Annotated[float, Field(gt=0)]
 
 SDoF = Literal["fix", "lin", "rot", "fits", "agpp", "free"]
 Op = Literal["move", "twist", "pull", "put"]
@@ -80,3 +85,43 @@ class Pose(Strict):
         if q[3] < 0:  # canonical sign: w >= 0, so equal poses serialise identically
             q = -q
         return cls(position=[float(x) for x in np.asarray(T)[:3, 3]], quaternion=[float(x) for x in q])
+
+
+def find_cycle(after: dict[str, list[str]]) -> list[str] | None:
+    """A cycle of ``after`` (node -> the nodes that must come before it) as ``[a, b, ..., a]``, or None.
+
+    Iterative depth-first search: a hand-written file can hold thousands of entries.
+    """
+    state: dict[str, int] = {}
+    for root in after:
+        if state.get(root):
+            continue
+        stack = [(root, iter(after.get(root, ())))]
+        path = [root]
+        state[root] = 1
+        while stack:
+            node, it = stack[-1]
+            nxt = next(it, None)
+            if nxt is None:
+                state[node] = 2
+                stack.pop()
+                path.pop()
+                continue
+            s = state.get(nxt, 0)
+            if s == 1:
+                return path[path.index(nxt):] + [nxt]
+            if s == 0:
+                state[nxt] = 1
+                stack.append((nxt, iter(after.get(nxt, ()))))
+                path.append(nxt)
+    return None
+
+
+def duplicate(items: list[str]) -> str | None:
+    """The first item listed twice, or None."""
+    seen: set[str] = set()
+    for x in items:
+        if x in seen:
+            return x
+        seen.add(x)
+    return None

@@ -13,7 +13,7 @@ import math
 from dataclasses import dataclass
 from itertools import chain
 from pathlib import Path
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
 import numpy as np
 from pydantic import Field, model_validator
@@ -25,8 +25,8 @@ from maintplan_cli.errors import ArtifactError
 
 
 class Detection(Strict):
-    component: str
-    p: float = Field(description="detection probability P(C_i | z_t), in (0, 1); a miss is a low p")
+    component: str = Field(min_length=1)
+    p: float = Field(gt=0, lt=1, description="detection probability P(C_i | z_t), in (0, 1); a miss is a low p")
     pose: Pose | None = Field(default=None, description="detected pose in the assembly frame")
 
 
@@ -68,8 +68,10 @@ class DetectionsData(Strict):
     p_miss: float | None = Field(
         default=None, gt=0, lt=1, description="P(C_i | z_t) for a visible component without a detection (None: --p-miss)"
     )
-    priors: dict[str, float] = Field(default_factory=dict, description="bel(C_i^-) per component (default 0.5)")
-    p_trust: dict[str, float] = Field(default_factory=dict, description="per-component P_trust")
+    priors: dict[str, Annotated[float, Field(gt=0, lt=1)]] = Field(
+        default_factory=dict, description="bel(C_i^-) per component (default 0.5)")
+    p_trust: dict[str, Annotated[float, Field(gt=0, lt=1)]] = Field(
+        default_factory=dict, description="per-component P_trust")
     frames: list[Frame] = Field(default_factory=list, description="one entry per camera frame (or use table)")
     table: DetectionTable | None = Field(default=None, description="the frames as columns instead (frames empty)")
 
@@ -244,6 +246,9 @@ def parse_frames(doc: Any, where: str) -> FrameColumns:
         except (TypeError, KeyError):
             _frame_problem(dets, where, k, t)
             raise  # pragma: no cover - _frame_problem always raises
+        if not all(type(c) is str and c for c in names):
+            c = next(c for c in names if type(c) is not str or not c)
+            raise ArtifactError(f"{where}: frame {k} (t={t:g} s): a detection's component must be a string id, got {c!r}")
         comp.extend(names)
         frame.extend([k] * len(dets))
         p.extend([d.get("p") for d in dets])
@@ -303,7 +308,7 @@ def _load(path: str | Path, fmt: str | None):
         text = p.read_text(encoding="utf-8", errors="replace")
         try:
             doc = json.loads(text)  # accepts NaN/Infinity, reported with frame and component
-        except json.JSONDecodeError:
+        except (json.JSONDecodeError, RecursionError):
             doc = load_document(path, fmt)  # raises the usual one-line syntax error
     else:
         doc = load_document(path, fmt)

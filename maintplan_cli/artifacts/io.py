@@ -140,6 +140,14 @@ def _check_finite(doc: Any, where: str) -> None:
 
 def parse_text(text: str, fmt: str, where: str) -> Any:
     """Parse JSON or YAML text; errors name ``where`` and line:column; NaN/inf anywhere is an error."""
+    try:
+        return _parse_text(text, fmt, where)
+    except RecursionError:
+        raise ArtifactError(f"{where}: nested deeper than the reader allows ({sys.getrecursionlimit()} levels); "
+                            "is this the right file?") from None
+
+
+def _parse_text(text: str, fmt: str, where: str) -> Any:
     if fmt == "yaml":
         doc = _parse(text, fmt, where)
         _check_finite(doc, where)
@@ -283,12 +291,14 @@ def validate_document(doc: Any, model: type[M], where: str, *, parsed: bool = Fa
 
     ``parsed``: the document came from :func:`parse_text`, which already refused NaN/inf.
     """
-    if not parsed:
-        _check_finite(doc, where)
     try:
+        if not parsed:
+            _check_finite(doc, where)
         return model.model_validate(doc)
     except ValidationError as exc:
         raise ArtifactError(describe_validation(where, exc, model)) from None
+    except RecursionError:
+        raise ArtifactError(f"{where}: nested deeper than the reader allows; is this the right file?") from None
     except (ValueError, TypeError) as exc:  # validators that raise outside pydantic's wrapping
         raise ArtifactError(f"{where}: {exc}") from None
 
@@ -360,6 +370,43 @@ def _umask_mode() -> int:
 _FILE_MODE = _umask_mode()
 
 
+def check_output(path: str | Path, inputs: list[str | Path] = (), *, option: str | None = None) -> None:
+    """Refuse an output path before any work: a folder, a parent that is a file, a folder we
+    cannot write into (the nearest existing one, when folders are missing), or one of ``inputs`` (same resolved path or the same file
+    through a link). ``-`` (stdout) is always fine. The error names the path (and ``option``).
+    """
+    if str(path) == STDIO:
+        return
+    target = Path(path)
+    label = f"{option} {target}" if option else str(target)
+    if target.is_dir():
+        raise InputError(f"{label}: is a folder (give a file name for the output)")
+    resolved = target.resolve()
+    parent = resolved.parent
+    while not parent.exists():  # missing folders are made when the output is written (make_parent)
+        parent = parent.parent
+    if not parent.is_dir():
+        raise InputError(f"{label}: {parent} is a file, not a folder (give a file name in a folder)")
+    for f in inputs:
+        if f is None or str(f) == STDIO:
+            continue
+        f = Path(f)
+        if not f.exists():
+            continue
+        same = resolved == f.resolve()
+        if not same and target.exists():
+            try:
+                same = os.path.samefile(target, f)
+            except OSError:
+                same = False
+        if same:
+            raise InputError(f"{label}: is one of this run's inputs ({f}); refusing to overwrite it (choose another output)")
+    if not os.access(parent, os.W_OK | os.X_OK):
+        raise InputError(f"{label}: folder {parent} is not writable (choose another output)")
+    if target.exists() and not os.access(target, os.W_OK) and not os.access(parent, os.W_OK):
+        raise InputError(f"{label}: is not writable (choose another output)")
+
+
 def atomic_write_text(path: str | Path, text: str, *, forbid: list[Path] | None = None) -> None:
     """Write ``text`` (UTF-8, ``\\n`` line ends) atomically; ``-`` writes to stdout.
 
@@ -396,14 +443,14 @@ def atomic_write_bytes(path: str | Path, payload: bytes, *, forbid: list[Path] |
     ``forbid`` lists files that must never be overwritten (the inputs of the artifact).
     """
     target = Path(path)
-    if target.exists() and target.is_dir():
-        raise InputError(f"{target}: is a folder (give a file name for the output)")
+    check_output(target, forbid or [])
     resolved = target.resolve()
-    for f in forbid or []:
-        if f.exists() and resolved == Path(f).resolve():
-            raise InputError(f"{target}: is one of this run's inputs; refusing to overwrite it (choose another -o)")
-    parent = make_parent(target)
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=parent)
+    parent = resolved.parent
+    try:
+        parent = make_parent(target)
+        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=parent)
+    except OSError as exc:
+        raise InputError(f"{target}: cannot write into {parent} ({exc.strerror}; choose another output)") from None
     try:
         os.fchmod(fd, _FILE_MODE)
         with os.fdopen(fd, "wb") as fh:

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import Field
+from pydantic import Field, model_validator
 
-from maintplan_cli.artifacts.common import Op, SDoF
+from maintplan_cli.artifacts.common import Op, SDoF, duplicate, find_cycle
 from maintplan_cli.artifacts.envelope import Envelope, Strict
 from maintplan_cli.artifacts.kb import ToolSpec
 
@@ -30,8 +30,8 @@ class Primitive(Strict):
     post: SDoF = Field(description="sdof after it")
     frame: str = Field(default="assembly", description="reference frame F_R of the poses")
     pose: SymbolicPose
-    force: float | None = Field(default=None, description="symbolic force, N")
-    torque: float | None = Field(default=None, description="symbolic torque, N m")
+    force: float | None = Field(default=None, ge=0, description="symbolic force, N")
+    torque: float | None = Field(default=None, ge=0, description="symbolic torque, N m")
     requires: list[str] = Field(default_factory=list, description="ids of primitives that must come before")
     members: list[str] | None = Field(default=None, description="components moved together (sub-assembly)")
     thread: str | None = Field(default=None, description="thread of the component (twist), e.g. M4")
@@ -63,6 +63,35 @@ class MPSetData(Strict):
         description="components held fixed (the KB's anchor types/ids, plus --base or the inferred base of a "
         "mesh-derived model: the largest part); the target itself may still be planned out",
     )
+
+
+    @model_validator(mode="after")
+    def _references(self) -> MPSetData:
+        if not self.target:
+            raise ValueError("target: empty (the id of the component to free)")
+        ids = [p.id for p in self.primitives]
+        dup = duplicate(ids)
+        if dup is not None:
+            raise ValueError(f"primitives: id {dup!r} listed twice")
+        known = set(ids)
+        for i, p in enumerate(self.primitives):
+            if p.id != f"{p.op}:{p.component}" and not p.id.startswith(f"{p.op}:"):
+                raise ValueError(f"primitives[{i}].id: {p.id!r} does not match op {p.op!r} (ids are op:component)")
+            for r in p.requires:
+                if r not in known:
+                    raise ValueError(f"primitives[{i}].requires: {r!r} is not a primitive of this set")
+                if r == p.id:
+                    raise ValueError(f"primitives[{i}].requires: {p.id!r} requires itself")
+            if self.tools and p.tool not in self.tools:
+                raise ValueError(f"primitives[{i}].tool: {p.tool!r} is not in tools (known: {', '.join(self.tools)})")
+        cycle = find_cycle({p.id: p.requires for p in self.primitives})
+        if cycle:
+            raise ValueError(f"primitives: precedence cycle {' -> '.join(cycle)} in requires (no order can satisfy it)")
+        for a, row in self.tool_change.items():
+            for b, t in row.items():
+                if t < 0:
+                    raise ValueError(f"tool_change.{a}.{b}: {t} s is negative")
+        return self
 
 
 class MPSet(Envelope[MPSetData]):

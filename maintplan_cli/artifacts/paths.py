@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import Field
+from pydantic import Field, model_validator
 
 from maintplan_cli.artifacts.envelope import Envelope, Strict
 
@@ -33,15 +33,30 @@ class Trajectory(Strict):
     joint_names: list[str]
     points: list[TrajectoryPoint]
 
+    @model_validator(mode="after")
+    def _consistent(self) -> Trajectory:
+        n = len(self.joint_names)
+        last = -1
+        for i, pt in enumerate(self.points):
+            for name in ("positions", "velocities", "accelerations", "effort"):
+                row = getattr(pt, name)
+                if (row or name == "positions") and len(row) != n:
+                    raise ValueError(f"points[{i}].{name}: {len(row)} values for {n} joints")
+            t = pt.time_from_start.sec * 1_000_000_000 + pt.time_from_start.nanosec
+            if t < last:
+                raise ValueError(f"points[{i}].time_from_start: earlier than the point before (time never decreases)")
+            last = t
+        return self
+
 
 class PathMetrics(Strict):
-    length: float | None = Field(description="|p| of the smoothed path, m")
-    deviation: float | None = Field(description="|dp*| = length / straight-line distance")
-    smoothness: float | None = Field(description="kappa: total turning angle of the smoothed path, rad")
+    length: float | None = Field(ge=0, description="|p| of the smoothed path, m")
+    deviation: float | None = Field(ge=0, description="|dp*| = length / straight-line distance")
+    smoothness: float | None = Field(ge=0, description="kappa: total turning angle of the smoothed path, rad")
     raw_length: float | None = Field(default=None, description="|p| of the planner's raw path (before smoothing), m")
     raw_deviation: float | None = Field(default=None, description="|dp*| of the raw path")
     raw_smoothness: float | None = Field(default=None, description="kappa of the raw path, rad")
-    vertices: int = Field(description="|V|: expanded nodes (Greedy/A*) or tree nodes (RRTs)")
+    vertices: int = Field(ge=0, description="|V|: expanded nodes (Greedy/A*) or tree nodes (RRTs)")
     success: bool
     joint_length: float | None = Field(default=None, description="joint-space length of the smoothed path: the "
                                        "sum of its segments' Euclidean lengths, rad (arms)")
@@ -69,11 +84,30 @@ class PlannedPath(Strict):
     reason: str | None = Field(default=None, description="why there is no path (metrics.success false): the "
                                "problem's bad input or the planner's no-solution message")
 
+    @model_validator(mode="after")
+    def _points(self) -> PlannedPath:
+        for name in ("raw", "smoothed"):
+            for i, pt in enumerate(getattr(self, name)):
+                if len(pt) != 3:
+                    raise ValueError(f"{self.name}: {name}[{i}]: a TCP position needs 3 numbers")
+        if self.kind == "primitive" and not self.primitive:
+            raise ValueError(f"{self.name}: a primitive motion names no primitive")
+        return self
+
 
 class PathsData(Strict):
     robot: str
     map: str = Field(description="the map planned in, path relative to this artifact")
     paths: list[PlannedPath]
+
+    @model_validator(mode="after")
+    def _unique(self) -> PathsData:
+        seen: set[str] = set()
+        for p in self.paths:
+            if p.name in seen:
+                raise ValueError(f"paths: {p.name!r} listed twice")
+            seen.add(p.name)
+        return self
 
 
 class Paths(Envelope[PathsData]):

@@ -4,16 +4,17 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import Field
+from pydantic import Field, model_validator
 
+from maintplan_cli.artifacts.common import duplicate
 from maintplan_cli.artifacts.envelope import Envelope, Strict
 
 
 class Step(Strict):
     id: str = Field(description="primitive id (or TSPLIB node number as a string)")
-    travel: float = Field(description="travel cost from the previous step (or the start), s")
-    tool_change: float = Field(default=0.0, description="tool-change cost before this step, s")
-    cost: float = Field(description="travel + tool_change")
+    travel: float = Field(ge=0, description="travel cost from the previous step (or the start), s")
+    tool_change: float = Field(default=0.0, ge=0, description="tool-change cost before this step, s")
+    cost: float = Field(ge=0, description="travel + tool_change")
     tool: str | None = Field(default=None, description="tool used by this step (None for TSPLIB nodes)")
 
 
@@ -27,7 +28,7 @@ class SearchStats(Strict):
 
 class SequenceData(Strict):
     order: list[str] = Field(description="primitive ids in execution order; TSPLIB: 1-based node numbers")
-    cost: float = Field(description="objective: sum of step costs, s (TSPLIB: the instance's own objective)")
+    cost: float = Field(ge=0, description="objective: sum of step costs, s (TSPLIB: the instance's own objective)")
     steps: list[Step] = Field(default_factory=list)
     solver: str = Field(description="the solver that produced the order (auto, dp, ls, nn, dijkstra, astar-nn, astar-mst)")
     optimal: bool = Field(description="true only when optimality was proved")
@@ -39,6 +40,33 @@ class SequenceData(Strict):
         default_factory=list, description="primitives left out: excluded by the beliefs, or requiring one that is"
     )
     instance: str | None = Field(default=None, description="TSPLIB instance name (NAME), for a TSPLIB input")
+
+
+    @model_validator(mode="after")
+    def _consistent(self) -> SequenceData:
+        dup = duplicate(self.order)
+        if dup is not None:
+            raise ValueError(f"order: {dup!r} listed twice")
+        if self.steps and self.source == "mpset":  # TSPLIB: a step per move between nodes
+            ids = [s.id for s in self.steps]
+            if ids != self.order:
+                diff = next((i for i, (a, b) in enumerate(zip(ids, self.order)) if a != b), min(len(ids), len(self.order)))
+                raise ValueError(f"steps: {len(ids)} steps for an order of {len(self.order)} (they differ at position "
+                                 f"{diff}; the steps must list the order's primitives in its order)")
+            for i, s in enumerate(self.steps):
+                if abs(s.travel + s.tool_change - s.cost) > 1e-6 * max(1.0, abs(s.cost)):
+                    raise ValueError(f"steps[{i}].cost: {s.cost} is not travel + tool_change = {s.travel + s.tool_change}")
+            total = sum(s.cost for s in self.steps)
+            if abs(total - self.cost) > 1e-6 * max(1.0, abs(self.cost)):
+                raise ValueError(f"cost: {self.cost} is not the sum of the step costs ({total})")
+        if self.lower_bound is not None and self.lower_bound > self.cost * (1 + 1e-9) + 1e-9:
+            raise ValueError(f"lower_bound: {self.lower_bound} exceeds the cost {self.cost}")
+        if self.optimal and self.lower_bound is not None and self.lower_bound < self.cost * (1 - 1e-6) - 1e-9:
+            raise ValueError(f"optimal: true with lower_bound {self.lower_bound} below the cost {self.cost}")
+        gone = set(self.excluded) & set(self.order)
+        if gone:
+            raise ValueError(f"excluded: {sorted(gone)[0]!r} is also in order")
+        return self
 
 
 class Sequence(Envelope[SequenceData]):

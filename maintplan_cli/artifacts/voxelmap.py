@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import Field
+from pydantic import Field, model_validator
 
 from maintplan_cli.artifacts.arrays import EncodedArray
 from maintplan_cli.artifacts.envelope import Envelope, Strict
@@ -26,6 +26,26 @@ class VoxelMapData(Strict):
     log_odds: EncodedArray = Field(description="(nx, ny, nz) float32 log-odds; NaN-free; unknown = exactly 0 and unseen")
     known: EncodedArray = Field(description="(nx, ny, nz) bool, voxel observed at least once (or from CAD/import)")
     counts: dict[str, int] = Field(default_factory=dict, description="occupied / free / unknown voxel counts")
+
+
+    @model_validator(mode="after")
+    def _consistent(self) -> VoxelMapData:
+        if len(self.shape) != 3 or any(n < 1 for n in self.shape):
+            raise ValueError(f"shape: {self.shape} is not three voxel counts >= 1")
+        if len(self.origin) != 3:
+            raise ValueError("origin: expected [x, y, z]")
+        for name in ("log_odds", "known"):
+            arr = getattr(self, name)
+            if list(arr.shape) != list(self.shape):
+                raise ValueError(f"{name}: array shape {arr.shape} is not the map's shape {self.shape}")
+        if self.log_odds.dtype not in ("float32", "float64"):
+            raise ValueError(f"log_odds: dtype {self.log_odds.dtype} (expected float32)")
+        if self.known.dtype != "bool":
+            raise ValueError(f"known: dtype {self.known.dtype} (expected bool)")
+        for k, v in self.counts.items():
+            if v < 0:
+                raise ValueError(f"counts.{k}: {v} is negative")
+        return self
 
 
 class VoxelMap(Envelope[VoxelMapData]):

@@ -52,6 +52,9 @@ def _relgraph():
             "directions": encode_array(dirs),
             "components": [
                 {"id": "peg", "sdof": "fits", "free_axes": ["+z"], "rotation_axis": [0, 0, 1.0], "space": space},
+                {"id": "base", "sdof": "fix", "free_axes": [], "space": {**space, "indices": encode_array(
+                    np.array([], dtype=np.int32)), "extreme_rays": [], "summary": {
+                    "n_allowed": 0, "mean_direction": None, "half_angle": None, "dimension": 0}}},
             ],
             "connections": [{"a": "peg", "b": "base", "features": asm.connections[0].features, "sdof": "fits"}],
         },

@@ -147,12 +147,12 @@ def test_incompressible_arrays_are_stored_plain_and_read_back_exactly():
 
 
 def test_corrupt_array_payload(tmp_path):
+    """A shape that disagrees with the payload is an error of the file when it is read (naming it), not later."""
     d = _doc("maintplan.voxelmap")
     d["data"]["log_odds"]["shape"] = [4, 4, 5]
     p = _write(tmp_path, d)
-    art = read_artifact(p)
-    with pytest.raises(ValueError, match="bytes"):
-        art.data.log_odds.to_numpy()
+    with pytest.raises(ArtifactError, match=r"a\.json: data\.log_odds: .*payload has 256 bytes, shape \[4, 4, 5\] needs 320"):
+        read_artifact(p)
 
 
 def test_writer_matches_json_module_and_refuses_a_nan(tmp_path):

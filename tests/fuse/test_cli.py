@@ -164,7 +164,7 @@ def test_fast_json_writer_equals_the_ordinary_one(tmp_path):
     from tests.artifacts.examples import EXAMPLES
 
     art = EXAMPLES["maintplan.beliefs"]()
-    art = art.model_copy(update={"data": art.data.model_copy(update={"times": [0.0, 0.5]})})
+    art = art.model_copy(update={"data": art.data.model_copy(update={"times": [0.5]})})
     out = tmp_path / "b.json"
     write_beliefs(out, art)
     assert json.loads(out.read_text()) == json.loads(dump_text(read_artifact(out, Beliefs), "json"))

@@ -75,9 +75,10 @@ def test_cycle_exit_1_and_infeasible_exit_3(tmp_path):
     from maintplan_cli.artifacts.sequence import CostMatrix
 
     ps = [prim("pull:a", "gr.2f", (0, 0, 0), ["pull:b"]), prim("pull:b", "gr.2f", (0.1, 0, 0), ["pull:a"])]
-    f = _mpset(tmp_path, MPSetData(target="a", primitives=ps))
+    f = tmp_path / "cyclic.json"  # the model refuses to build it: written by hand
+    f.write_text(json.dumps({"kind": "maintplan.mpset", "schema_version": 1, "data": {"target": "a", "primitives": ps}}))
     r = runner.invoke(app, ["sequence", str(f), "-o", str(tmp_path / "o.json")])
-    assert r.exit_code == 1 and "precedence cycle" in r.output
+    assert r.exit_code == 1 and "precedence cycle" in r.output and str(f) in r.output
     f = _mpset(tmp_path, MPSetData(target="a", primitives=ps[:1] + [prim("pull:b", "gr.2f", (0.1, 0, 0))]))
     cm = tmp_path / "costs.json"
     write_artifact(cm, CostMatrix(data={"ids": ["start", "pull:a", "pull:b"],

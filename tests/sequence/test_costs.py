@@ -61,10 +61,13 @@ def test_beliefs_exclude_transitively_and_add_precedences():
 
 def test_requires_cycle_named():
     ps = [prim("pull:a", "gr.2f", (0, 0, 0), ["pull:b"]), prim("pull:b", "gr.2f", (0.1, 0, 0), ["pull:a"])]
-    from maintplan_cli.artifacts.mpset import MPSetData
+    from maintplan_cli.artifacts.mpset import MPSetData, Primitive
 
+    # the model refuses a cyclic set; the library still checks what it is handed (beliefs add precedences)
+    data = MPSetData.model_construct(target="a", primitives=[Primitive.model_validate(p) for p in ps], tools={},
+                                     tool_change={})
     with pytest.raises(InputError, match=r"precedence cycle: pull:(a|b) -> pull:(a|b) -> pull:(a|b)"):
-        order_primitives(MPSetData(target="a", primitives=ps))
+        order_primitives(data)
 
 
 def test_tool_without_change_time_named():
