@@ -17,10 +17,17 @@ from pathlib import Path
 
 import numpy as np
 
+from maintplan_cli.artifacts.common import find_cycle
 from maintplan_cli.errors import InputError
 from maintplan_cli.sequence.problem import Problem, atsp_problem, big_m
 
 _SUPPORTED_TYPES = ("SOP", "ATSP")
+# the largest instance read: n^2 weights are parsed in Python (10^8 for 10,000 nodes) and the
+# exact solvers hold n x n matrices; TSPLIB's largest SOP/ATSP instances have 380 and 443 nodes
+MAX_DIMENSION = 10_000
+# the sum of all weights must stay far from float64's 1.8e308: tour costs, bounds and the
+# big-M of forbidden arcs (4 x the sum) are sums of weights
+MAX_TOTAL = 1e200
 
 
 def _tokens(lines: list[str], start: int) -> tuple[list[str], list[int], int]:
@@ -81,6 +88,8 @@ def read_tsplib(path: str | Path) -> Problem:
         raise InputError(f"{name}:{dline}: DIMENSION {dim_text!r} is not an integer") from None
     if n < 2:
         raise InputError(f"{name}:{dline}: DIMENSION {n} is too small (need at least 2 nodes)")
+    if n > MAX_DIMENSION:
+        raise InputError(f"{name}:{dline}: DIMENSION {n} exceeds the limit of {MAX_DIMENSION} nodes")
     toks, where, end = _tokens(lines, section)
     if typ == "SOP":
         if not toks:
@@ -98,6 +107,15 @@ def read_tsplib(path: str | Path) -> Problem:
     except ValueError:
         bad = next(i for i, t in enumerate(toks) if not _is_number(t))
         raise InputError(f"{name}:{where[bad]}: entry {toks[bad]!r} is not a number") from None
+    if not np.isfinite(w).all():
+        k = int(np.argmax(~np.isfinite(w.ravel())))
+        raise InputError(f"{name}:{where[k]}: entry {toks[k]!r} from node {k // n + 1} to {k % n + 1} is not finite "
+                         "(write a finite cost)")
+    off = ~np.eye(n, dtype=bool)
+    total = float(np.abs(w[off]).sum())
+    if not total < MAX_TOTAL:
+        raise InputError(f"{name}: the weights add up to {total:.3g}, beyond {MAX_TOTAL:g}: sums of them would lose "
+                         "all precision or overflow (scale the weights down)")
     labels = [str(i + 1) for i in range(n)]
     if typ == "ATSP":
         off = ~np.eye(n, dtype=bool)
@@ -128,6 +146,10 @@ def _sop_problem(name: str, w: np.ndarray, where: list[int], labels: list[str]) 
         r, c = np.argwhere(bad)[0]
         raise InputError(f"{name}:{where[r * n + c]}: negative cost {w[r, c]:g} (only -1 marks a precedence)")
     prec = (w == -1) & off  # prec[i, j]: j before i
+    cycle = find_cycle({labels[i]: [labels[j] for j in np.nonzero(prec[i])[0]] for i in range(n)})
+    if cycle:
+        raise InputError(f"{name}: precedence cycle: {' -> '.join(reversed(cycle))} (-1 entries: the column's node "
+                         "comes before the row's; remove one of them)")
     before = prec.T.copy()
     costs = np.where(prec, np.inf, w)
     big = big_m(costs)
