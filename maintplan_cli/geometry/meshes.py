@@ -109,8 +109,20 @@ def load_mesh(path: str | Path, scale: float = 1.0, where: str | None = None):
         raise InputError(f"{label}: mesh is empty (no triangles); export the part again")
     if not np.all(np.isfinite(loaded.vertices)):
         raise InputError(f"{label}: mesh has non-finite vertex coordinates")
+    if not (np.isfinite(scale) and scale > 0):
+        raise InputError(f"{label}: unit factor {scale} must be a finite number > 0")
     mesh = trimesh.Trimesh(vertices=np.asarray(loaded.vertices, dtype=float) * scale, faces=loaded.faces, process=True)
+    far = float(np.abs(mesh.vertices).max()) if len(mesh.vertices) else 0.0
+    if far > MAX_COORDINATE:
+        raise InputError(f"{label}: a vertex lies {far:.3g} m from the origin, beyond {MAX_COORDINATE:g} m "
+                         "(wrong unit or a corrupt file?)")
+    if len(mesh.faces) == 0 or not mesh.area > 0.0:
+        raise InputError(f"{label}: every triangle has zero area (a degenerate mesh); export the part again")
     return mesh
+
+
+# no part or scene mesh is this far from the origin, m (a coordinate beyond it is a unit or file error)
+MAX_COORDINATE = 1e4
 
 
 def posed(mesh, pose_matrix: np.ndarray | None):
