@@ -37,9 +37,14 @@ class StageRequest(BaseModel):
     typer signature repeats them for ``--help``, and ``tests/cli`` checks the two agree.
     """
 
-    model_config = ConfigDict(extra="forbid", frozen=True, arbitrary_types_allowed=True)
+    # no option is NaN or infinite (--time-limit 1e400 is a typo, not "no limit")
+    model_config = ConfigDict(extra="forbid", frozen=True, arbitrary_types_allowed=True, allow_inf_nan=False)
 
     positional: ClassVar[tuple[str, ...]] = ()
+    # fields that name files the stage writes, and output folders; every other path is read
+    outputs: ClassVar[tuple[str, ...]] = ("output", "emit_model", "export_npy", "export_binvox", "export_octomap",
+                                          "png", "trace")
+    folders: ClassVar[tuple[str, ...]] = ("plot",)
     flags: ClassVar[dict[str, str]] = {"fmt": "--format"}
     negations: ClassVar[dict[str, str]] = {}  # bool field -> its off switch when not --no-<name>
 
@@ -55,6 +60,30 @@ class StageRequest(BaseModel):
             if cls.flag(name) == option:
                 return name
         return None
+
+    def check_paths(self) -> None:
+        """Before any work: every output writable and none of the inputs, output folders not files.
+
+        Raises InputError naming the option and the path (see ``artifacts.io.check_output``).
+        """
+        from maintplan_cli.artifacts.io import check_output
+
+        reads: list[Path] = []
+        writes: list[tuple[str, Path]] = []
+        for name in type(self).model_fields:
+            v = getattr(self, name)
+            paths = [x for x in (v if isinstance(v, (list, tuple)) else [v]) if isinstance(x, Path)]
+            if name in self.outputs:
+                writes += [(name, x) for x in paths]
+            elif name in self.folders:
+                for x in paths:
+                    if x.exists() and not x.is_dir():
+                        raise InputError(f"{self.flag(name)} {x}: is a file, expected a folder")
+            else:
+                reads += paths
+        for i, (name, path) in enumerate(writes):
+            option = "-o" if name == "output" else self.flag(name)
+            check_output(path, reads + [p for j, (_, p) in enumerate(writes) if j != i], option=option)
 
     def argv(self) -> list[str]:
         """The command-line arguments that give this request (positionals, then options not at default)."""

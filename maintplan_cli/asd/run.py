@@ -31,6 +31,11 @@ def run_asd(req: AsdRequest, log: Log = SILENT) -> StageResult:
     t0 = time.perf_counter()
     vm = read_artifact(req.voxelmap, VoxelMap)
     grid = VoxelGrid.from_artifact(vm)
+    cells = 2 ** req.max_depth
+    if cells > 2 * max(vm.data.shape):
+        raise InputError(f"--max-depth {req.max_depth}: {cells} cells per axis at that depth, finer than the "
+                         f"{max(vm.data.shape)} voxels of {req.voxelmap} (use at most "
+                         f"{max(0, (2 * max(vm.data.shape)).bit_length() - 1)})")
     t1 = time.perf_counter()
     res = divide_grid(grid, s_max=req.s_max, rho_limit=req.rho_limit, max_depth=req.max_depth, unknown=req.unknown)
     t2 = time.perf_counter()

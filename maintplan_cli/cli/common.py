@@ -203,7 +203,9 @@ def call_stage(runner: Any, request: Any, options: dict[str, Any], formats: tupl
         from maintplan_cli.runner import make_request
 
         check_format(opts.get("fmt"), formats)
-        res = runner(make_request(request, opts), log=cli_log())
+        req = make_request(request, opts)
+        req.check_paths()
+        res = runner(req, log=cli_log())
         emit_summary(json_, res.summary, res.output)
 
 

@@ -61,6 +61,7 @@ def register(app: typer.Typer) -> None:
 
             check_format(fmt)
             req = make_request(CompileDslRequest, {k: v for k, v in opts.items() if k not in ("quiet", "json_")})
+            req.check_paths()
             try:
                 res = run_compile_dsl(req, log=cli_log())
             except ProgramError as exc:

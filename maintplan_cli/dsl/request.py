@@ -26,7 +26,7 @@ class CompileDslRequest(StageRequest):
     beliefs: Optional[Path] = Field(None, description="maintplan.beliefs (default: from the sequence's inputs)")
     scene: Optional[Path] = Field(None, description="maintplan.scene (assembly placement, robot base)")
     robot: Optional[str] = Field(None, description="robot spec for the header / the dry run")
-    guard: float = Field(0.9, description="guard by belief(target) >= guard; negative disables it")
+    guard: float = Field(0.9, le=1, description="guard by belief(target) >= guard; negative disables it")
     retry: int = Field(0, ge=0, le=10, description="wrap every twist in retry N")
     check: Optional[Path] = Field(None, description="parse and validate this program")
     reformat: Optional[Path] = Field(None, description="rewrite this program in canonical layout")

@@ -34,12 +34,12 @@ class PathplanRequest(StageRequest):
     planner: str = Field("birrt", description="greedy | astar | rrt | birrt")
     step: str = Field("adaptive", description="min | max | adaptive | a fixed step in m")
     space: str = Field("cartesian", description="cartesian | joint")
-    time_limit: TimeLimit = Field(5.0, description="per query, s; > 0")
+    time_limit: TimeLimit = Field(5.0, gt=0, description="per query, s; > 0")
     no_time_limit: bool = Field(False, description="search without a time limit (time_limit is ignored)")
-    goal_bias: float = Field(0.05, description="RRT goal sampling probability")
+    goal_bias: float = Field(0.05, ge=0, le=1, description="RRT goal sampling probability")
     unknown: str = Field("occupied", description="unknown voxels: occupied | free")
-    tool_length: float = Field(0.0, description="tool along the flange z axis, m (arms)")
-    part_radius: float = Field(0.0, description="held part: a sphere at the TCP, m (arms)")
+    tool_length: float = Field(0.0, ge=0, description="tool along the flange z axis, m (arms)")
+    part_radius: float = Field(0.0, ge=0, description="held part: a sphere at the TCP, m (arms)")
     pairwise: bool = False
     smooth: bool = True
     png: Optional[Path] = None

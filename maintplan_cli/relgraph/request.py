@@ -14,6 +14,10 @@ from pydantic import Field
 from maintplan_cli.runner import StageRequest
 
 
+# Marsaglia samples at most: 10^6 unit directions are 24 MB per array and minutes of cone tests
+MAX_SAMPLES = 1_000_000
+
+
 class RelgraphRequest(StageRequest):
     """Options of ``maintplan relgraph`` (paper §III.A.1, Algorithm 1)."""
 
@@ -21,11 +25,11 @@ class RelgraphRequest(StageRequest):
 
     model: Path = Field(description="relational model (assembly.yaml/.json) or a folder of part meshes")
     output: Path = Field(description="the maintplan.relgraph to write ('-' for stdout)")
-    samples: int = Field(10_000, ge=1, description="Marsaglia sphere samples n")
+    samples: int = Field(10_000, ge=1, le=MAX_SAMPLES, description="Marsaglia sphere samples n")
     seed: int = 0
     unit: Optional[str] = Field(None, description="mesh-folder unit mm|cm|m where the files state none "
                                 "(default: guessed, with a warning)")
-    clearance: Optional[float] = Field(None, description="mesh folder: radial clearance accepted between coaxial "
+    clearance: Optional[float] = Field(None, ge=0, description="mesh folder: radial clearance accepted between coaxial "
                                        "surfaces, m (default: 0.5 % of the median part size)")
     emit_model: Optional[Path] = Field(None, description="mesh folder: also write the derived assembly model")
     verify: bool = False

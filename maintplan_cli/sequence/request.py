@@ -31,9 +31,9 @@ class SequenceRequest(StageRequest):
     kb: Optional[Path] = Field(None, description="knowledge base with a tool_change table")
     tsplib: Optional[Path] = Field(None, description="solve a TSPLIB .sop or .atsp file instead")
     solver: str = Field("auto", description="one of sequence.solve.SOLVERS")
-    time_limit: TimeLimit = Field(10.0, description="seconds for the search (kept within 10 %); > 0")
+    time_limit: TimeLimit = Field(10.0, gt=0, description="seconds for the search (kept within 10 %); > 0")
     no_time_limit: bool = Field(False, description="search without a time limit (time_limit is ignored)")
-    speed: float = Field(0.25, description="travel speed for the distance estimate, m/s")
+    speed: float = Field(0.25, gt=0, description="travel speed for the distance estimate, m/s")
     start_tool: Optional[str] = Field(None, description="tool mounted at the start (default: none)")
     seed: int = 0
     fmt: Optional[str] = None

@@ -47,12 +47,18 @@ def run_sequence(req: SequenceRequest, log: Log = SILENT) -> StageResult:
     out = req.output
     rng = np.random.default_rng(req.seed)
     params = {"solver": req.solver, "time_limit": limit, "seed": req.seed}
-    # the solver's kernels are loaded before its clock starts (t_load, never inside solve_s)
-    timing = {"t_load": round(warm_up(req.solver), 4)}
+    # the solver's kernels are loaded once every input is read and checked (no work on a bad
+    # input), before the solver's clock starts (t_load, never inside solve_s or stage_s)
+    timing: dict[str, float] = {}
     t0 = time.perf_counter()
     if req.tsplib is not None:
         if req.beliefs or req.costs or req.start or req.kb or req.scene:
             raise UsageError("--beliefs/--costs/--start/--kb/--scene apply to an MP set, not to --tsplib")
+        from maintplan_cli.sequence.tsplib import read_tsplib
+
+        read_tsplib(req.tsplib)  # checked first (milliseconds); order_tsplib reads it again to solve
+        timing["t_load"] = round(warm_up(req.solver), 4)
+        t0 += timing["t_load"]
         data = order_tsplib(req.tsplib, solver=req.solver, time_limit=limit, rng=rng, timing=timing)
         inputs = refs(out, req.tsplib, roles=["tsplib"])
     else:
@@ -67,6 +73,8 @@ def run_sequence(req: SequenceRequest, log: Log = SILENT) -> StageResult:
         bel = read_artifact(req.beliefs, Beliefs) if req.beliefs else None
         cm = read_artifact(req.costs, CostMatrix) if req.costs else None
         knowledge = load_kb(req.kb) if req.kb is not None else None
+        timing["t_load"] = round(warm_up(req.solver), 4)
+        t0 += timing["t_load"]
         data = order_primitives(
             mp.data, beliefs=bel.data if bel else None, costmatrix=cm.data if cm else None, start=xyz,
             speed=req.speed, kb=knowledge, start_tool=req.start_tool, placement=placement, solver=req.solver,
