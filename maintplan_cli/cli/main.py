@@ -10,12 +10,18 @@ standard library at top level; the stage libraries load inside the command body.
 from __future__ import annotations
 
 import importlib
-from typing import Annotated, Optional
+import sys
+from typing import Annotated, Any, Optional
 
+import click
 import typer
+import typer.core
 from typer.core import TyperGroup
 
 from maintplan_cli import __version__
+
+# typer 0.2x parses with its own copy of click; older typers with click itself
+_cx = getattr(typer.core, "_click", click).exceptions
 
 # command name -> module of maintplan_cli.cli, in the pipeline order (the order of --help);
 # ``validate`` and ``schema`` work on any artifact
@@ -67,6 +73,30 @@ class LazyGroup(TyperGroup):
             if cmd is not None:
                 self.add_command(cmd, cmd_name)
         return cmd
+
+    def main(self, args: Any = None, prog_name: Any = None, complete_var: Any = None,
+             standalone_mode: bool = True, **extra: Any) -> Any:
+        """Usage errors (a bad value, a missing argument, an unknown option) as one line, exit 2.
+
+        typer draws them as a usage line, a hint and a boxed panel; the README promises one
+        line naming the option and the fix, like every other error.
+        """
+        if not standalone_mode:
+            return super().main(args, prog_name, complete_var, standalone_mode=False, **extra)
+        try:
+            rv = super().main(args, prog_name, complete_var, standalone_mode=False, **extra)
+        except _cx.NoArgsIsHelpError as exc:
+            exc.show()
+            sys.exit(exc.exit_code)
+        except _cx.ClickException as exc:
+            ctx = getattr(exc, "ctx", None)
+            hint = f" (see '{ctx.command_path} --help')" if ctx is not None else ""
+            sys.stderr.write(f"error: {exc.format_message().replace(chr(10), ' ')}{hint}\n")
+            sys.exit(exc.exit_code)
+        except typer.Abort:
+            sys.stderr.write("aborted\n")
+            sys.exit(1)
+        sys.exit(rv if isinstance(rv, int) else 0)
 
 
 def _flags_without_metavar() -> None:
