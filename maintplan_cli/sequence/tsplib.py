@@ -76,6 +76,9 @@ def read_tsplib(path: str | Path) -> Problem:
     if typ not in _SUPPORTED_TYPES:
         line = header.get("TYPE", ("", 1))[1]
         raise InputError(f"{name}:{line}: TYPE {typ or '(missing)'!r} is not read here (use a SOP or ATSP file)")
+    wtype, wline = header.get("EDGE_WEIGHT_TYPE", ("", 1))
+    if wtype.upper() != "EXPLICIT":
+        raise InputError(f"{name}:{wline}: EDGE_WEIGHT_TYPE {wtype or '(missing)'!r} is not read (use EXPLICIT)")
     fmt, fline = header.get("EDGE_WEIGHT_FORMAT", ("", 1))
     if fmt.upper() != "FULL_MATRIX":
         raise InputError(f"{name}:{fline}: EDGE_WEIGHT_FORMAT {fmt or '(missing)'!r} is not read (use FULL_MATRIX)")
