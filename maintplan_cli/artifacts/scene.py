@@ -117,3 +117,20 @@ class SceneData(Strict):
 class Scene(Envelope[SceneData]):
     kind: Literal["maintplan.scene"] = "maintplan.scene"
     schema_version: Literal[1] = 1
+
+
+def read_scene(path) -> Scene:
+    """Read a scene and check that the files it names (assembly model, static meshes) exist beside it."""
+    from pathlib import Path
+
+    from maintplan_cli.artifacts.io import display, read_artifact
+    from maintplan_cli.errors import ArtifactError
+
+    sc = read_artifact(path, Scene)
+    base = Path.cwd() if str(path) == "-" else Path(path).resolve().parent
+    named = [("data.assembly.model", sc.data.assembly.model)] if sc.data.assembly is not None else []
+    named += [(f"data.static[{i}].mesh", m.mesh) for i, m in enumerate(sc.data.static) if m.mesh is not None]
+    for field, rel in named:
+        if not (base / rel).exists():
+            raise ArtifactError(f"{display(path)}: {field}: {rel} does not exist (paths are relative to the scene file)")
+    return sc

@@ -93,10 +93,9 @@ def build_voxel_map(spec: MapSpec, rng: np.random.Generator | None = None) -> tu
         bt_grid = read_bt(spec.bt, spec.sensor)
     scene = None
     if spec.scene is not None:
-        from maintplan_cli.artifacts.io import read_artifact
-        from maintplan_cli.artifacts.scene import Scene
+        from maintplan_cli.artifacts.scene import read_scene
 
-        scene = read_artifact(spec.scene, Scene)
+        scene = read_scene(spec.scene)
         d = scene.data
         grid = VoxelGrid.empty(d.workspace.min, d.workspace.max, d.resolution, spec.sensor)
     elif spec.box is not None:

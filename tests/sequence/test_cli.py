@@ -91,6 +91,7 @@ def test_scene_placement_and_home(tmp_path):
     from maintplan_cli.artifacts.scene import Scene
 
     sc = tmp_path / "scene.json"
+    (tmp_path / "m").mkdir()  # the placed model (a mesh folder): a scene's files must exist
     write_artifact(sc, Scene(data={"workspace": {"min": [-1, -1, 0], "max": [2, 1, 1]}, "resolution": 0.05,
                                    "home": [1.1, 0.0, 0.0],
                                    "assembly": {"model": "m", "pose": {"position": [1.0, 0.0, 0.0]}}}))
