@@ -163,6 +163,13 @@ def _entries(root: Path, subs: list[str], base: BatchConfig, cfg_root: Path, see
                 model, text = sub / cand, head
                 break
         meshes = [f for f in files if os.path.splitext(f)[1].lower() in MESH_SUFFIXES]
+        if model is None:
+            # an assembly.yaml that is no model (wrong kind, junk, another encoding) is the job's
+            # model all the same: its job fails with relgraph's reason instead of the meshes beside
+            # it silently standing in (assembly.json may be a mesh folder's unit note)
+            broken = [n for n in MODEL_NAMES if n in files and (n != "assembly.json" or _mesh_unit(sub) is None)]
+            if broken:
+                model, text = sub / broken[0], None
         if model is not None:
             entry = Entry(name, model, "model")
         elif meshes:
