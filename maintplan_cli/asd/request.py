@@ -13,7 +13,6 @@ from pydantic import Field
 
 from maintplan_cli.runner import StageRequest
 
-
 # the deepest division asked for: 2^12 cells per axis is already finer than any map's voxels
 # (a 4096^3 map exceeds the artifacts' array limit); deeper only loops over empty halvings
 MAX_DEPTH = 12

@@ -14,7 +14,6 @@ from pydantic import Field, model_validator
 from maintplan_cli.errors import InputError
 from maintplan_cli.runner import StageRequest
 
-
 # frames one simulation writes at most (an hour of a 30 Hz camera is 108,000): more is a typo
 MAX_FRAMES = 1_000_000
 

@@ -6,10 +6,11 @@ This module stays light (pydantic only), so a run config is checked without load
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import Optional
 
-from pydantic import Field
+from pydantic import Field, field_validator
 
 from maintplan_cli.runner import StageRequest
 from maintplan_cli.timelimit import field_type
@@ -47,3 +48,30 @@ class PathplanRequest(StageRequest):
                                      "(ompl_benchmark_statistics turns it into a Planner Arena database)")
     seed: int = 0
     fmt: Optional[str] = None
+
+    @field_validator("planner")
+    @classmethod
+    def _planner(cls, v: str) -> str:
+        if v not in ("greedy", "astar", "rrt", "birrt"):
+            raise ValueError(f"{v!r} is not one of greedy, astar, rrt, birrt")
+        return v
+
+    @field_validator("space")
+    @classmethod
+    def _space(cls, v: str) -> str:
+        if v not in ("cartesian", "joint"):
+            raise ValueError(f"{v!r} is not one of cartesian, joint")
+        return v
+
+    @field_validator("step")
+    @classmethod
+    def _step(cls, v: str) -> str:
+        if v in ("min", "max", "adaptive"):
+            return v
+        try:
+            x = float(v)
+        except ValueError:
+            raise ValueError(f"{v!r} is not min, max, adaptive or a step in m") from None
+        if not (math.isfinite(x) and x > 0):
+            raise ValueError(f"{v!r}: a fixed step must be a finite number > 0 m")
+        return v

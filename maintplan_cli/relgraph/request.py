@@ -13,7 +13,6 @@ from pydantic import Field
 
 from maintplan_cli.runner import StageRequest
 
-
 # Marsaglia samples at most: 10^6 unit directions are 24 MB per array and minutes of cone tests
 MAX_SAMPLES = 1_000_000
 
