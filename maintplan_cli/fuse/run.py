@@ -18,7 +18,7 @@ from maintplan_cli.artifacts.detection_table import make_table
 from maintplan_cli.artifacts.detections import Detections, read_detection_columns
 from maintplan_cli.artifacts.io import check_inputs, display, read_artifact, refs
 from maintplan_cli.artifacts.mpset import MPSet
-from maintplan_cli.artifacts.scene import Scene
+from maintplan_cli.artifacts.scene import read_scene
 from maintplan_cli.errors import InputError, NoSolution
 from maintplan_cli.fuse.bayes import FilterOptions
 from maintplan_cli.fuse.fusion import FuseOptions, fuse_beliefs
@@ -67,14 +67,17 @@ def run_simulate_detections(req: SimulateRequest, log: Log = SILENT) -> StageRes
         moved[comp] = T
     occluders = None
     if req.scene is not None:
-        scene_data = read_artifact(req.scene, Scene).data
-        cam = scene_camera(scene_data, req.camera)
+        scene_data = read_scene(req.scene).data
+        cam = _camera(scene_data, req.camera, req.scene)
         occluders = scene_obstacles(scene_data, req.scene)
         if cam is None:
             raise InputError(f"{display(req.scene)}: data.cameras is empty (add a camera or use --eye)")
     elif req.eye is not None:
         target = parse_vec(req.look_at, 3, "--look-at") if req.look_at else _centre(geo.meshes)
-        cam = look_at(parse_vec(req.eye, 3, "--eye"), target, req.fov_deg)
+        try:
+            cam = look_at(parse_vec(req.eye, 3, "--eye"), target, req.fov_deg)
+        except ValueError as exc:  # eye on the target: no viewing direction
+            raise InputError(f"--eye {req.eye}: {exc} (give a camera position away from --look-at)") from None
     else:
         cam = default_camera(geo.meshes, req.fov_deg)
     opts = SimOptions(
@@ -117,7 +120,7 @@ def run_fuse(req: FuseRequest, log: Log = SILENT) -> StageResult:
     mp = read_artifact(mpset, MPSet)
     det, columns = read_detection_columns(detections)
     t_read = time.perf_counter() - t0
-    scene_art = read_artifact(scene, Scene) if scene is not None else None
+    scene_art = read_scene(scene) if scene is not None else None
     if req.assembly is None:
         check_inputs(mpset, mp.inputs)
         assembly_path = find_assembly(mpset, mp.inputs)
@@ -131,7 +134,7 @@ def run_fuse(req: FuseRequest, log: Log = SILENT) -> StageResult:
     knowledge = load_kb(kb)
     cam = None
     if scene_art is not None and (req.camera is not None or det.data.camera is None):
-        cam = scene_camera(scene_art.data, req.camera)
+        cam = _camera(scene_art.data, req.camera, req.scene)
     reach = None
     placement = None
     obstacles = scene_obstacles(scene_art.data, scene) if scene_art is not None else None
@@ -191,3 +194,11 @@ def run_fuse(req: FuseRequest, log: Log = SILENT) -> StageResult:
         "unseen": {u.component: u.primitives + u.dependents for u in d.unseen},
     }
     return StageResult(Path(output), art, summary)
+
+
+def _camera(scene_data, name, scene_path):
+    """The scene's camera ``name``; an unknown name is an error naming the scene file."""
+    try:
+        return scene_camera(scene_data, name)
+    except InputError as exc:
+        raise InputError(f"{display(scene_path)}: --camera {name}: {exc}") from None

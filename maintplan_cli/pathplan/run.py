@@ -102,9 +102,9 @@ def run_pathplan(req: PathplanRequest, log: Log = SILENT) -> StageResult:
         make_parent(png)
     scene = placement = base = None
     if req.scene is not None:
-        from maintplan_cli.artifacts.scene import Scene
+        from maintplan_cli.artifacts.scene import read_scene
 
-        scene = read_artifact(req.scene, Scene)
+        scene = read_scene(req.scene)
         placement = scene.data.assembly.pose if scene.data.assembly else None
         base = scene.data.base.matrix()
     ref_meta = None
@@ -289,7 +289,7 @@ def _is_reference(path) -> bool:
     p = Path(path).with_suffix(".json")
     try:
         doc = json.loads(p.read_text())
-    except (OSError, ValueError):
+    except (OSError, ValueError, RecursionError):
         return False
     return isinstance(doc, dict) and "kind" not in doc and ("origin" in doc or "q_start" in doc)
 

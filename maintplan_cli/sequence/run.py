@@ -13,7 +13,7 @@ import numpy as np
 from maintplan_cli.artifacts.beliefs import Beliefs
 from maintplan_cli.artifacts.io import display, read_artifact, refs
 from maintplan_cli.artifacts.mpset import MPSet
-from maintplan_cli.artifacts.scene import Scene
+from maintplan_cli.artifacts.scene import read_scene
 from maintplan_cli.artifacts.sequence import CostMatrix, Sequence
 from maintplan_cli.errors import UsageError
 from maintplan_cli.mp_plan.kb import load_kb
@@ -65,7 +65,7 @@ def run_sequence(req: SequenceRequest, log: Log = SILENT) -> StageResult:
         xyz = parse_start(req.start)
         placement = None
         if req.scene is not None:
-            sc = read_artifact(req.scene, Scene).data
+            sc = read_scene(req.scene).data
             placement = sc.assembly.pose if sc.assembly is not None else None
             if xyz is None and sc.home is not None and len(sc.home) == 3:
                 xyz = [float(v) for v in sc.home]
