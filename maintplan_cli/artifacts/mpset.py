@@ -20,6 +20,15 @@ class SymbolicPose(Strict):
     target: list[float] = Field(description="p_{i+1} = approach + distance * direction")
     rotation: float | None = Field(default=None, description="twist: total rotation about direction, rad")
 
+    @model_validator(mode="after")
+    def _vectors(self) -> SymbolicPose:
+        for name in ("approach", "direction", "target"):
+            if len(getattr(self, name)) != 3:
+                raise ValueError(f"{name}: expected [x, y, z]")
+        if sum(c * c for c in self.direction) < 1e-12:
+            raise ValueError("direction: a zero vector (give the unit direction of the motion)")
+        return self
+
 
 class Primitive(Strict):
     id: str = Field(description="op:component, e.g. twist:screw_1")

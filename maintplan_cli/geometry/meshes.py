@@ -6,6 +6,7 @@ become one-line ``InputError`` messages that name the file.
 
 from __future__ import annotations
 
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -101,7 +102,9 @@ def load_mesh(path: str | Path, scale: float = 1.0, where: str | None = None):
     if not p.is_file():
         raise InputError(f"{label}: mesh file not found (check the path; mesh paths are relative to the model)")
     try:
-        loaded = trimesh.load(str(p), force="mesh", process=False)
+        with warnings.catch_warnings(), np.errstate(all="ignore"):  # a corrupt file's casts: the checks below say why
+            warnings.simplefilter("ignore")
+            loaded = trimesh.load(str(p), force="mesh", process=False)
     except Exception as exc:  # any parser error of any format
         msg = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         raise InputError(f"{label}: mesh does not load ({msg}); export it again as STL/OBJ/PLY/GLB") from None
@@ -111,11 +114,12 @@ def load_mesh(path: str | Path, scale: float = 1.0, where: str | None = None):
         raise InputError(f"{label}: mesh has non-finite vertex coordinates")
     if not (np.isfinite(scale) and scale > 0):
         raise InputError(f"{label}: unit factor {scale} must be a finite number > 0")
-    mesh = trimesh.Trimesh(vertices=np.asarray(loaded.vertices, dtype=float) * scale, faces=loaded.faces, process=True)
-    far = float(np.abs(mesh.vertices).max()) if len(mesh.vertices) else 0.0
+    vertices = np.asarray(loaded.vertices, dtype=float) * scale
+    far = float(np.abs(vertices).max()) if len(vertices) else 0.0
     if far > MAX_COORDINATE:
         raise InputError(f"{label}: a vertex lies {far:.3g} m from the origin, beyond {MAX_COORDINATE:g} m "
                          "(wrong unit or a corrupt file?)")
+    mesh = trimesh.Trimesh(vertices=vertices, faces=loaded.faces, process=True)
     if len(mesh.faces) == 0 or not mesh.area > 0.0:
         raise InputError(f"{label}: every triangle has zero area (a degenerate mesh); export the part again")
     return mesh

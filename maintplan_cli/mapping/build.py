@@ -97,11 +97,17 @@ def build_voxel_map(spec: MapSpec, rng: np.random.Generator | None = None) -> tu
 
         scene = read_scene(spec.scene)
         d = scene.data
-        grid = VoxelGrid.empty(d.workspace.min, d.workspace.max, d.resolution, spec.sensor)
+        try:
+            grid = VoxelGrid.empty(d.workspace.min, d.workspace.max, d.resolution, spec.sensor)
+        except InputError as exc:
+            raise InputError(f"{spec.scene}: data.workspace: {exc}") from None
     elif spec.box is not None:
         if spec.resolution is None:
             raise InputError("--box needs --resolution r (m)")
-        grid = VoxelGrid.empty(spec.box[0], spec.box[1], spec.resolution, spec.sensor)
+        try:
+            grid = VoxelGrid.empty(spec.box[0], spec.box[1], spec.resolution, spec.sensor)
+        except InputError as exc:
+            raise InputError(f"--box/--resolution: {exc}") from None
     elif imports:
         occ, org, res = imports.pop(0)
         grid = VoxelGrid.from_occupancy(occ, org, res, spec.sensor)

@@ -138,9 +138,11 @@ class VoxelGrid:
         if lo.shape != (3,) or hi.shape != (3,) or np.any(hi <= lo):
             raise InputError(f"workspace: box {lo.tolist()}..{hi.tolist()} has zero or negative size")
         # 1e-9 guards against 0.3 / 0.01 = 29.999999999999996 giving one voxel too many
-        shape = np.maximum(1, np.ceil((hi - lo) / res - 1e-9)).astype(int)
-        if np.prod(shape.astype(np.int64)) > 2**31:
-            raise InputError(f"workspace at resolution {res} m needs {shape.tolist()} voxels (> 2^31; coarsen it)")
+        counts = np.maximum(1.0, np.ceil((hi - lo) / res - 1e-9))
+        if float(np.prod(counts)) > 2**31:  # in floats: a 1e300 m box overflows an integer cast
+            raise InputError(f"workspace {lo.tolist()}..{hi.tolist()} at resolution {res} m needs "
+                             f"{[float(f'{c:.3g}') for c in counts]} voxels (> 2^31; coarsen it)")
+        shape = counts.astype(int)
         return cls(lo, res, np.zeros(tuple(shape), np.float32), np.zeros(tuple(shape), bool), sensor or Sensor())
 
     @classmethod

@@ -7,6 +7,7 @@ component meshes relative to the model file; the assembly is placed in the world
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -39,13 +40,25 @@ def load_mesh(path: Path, unit_to_m: float = 1.0):
     if not path.is_file():
         raise InputError(f"{path}: mesh file not found (paths are relative to the file that names them)")
     try:
-        mesh = trimesh.load(str(path), force="mesh")
+        with warnings.catch_warnings(), np.errstate(all="ignore"):  # a corrupt file's casts: the checks below say why
+            warnings.simplefilter("ignore")
+            mesh = trimesh.load(str(path), force="mesh")
     except Exception as exc:  # trimesh raises many kinds
         raise InputError(f"{path}: cannot read mesh ({type(exc).__name__}: {exc})") from None
     if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
         raise InputError(f"{path}: has no triangles")
     if unit_to_m != 1.0:
         mesh.apply_scale(unit_to_m)
+    from maintplan_cli.geometry.meshes import MAX_COORDINATE
+
+    if not np.isfinite(mesh.vertices).all():
+        raise InputError(f"{path}: mesh has non-finite vertex coordinates")
+    far = float(np.abs(mesh.vertices).max())
+    if far > MAX_COORDINATE:
+        raise InputError(f"{path}: a vertex lies {far:.3g} m from the origin, beyond {MAX_COORDINATE:g} m "
+                         "(wrong unit or a corrupt file?)")
+    if not mesh.area > 0.0:
+        raise InputError(f"{path}: every triangle has zero area (a degenerate mesh); export it again")
     return mesh
 
 

@@ -192,8 +192,8 @@ def load_map(path: str | Path, *, unknown: str = "occupied", **kw) -> PlanningMa
         for ref in art.inputs:
             if ref.path == art.data.voxelmap:
                 vm_path = resolve_input(p, ref)
-        if not vm_path.exists():
-            raise InputError(f"{p}: data.voxelmap: its voxel map {art.data.voxelmap} was not found")
+        if not vm_path.is_file():
+            raise InputError(f"{p}: data.voxelmap: its voxel map {art.data.voxelmap!r} was not found")
         g = VoxelGrid.load(vm_path)
         leaves = ASDResult.from_artifact(art, g)
         kw.pop("s_max", None), kw.pop("rho_limit", None), kw.pop("max_depth", None)

@@ -74,5 +74,8 @@ def prepare(config_file: Path, outdir: Path, *, create: bool = True) -> RunConte
     if outdir.exists() and not outdir.is_dir():
         raise InputError(f"{outdir}: exists and is not a folder (choose another -o)")
     if create:
-        ctx.outdir.mkdir(parents=True, exist_ok=True)
+        try:
+            ctx.outdir.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise InputError(f"{outdir}: cannot make this folder ({exc.strerror}; choose another -o)") from None
     return ctx
