@@ -29,19 +29,23 @@ NOT_PARAMS = re.compile(r"^(params|timing|producer|inputs\[\d+\]\.sha256)(\.|\[|
 
 
 # --------------------------------------------------------------------------- document walking
-def leaves(doc: Any, path: str = "") -> list[tuple[str, Any]]:
+# the key parts of every path leaves() made: a mapping key may itself hold a dot (tool "gr.2f")
+_PARTS: dict[str, list] = {}
+
+
+def leaves(doc: Any, path: str = "", parts: tuple = ()) -> list[tuple[str, Any]]:
     """Every (path, value) of the document, containers included (root excluded)."""
     out = []
     if isinstance(doc, dict):
-        for k, v in doc.items():
-            p = f"{path}.{k}" if path else str(k)
-            out.append((p, v))
-            out.extend(leaves(v, p))
+        items = [(f"{path}.{k}" if path else str(k), k, v) for k, v in doc.items()]
     elif isinstance(doc, list):
-        for i, v in enumerate(doc):
-            p = f"{path}[{i}]"
-            out.append((p, v))
-            out.extend(leaves(v, p))
+        items = [(f"{path}[{i}]", i, v) for i, v in enumerate(doc)]
+    else:
+        return out
+    for p, k, v in items:
+        _PARTS[p] = [*parts, k]
+        out.append((p, v))
+        out.extend(leaves(v, p, (*parts, k)))
     return out
 
 
@@ -69,6 +73,8 @@ _TOKEN = re.compile(r"\.([^.\[]+)|\[(\d+)\]|^([^.\[]+)")
 
 
 def _split(path: str) -> list[str | int]:
+    if path in _PARTS:
+        return _PARTS[path]
     parts: list[str | int] = []
     for m in _TOKEN.finditer(path):
         if m.group(2) is not None:

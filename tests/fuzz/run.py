@@ -57,7 +57,10 @@ def run_stage(stage: str, n: int, seed: int, corpus: Path, tmp: Path) -> list[di
     while start < n:
         cmd = [sys.executable, "-m", "tests.fuzz.run", "--child", stage, "--n", str(n), "--seed", str(seed),
                "--corpus", str(corpus), "--work", str(tmp / stage), "--from", str(start), "--out", str(out)]
-        subprocess.run(cmd, env=os.environ, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        with open(tmp / f"{stage}.stderr", "ab") as err:
+            rc = subprocess.run(cmd, env=os.environ, stdout=subprocess.DEVNULL, stderr=err).returncode
+        if not out.exists():  # the child died before its first case: nothing to restart after
+            raise RuntimeError(f"fuzz child for {stage} ended with exit {rc} before any case (see {tmp}/{stage}.stderr)")
         last_start = None
         for line in out.read_text().splitlines():
             r = json.loads(line)
