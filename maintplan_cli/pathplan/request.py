@@ -6,11 +6,10 @@ This module stays light (pydantic only), so a run config is checked without load
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 from typing import Optional
 
-from pydantic import Field, field_validator
+from pydantic import Field
 
 from maintplan_cli.runner import StageRequest
 from maintplan_cli.timelimit import field_type
@@ -35,7 +34,7 @@ class PathplanRequest(StageRequest):
     planner: str = Field("birrt", description="greedy | astar | rrt | birrt")
     step: str = Field("adaptive", description="min | max | adaptive | a fixed step in m")
     space: str = Field("cartesian", description="cartesian | joint")
-    time_limit: TimeLimit = Field(5.0, gt=0, description="per query, s; > 0")
+    time_limit: TimeLimit = Field(5.0, description="per query, s; > 0")
     no_time_limit: bool = Field(False, description="search without a time limit (time_limit is ignored)")
     goal_bias: float = Field(0.05, ge=0, le=1, description="RRT goal sampling probability")
     unknown: str = Field("occupied", description="unknown voxels: occupied | free")
@@ -48,30 +47,3 @@ class PathplanRequest(StageRequest):
                                      "(ompl_benchmark_statistics turns it into a Planner Arena database)")
     seed: int = 0
     fmt: Optional[str] = None
-
-    @field_validator("planner")
-    @classmethod
-    def _planner(cls, v: str) -> str:
-        if v not in ("greedy", "astar", "rrt", "birrt"):
-            raise ValueError(f"{v!r} is not one of greedy, astar, rrt, birrt")
-        return v
-
-    @field_validator("space")
-    @classmethod
-    def _space(cls, v: str) -> str:
-        if v not in ("cartesian", "joint"):
-            raise ValueError(f"{v!r} is not one of cartesian, joint")
-        return v
-
-    @field_validator("step")
-    @classmethod
-    def _step(cls, v: str) -> str:
-        if v in ("min", "max", "adaptive"):
-            return v
-        try:
-            x = float(v)
-        except ValueError:
-            raise ValueError(f"{v!r} is not min, max, adaptive or a step in m") from None
-        if not (math.isfinite(x) and x > 0):
-            raise ValueError(f"{v!r}: a fixed step must be a finite number > 0 m")
-        return v
