@@ -386,7 +386,7 @@ def check_output(path: str | Path, inputs: list[str | Path] = (), *, option: str
     while not parent.exists():  # missing folders are made when the output is written (make_parent)
         parent = parent.parent
     if not parent.is_dir():
-        raise InputError(f"{label}: {parent} is a file, not a folder (give a file name in a folder)")
+        raise InputError(f"{label}: cannot make folder {target.resolve().parent} (a part of it, {parent}, is a file)")
     for f in inputs:
         if f is None or str(f) == STDIO:
             continue

@@ -92,14 +92,6 @@ class Query(Strict):
     goal: list[float]
     space: Literal["tcp", "joint"] = "tcp"
 
-    @model_validator(mode="after")
-    def _ends(self) -> Query:
-        if self.space == "tcp" and (len(self.start) not in (3, 7) or len(self.goal) not in (3, 7)):
-            raise ValueError(f"{self.name}: a TCP start and goal need x, y, z (+ quaternion x, y, z, w)")
-        if not self.start or len(self.start) != len(self.goal):
-            raise ValueError(f"{self.name}: start and goal need the same number of values")
-        return self
-
 
 class SceneData(Strict):
     name: str = "scene"
