@@ -45,8 +45,10 @@ def register(app: typer.Typer) -> None:
                                                "known free (else unknown until seen).")] = True,
         p_hit: Annotated[float, typer.Option("--p-hit", help="Sensor model: P(occupied | hit) (OctoMap's).")] = 0.7,
         p_miss: Annotated[float, typer.Option("--p-miss", help="P(occupied | ray passes).")] = 0.4,
-        clamp_min: Annotated[float, typer.Option("--clamp-min", help="Lower clamping probability.")] = 0.1192,
-        clamp_max: Annotated[float, typer.Option("--clamp-max", help="Upper clamping probability.")] = 0.971,
+        clamp: Annotated[Optional[str], typer.Option("--clamp", help="Clamping bounds min,max of the log-odds, as "
+                                                     "probabilities (as fuse --clamp; default 0.1192,0.971).")] = None,
+        clamp_min: Annotated[float, typer.Option("--clamp-min", help="Old spelling of --clamp's min.")] = 0.1192,
+        clamp_max: Annotated[float, typer.Option("--clamp-max", help="Old spelling of --clamp's max.")] = 0.971,
         occupancy_threshold: Annotated[float, typer.Option("--occupancy-threshold", help="Occupied iff P >= this.")] = 0.5,
         export_npy: Annotated[Optional[Path], typer.Option("--export-npy", help="Also write the occupancy as .npy "
                                                            "(uint8, 1 occupied).")] = None,

@@ -40,6 +40,8 @@ class VoxelizeRequest(StageRequest):
     cad_free: bool = Field(True, description="voxels outside the CAD meshes are known free")
     p_hit: float = Field(0.7, gt=0.5, lt=1, description="P(occupied | hit)")
     p_miss: float = Field(0.4, gt=0, lt=0.5, description="P(occupied | ray passes)")
+    clamp: Optional[str] = Field(None, description="clamping bounds min,max (as fuse --clamp); "
+                                 "--clamp-min/--clamp-max are the old spelling")
     clamp_min: float = Field(0.1192, gt=0, lt=1, description="lower clamping probability")
     clamp_max: float = Field(0.971, gt=0, lt=1, description="upper clamping probability")
     occupancy_threshold: float = Field(0.5, gt=0, lt=1, description="occupied iff P >= this")

@@ -77,7 +77,7 @@ def run_voxelize(req: VoxelizeRequest, log: Log = SILENT) -> StageResult:
                    npy_origin=parse_floats(req.origin, (3,), "--origin"), binvox=req.binvox, bt=req.octomap,
                    scans=scans, max_range=req.max_range, cameras=req.simulate_cameras, noise=req.noise,
                    cad_free=req.cad_free, assembly=req.assembly,
-                   sensor=Sensor(req.p_hit, req.p_miss, req.clamp_min, req.clamp_max, req.occupancy_threshold))
+                   sensor=Sensor(req.p_hit, req.p_miss, *clamp_bounds(req), req.occupancy_threshold))
     grid, rep = build_voxel_map(spec, np.random.default_rng(req.seed))
     for w in rep.warnings:
         log.warn(w)
@@ -108,6 +108,14 @@ def run_voxelize(req: VoxelizeRequest, log: Log = SILENT) -> StageResult:
     return finish(req.output, art, summary, fmt=req.fmt, log=log, label="voxel map",
                   message=f"{list(grid.shape)} at {grid.resolution} m: {c['occupied']} occupied, "
                           f"{c['free']} free, {c['unknown']} unknown -> {req.output}")
+
+
+def clamp_bounds(req: VoxelizeRequest) -> tuple[float, float]:
+    """(min, max) clamping probabilities: --clamp min,max, else --clamp-min / --clamp-max."""
+    if req.clamp is None:
+        return req.clamp_min, req.clamp_max
+    lo, hi = parse_floats(req.clamp, (2,), "--clamp")
+    return lo, hi
 
 
 EXPORT_SUFFIXES = {"export_npy": (".npy",), "export_binvox": (".binvox",), "export_octomap": (".bt", ".ot")}

@@ -98,3 +98,15 @@ def test_pathplan_closes_with_an_ok_line(tmp_path):
                             "--planner", "astar"])
     assert r.exit_code == 0 and r.stderr.strip().splitlines()[-1].startswith("ok 1 path")
     assert r.stderr.strip().endswith(f"-> {tmp_path / 'p.json'}")
+
+
+def test_voxelize_clamp_is_spelt_as_fuse_does(tmp_path):
+    docs = []
+    for args in (["--clamp", "0.2,0.9"], ["--clamp-min", "0.2", "--clamp-max", "0.9"]):
+        out = tmp_path / f"m{len(docs)}.json"
+        r = runner.invoke(app, ["voxelize", "--box", "0,0,0,0.1,0.1,0.1", "--resolution", "0.02", "-o", str(out),
+                                *args])
+        assert r.exit_code == 0, r.stderr
+        docs.append(json.loads(out.read_text())["data"]["sensor"])
+    assert docs[0] == docs[1] and docs[0]["clamp_min"] == 0.2
+    assert "--clamp" in runner.invoke(app, ["fuse", "--help"], terminal_width=200).output
