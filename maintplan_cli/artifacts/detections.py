@@ -300,7 +300,7 @@ def parse_frames(doc: Any, where: str) -> FrameColumns:
 
 
 def _load(path: str | Path, fmt: str | None):
-    from maintplan_cli.artifacts.io import _check_envelope, display, format_of, load_document
+    from maintplan_cli.artifacts.io import check_envelope, display, format_of, load_document
 
     where = display(path)
     p = Path(str(path))
@@ -312,7 +312,7 @@ def _load(path: str | Path, fmt: str | None):
             doc = load_document(path, fmt)  # raises the usual one-line syntax error
     else:
         doc = load_document(path, fmt)
-    _check_envelope(doc, where, "maintplan.detections")
+    check_envelope(doc, where, "maintplan.detections")
     return doc, where
 
 

@@ -303,7 +303,11 @@ def validate_document(doc: Any, model: type[M], where: str, *, parsed: bool = Fa
         raise ArtifactError(f"{where}: {exc}") from None
 
 
-def _check_envelope(doc: Any, where: str, expected_kind: str | None) -> tuple[str, int]:
+def check_envelope(doc: Any, where: str, expected_kind: str | None) -> tuple[str, int]:
+    """(kind, schema_version) of a parsed document; ArtifactError naming ``where`` unless it is an envelope.
+
+    ``expected_kind`` (or None for any) is the kind the reader wants.
+    """
     if not isinstance(doc, dict):
         raise ArtifactError(f"{where}: expected a mapping with kind, schema_version and data at the top level")
     kind = doc.get("kind")
@@ -338,7 +342,7 @@ def read_artifact(path: str | Path, model: type[M] | None = None, *, fmt: str | 
     expected = None
     if model is not None:
         expected = model.model_fields["kind"].default
-    kind, _ = _check_envelope(doc, where, expected)
+    kind, _ = check_envelope(doc, where, expected)
     target = model or registry.model_for(kind)
     return validate_document(doc, target, where, parsed=True)  # load_document refused NaN/inf
 

@@ -71,7 +71,7 @@ def tool_model(tool: str, kb=None) -> ToolModel:
     return ToolModel(tool, r, length, "default")
 
 
-def _frame_along(direction) -> np.ndarray:
+def frame_along(direction) -> np.ndarray:
     """(3, 3) rotation whose z axis is ``direction`` (unit); x chosen deterministically."""
     z = np.asarray(direction, dtype=float)
     z = z / np.linalg.norm(z)
@@ -84,7 +84,7 @@ def _frame_along(direction) -> np.ndarray:
 def tool_transform(approach, direction, start: float, end: float) -> np.ndarray:
     """(4, 4) pose of a cylinder (centred, axis z) spanning [start, end] along ``direction`` from ``approach``."""
     T = np.eye(4)
-    R = _frame_along(direction)
+    R = frame_along(direction)
     T[:3, :3] = R
     T[:3, 3] = np.asarray(approach, dtype=float) + R[:, 2] * 0.5 * (start + end)
     return T

@@ -21,9 +21,9 @@ ROLLS = (0.0, np.pi / 2, np.pi, 3 * np.pi / 2)
 
 def approach_frame(position, direction, roll: float = 0.0) -> np.ndarray:
     """(4, 4) TCP pose at ``position`` whose z axis points along ``-direction`` (into the part)."""
-    from maintplan_cli.fuse.accessibility import _frame_along
+    from maintplan_cli.fuse.accessibility import frame_along
 
-    R = _frame_along(-np.asarray(direction, dtype=float))
+    R = frame_along(-np.asarray(direction, dtype=float))
     c, s = np.cos(roll), np.sin(roll)
     Rz = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
     T = np.eye(4)

@@ -74,7 +74,7 @@ def _cell(ssr: str, fg: str, blind: bool, _memo: dict = {}) -> tuple[str, bool, 
     return got
 
 
-def _constraints(assembly: AssemblyData, skip: set[int] | None = None) -> dict[str, _Constraints]:
+def component_constraints(assembly: AssemblyData, skip: set[int] | None = None) -> dict[str, _Constraints]:
     """getSubSpace for every feature of every connection, from both ends."""
     out = {c.id: _Constraints() for c in assembly.components}
     feats = [(ci, fi, f) for ci, con in enumerate(assembly.connections) if not (skip and ci in skip)

@@ -135,7 +135,7 @@ def plot_component(data: RelGraphData, k: int, dirs: np.ndarray | None = None, m
 def _fan(data: RelGraphData, k: int) -> np.ndarray | None:
     """Directions of a planar fan (dimension 2), which random samples cannot show: the
     great circle through its exact rays, kept where the component's Eq. (1) allows it."""
-    from maintplan_cli.relgraph.constraints import _constraints, membership
+    from maintplan_cli.relgraph.constraints import component_constraints, membership
 
     idx = data.components[k].space.indices.to_numpy()
     exact = data.directions.to_numpy()[idx[idx >= data.n_samples]]
@@ -155,7 +155,7 @@ def _fan(data: RelGraphData, k: int) -> np.ndarray | None:
     v = np.cross(normal, u)
     t = np.linspace(0.0, 2 * np.pi, 721)
     circle = np.outer(np.cos(t), u) + np.outer(np.sin(t), v)
-    cons = _constraints(data.assembly)[data.components[k].id]
+    cons = component_constraints(data.assembly)[data.components[k].id]
     return circle[membership(cons, circle, DEFAULT)]
 
 

@@ -30,9 +30,9 @@ from maintplan_cli.geometry.tol import DEFAULT, Tolerances
 from maintplan_cli.relgraph import classify as cl
 from maintplan_cli.relgraph.constraints import (  # noqa: F401  (re-exported for verify, plots, tests)
     _Constraints,
-    _constraints,
     _unit,
     candidate_rays,
+    component_constraints,
     membership,
 )
 from maintplan_cli.relgraph.subspace import axis_mask, get_sub_space, halfspaces_mask
@@ -71,7 +71,7 @@ def make_direction_set(
 ) -> DirectionIndex:
     """S = marsagliaSphere(n) followed by the union of every component's candidate rays."""
     samples = marsaglia_sphere(n_samples, rng)
-    cons = _cons if _cons is not None else _constraints(assembly)
+    cons = _cons if _cons is not None else component_constraints(assembly)
     first: dict[tuple, np.ndarray] = {}
     for k, r in zip(map(tuple, ray_keys(AXIS_RAYS).tolist()), AXIS_RAYS):
         first.setdefault(k, r)
@@ -166,7 +166,7 @@ def analyze_components(
         if n_samples is None:
             raise ValueError("n_samples is required with a plain direction array")
         directions = DirectionIndex(directions, n_samples)
-    cons = _constraints(assembly)
+    cons = component_constraints(assembly)
     out = {}
     for cid in ids if ids is not None else list(cons):
         dof, _ = _space(cons[cid], directions, tol)
@@ -203,7 +203,7 @@ def build_relation_graph(
     Each component's Eq. (1) is one boolean mask over the samples per half-space
     (vectorised, O(n) per feature) and an exact test of its own candidate rays.
     """
-    cons = _constraints(assembly)
+    cons = component_constraints(assembly)
     index = make_direction_set(assembly, n_samples=n_samples, rng=rng, _cons=cons)
     comps = []
     for c in assembly.components:

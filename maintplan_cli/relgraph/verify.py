@@ -101,12 +101,12 @@ def verify_relation_graph(
 
     import fcl
 
-    from maintplan_cli.relgraph.constraints import _constraints, membership
+    from maintplan_cli.relgraph.constraints import component_constraints, membership
     from maintplan_cli.relgraph.contacts import REF_SIZE
     from maintplan_cli.relgraph.surface import part_size
 
     geo = _geometric_assembly(data)
-    cons = _constraints(geo)
+    cons = component_constraints(geo)
     present = [c.id for c in data.assembly.components if c.id in meshes]
     scale = float(np.median([part_size(meshes[c])[0] for c in present])) / REF_SIZE if present else 1.0
     erosion = EROSION * scale

@@ -68,11 +68,11 @@ def _check_directions(ref, got, R: np.ndarray) -> None:
     clearly in (out of) a reference space, rotated, is in (out of) the new one; the
     exact extreme rays and free rotation axes rotate along."""
     from maintplan_cli.geometry.sphere import marsaglia_sphere
-    from maintplan_cli.relgraph.constraints import _constraints, membership
+    from maintplan_cli.relgraph.constraints import component_constraints, membership
 
     strict, loose = Tolerances(angular=1e-6), Tolerances(angular=1e-3)
     U = marsaglia_sphere(1000, np.random.default_rng(5))
-    c_ref, c_got = _constraints(ref.assembly), _constraints(got.assembly)
+    c_ref, c_got = component_constraints(ref.assembly), component_constraints(got.assembly)
     by_id = {c.id: c for c in got.components}
     for c in ref.components:
         g = by_id[c.id]
