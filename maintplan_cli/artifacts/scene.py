@@ -123,6 +123,6 @@ def read_scene(path) -> Scene:
     named = [("data.assembly.model", sc.data.assembly.model)] if sc.data.assembly is not None else []
     named += [(f"data.static[{i}].mesh", m.mesh) for i, m in enumerate(sc.data.static) if m.mesh is not None]
     for field, rel in named:
-        if not (base / rel).exists():
+        if not rel.strip() or not (base / rel).exists():  # "" would name the scene's own folder
             raise ArtifactError(f"{display(path)}: {field}: {rel} does not exist (paths are relative to the scene file)")
     return sc
