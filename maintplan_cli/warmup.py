@@ -40,7 +40,7 @@ def _robot() -> None:
         Q = np.stack([q0, q0 + 0.01, q0 + 0.02])
         if not robot.is_point:
             robot.ik(robot.fk(Q[1])[0], q0)
-        cc = CollisionChecker(pm, robot, stage2=True, self_collision=True)
+        cc = CollisionChecker(pm, robot, self_collision=True)
         cc.check(Q), cc.check_motion(Q), cc.clearance(Q)
         M = robot_model(robot, mode, target=None if robot.is_point else robot.fk(q0)[0])
         smoothing.smooth(Q, M, E, pm.resolution, rng)

@@ -4,7 +4,7 @@ The one place where the DSL meets the path planner's models: the map is read wit
 the mapping stage's :class:`~maintplan_cli.mapping.grid.VoxelGrid`, its clearance
 field and the robot's kinematics and validity check come from ``pathplan``
 (:func:`~maintplan_cli.robots.load.load_robot` and its IK,
-:class:`~maintplan_cli.robots.collision.CollisionChecker`: the planners' two-stage
+:class:`~maintplan_cli.robots.collision.CollisionChecker`: the planners' exact
 sphere/box check). A TCP point is *unreachable* when it lies outside the map or no IK
 solution within the joint limits reaches it, in *collision* when the robot (a sphere
 of radius R for ``sphere:R``, the arm's spheres and boxes otherwise) overlaps an

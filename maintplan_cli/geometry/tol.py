@@ -24,6 +24,9 @@ class Tolerances:
     contact_area: float = 1e-6
     #: rotation matrix orthonormality tolerance when checking rigid transforms.
     rigid: float = 1e-6
+    #: shortest certified advance (m of robot motion) of a continuous motion check: a motion
+    #: whose bodies pass closer than about this to the margin is rejected (conservative).
+    motion: float = 1e-4
 
 
 DEFAULT = Tolerances()

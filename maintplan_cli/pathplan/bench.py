@@ -24,7 +24,7 @@ LABEL = {"greedy": "Greedy", "astar": "A*", "rrt": "RRT", "birrt": "bi-RRT"}
 
 
 def run_benchmark(pm, robot, start, goal, *, planners=("greedy", "astar", "rrt", "birrt"), runs_search: int = 5,
-                  runs_sampling: int = 30, time_limit: float = 1.0, space: str = "cartesian", stage2: bool = True,
+                  runs_sampling: int = 30, time_limit: float = 1.0, space: str = "cartesian",
                   self_collision: bool = True, seed: int = 0, smooth: bool = True) -> dict:
     """{(planner, step): {"runs": [...], "mean": {...}, "median": {...}, "success": S}}."""
     out = {}
@@ -34,7 +34,7 @@ def run_benchmark(pm, robot, start, goal, *, planners=("greedy", "astar", "rrt",
         # would otherwise land in the first run's t_p (seconds, against a mean of milliseconds)
         try:
             plan_path(pm, robot, start, goal, PlanOptions(planner=planner, step="max", space=space, time_limit=time_limit,
-                                                          stage2=stage2, self_collision=self_collision, smooth=smooth),
+                                                          self_collision=self_collision, smooth=smooth),
                       np.random.default_rng(seed))
         except NoSolution:
             pass
@@ -42,7 +42,7 @@ def run_benchmark(pm, robot, start, goal, *, planners=("greedy", "astar", "rrt",
             runs = []
             for k in range(n):
                 opts = PlanOptions(planner=planner, step=step, space=space, time_limit=time_limit,
-                                   stage2=stage2, self_collision=self_collision, smooth=smooth)
+                                   self_collision=self_collision, smooth=smooth)
                 t0 = time.perf_counter()
                 try:
                     r = plan_path(pm, robot, start, goal, opts, np.random.default_rng(seed + k))

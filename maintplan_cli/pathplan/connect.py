@@ -63,7 +63,7 @@ def plan_connect(cc, qs, qg, options: ConnectOptions | None = None, rng: np.rand
     check_end(cc, qg, "goal")
     M, Ob, E = cc.M, cc.Ob, cc.E
     lo, hi = (np.ascontiguousarray(cc.robot.limits[:, k], float) for k in (0, 1))
-    E[5][0] = 0
+    E.counters[0] = 0
     t0 = time.perf_counter()
     if cc.check_motion(np.stack((qs, qg))):
         Q = np.stack((qs, qg))
@@ -96,7 +96,7 @@ def plan_connect(cc, qs, qg, options: ConnectOptions | None = None, rng: np.rand
         verts = int(cnt[0] + cnt[1])
         Q = PX[:int(cnt[3])].copy() if status == 1 else None
     t_p = time.perf_counter() - t0
-    checks = int(E[5][0])
+    checks = int(E.counters[0])
     if Q is None:
         raise NoSolution(f"rrt-connect found no path within the time limit ({o.time_limit:g} s) after {verts} vertices")
     t1 = time.perf_counter()

@@ -68,11 +68,11 @@ def connect_chunk(XA, PA, XB, PB, cnt, U, lo, hi, rng_, M, Ob, E, spacing, PX):
     """Up to ``len(U)`` iterations. ``cnt`` = [nodes of A, nodes of B, which tree holds the start
     (0: A), path length]; the trees swap roles by index each iteration. Returns 1 (path in
     ``PX[:cnt[3]]``, start first), 2 (a tree is full: grow and call again) or 0 (chunk done)."""
-    n_j = M[0].shape[0]
+    n_j = M.A.shape[0]
     F = np.empty((n_j + 2, 4, 4))
     P = np.empty((n_j + 2, 4, 4))
-    C = np.empty((M[7].shape[0], 3))
-    Lk = np.empty(M[7].shape[0])
+    C = np.empty((M.sph.shape[0], 3))
+    Lk = np.empty(M.sph.shape[0])
     D = XA.shape[1]
     x = np.empty(D)
     qn = np.empty(D)
@@ -138,11 +138,11 @@ def _join(PX, XA, PA, ia, XB, PB, ib):
 @njit(cache=True)
 def path_edges_free(Q, M, Ob, E, spacing):
     """Is the polyline through Q free (every vertex and every motion)?"""
-    n_j = M[0].shape[0]
+    n_j = M.A.shape[0]
     F = np.empty((n_j + 2, 4, 4))
     P = np.empty((n_j + 2, 4, 4))
-    C = np.empty((M[7].shape[0], 3))
-    Lk = np.empty(M[7].shape[0])
+    C = np.empty((M.sph.shape[0], 3))
+    Lk = np.empty(M.sph.shape[0])
     if not valid_prim(Q[0], M, Ob, E, F, P, C):
         return False
     for i in range(Q.shape[0] - 1):
@@ -156,11 +156,11 @@ def shortcut(Q, M, Ob, E, spacing, U):
     """Path simplification (OMPL's reduceVertices then shortcutPath in spirit): drop every
     vertex whose neighbours see each other, then for each row of U try joining two random
     points on the path (fractions of its vertex index range). Returns the new path."""
-    n_j = M[0].shape[0]
+    n_j = M.A.shape[0]
     F = np.empty((n_j + 2, 4, 4))
     P = np.empty((n_j + 2, 4, 4))
-    C = np.empty((M[7].shape[0], 3))
-    Lk = np.empty(M[7].shape[0])
+    C = np.empty((M.sph.shape[0], 3))
+    Lk = np.empty(M.sph.shape[0])
     D = Q.shape[1]
     cur = Q.copy()
     n = cur.shape[0]

@@ -37,7 +37,7 @@ from numba import njit
 
 from maintplan_cli.codes import STOP_EXHAUSTED, STOP_EXPANSIONS, STOP_FOUND, STOP_TIME  # noqa: F401 (lattice.py reads them here)
 from maintplan_cli.robots.kernels_ik import realize
-from maintplan_cli.robots.kernels_robot import _edge_point, clearance_at, edge_ok, step_at
+from maintplan_cli.robots.kernels_robot import _edge_point, edge_ok, point_free, point_gap, step_at
 
 _OFF = 1 << 20
 _EMPTY = -1
@@ -166,7 +166,7 @@ def past(deadline):
 
 
 @njit(cache=True)
-def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, deadline, spacing, grid, out_stats):
+def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, deadline, tol, grid, out_stats):
     """Search from xs to xg; returns (node positions (k, 3), configurations (k, dof)).
 
     An empty result means no path: the open list ran empty, or ``max_exp`` expansions were
@@ -179,10 +179,10 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, d
     25 us, a twentieth of a bin query).
     """
     dof = qs.shape[0]
-    n = M[0].shape[0]
+    n = M.A.shape[0]
     F = np.empty((n + 2, 4, 4))
     P = np.empty((n + 2, 4, 4))
-    C = np.empty((M[7].shape[0], 3))
+    C = np.empty((M.sph.shape[0], 3))
     cap = 1 << 10  # (node arrays and heap double when full: small first, a bin s_Delta query has 1,300 nodes)
     X = np.empty((cap, 3))
     Q = np.empty((cap, dof))
@@ -190,15 +190,13 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, d
     G = np.empty(cap)
     par = np.empty(cap, np.int64)
     closed = np.zeros(cap, np.bool_)
-    # point robot: each node's clearance, read once when it is generated. A neighbour is
-    # valid iff its clearance exceeds the radius (the rule of valid_q), and the edge to it
-    # needs no sampling when the two safe balls (clearance - radius - sqrt(3) voxels, the
-    # bound edge_valid uses for one ball) of its ends overlap along it: every point of the
-    # edge then lies in one of them. 0.4 -> 0.1 us per neighbour on the reference problems.
-    point = M[14][0] == 0.0
+    # point robot: each node's certified gap (point_gap: every state within it is free), read
+    # once when the node is generated after its exact state test (point_free). The edge to a
+    # neighbour needs no test when the two certified balls of its ends overlap along it:
+    # every point of the edge then lies in one of them; else the exact capsule walk.
+    point = M.info[0] == 0.0
     clock_every = CLOCK_EVERY if point else CLOCK_EVERY_ARM
-    rad = M[8][0]
-    marg = 1.7321 * E[3][0]
+    rad = M.srad[0]
     CL = np.empty(cap)
     offlen = np.empty(27)
     for c in range(27):
@@ -207,8 +205,8 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, d
     # lattice point -> node id: a dense array over the map when the finest lattice has at most
     # _DENSE_MAX points (direct indexing, neighbours in z adjacent in memory: 2x faster than the
     # hash table, whose probes miss the cache), else the open-addressing hash table
-    shp = E[0].shape
-    n0, n1, n2 = lattice_dims(shp[0], shp[1], shp[2], E[3][0], unit)
+    shp = E.clear.shape
+    n0, n1, n2 = lattice_dims(shp[0], shp[1], shp[2], E.res[0], unit)
     dense = grid.shape[0] == n0 * n1 * n2
     hsz = 2 if dense else 1 << 14
     keys = np.full(hsz, _EMPTY, np.int64)
@@ -236,8 +234,8 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, d
     G[1] = 1e300
     par[0] = -1
     par[1] = -1
-    CL[0] = clearance_at(xs[0], xs[1], xs[2], E)
-    CL[1] = clearance_at(xg[0], xg[1], xg[2], E)
+    CL[0] = point_gap(xs[0], xs[1], xs[2], rad, E)
+    CL[1] = point_gap(xg[0], xg[1], xg[2], rad, E)
     nn = 2
     d0 = np.sqrt(np.sum((xs - xg) ** 2))
     hsize = _push(hf, hn, hsize, _octile(xs[0] - xg[0], xs[1] - xg[1], xs[2] - xg[2]) if w_g > 0.0 else d0, 0)
@@ -288,14 +286,14 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, d
             gn = G[i] + dg
             if gn < G[1]:
                 ok = False
-                if M[14][0] == 2.0:  # arms end in the goal's own (oriented) IK solution where they can
+                if M.info[0] == 2.0:  # arms end in the goal's own (oriented) IK solution where they can
                     for r in range(dof):
                         qn[r] = qg[r]
-                    ok = edge_ok(Q[i], qn, M, E, F, P, C, spacing)
+                    ok = edge_ok(Q[i], qn, M, E, F, P, C, tol)
                 if not ok:  # else in the position-only solution warm-started from the node, at the
                     # cost of one more lattice diagonal: an oriented end found from a node close by wins
-                    ok = realize(xg, Q[i], qn, M, E, F, P, C) and edge_ok(Q[i], qn, M, E, F, P, C, spacing)
-                    if M[14][0] == 2.0:
+                    ok = realize(xg, Q[i], qn, M, E, F, P, C) and edge_ok(Q[i], qn, M, E, F, P, C, tol)
+                    if M.info[0] == 2.0:
                         gn += st * 1.7320509
                 if ok and gn < G[1]:
                     G[1] = gn
@@ -310,7 +308,7 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, d
         # point robot: neighbours inside the node's safe ball need no check at all
         safe = -1.0
         if point:
-            safe = CL[i] - rad - marg
+            safe = CL[i]
         if snap:  # the start (off the lattice) and nodes off the region's lattice: the cell's corners
             nb = 8
         else:
@@ -360,29 +358,27 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, d
             if point:
                 if j >= 0:
                     ct = CL[j]
+                elif point_free(x0, x1, x2, rad, E):
+                    ct = point_gap(x0, x1, x2, rad, E)
                 else:
-                    E[5][0] += 1
-                    ct = clearance_at(x0, x1, x2, E)
-                if ct <= rad:
-                    if j < 0:
-                        if dense:
-                            grid[gi] = _BAD
-                            if n_bad == bad.shape[0]:
-                                bad = np.concatenate((bad, np.empty(n_bad, np.int64)))
-                            bad[n_bad] = gi
-                            n_bad += 1
-                        else:
-                            keys[h] = key
-                            vals[h] = _BAD
-                            n_keys += 1
-                            if 2 * n_keys > keys.shape[0]:
-                                keys, vals = _ht_grow(keys, vals)
+                    if dense:
+                        grid[gi] = _BAD
+                        if n_bad == bad.shape[0]:
+                            bad = np.concatenate((bad, np.empty(n_bad, np.int64)))
+                        bad[n_bad] = gi
+                        n_bad += 1
+                    else:
+                        keys[h] = key
+                        vals[h] = _BAD
+                        n_keys += 1
+                        if 2 * n_keys > keys.shape[0]:
+                            keys, vals = _ht_grow(keys, vals)
                     continue
-                if ec >= safe + (ct - rad - marg) and not _edge_point(xi, xt, E, rad, spacing):
+                if ec >= safe + ct and not _edge_point(xi, xt, E, rad, tol):
                     continue
                 qn[0], qn[1], qn[2] = x0, x1, x2
             elif not realize(xt, Q[i], qn, M, E, F, P, C):
-                if j < 0 and M[14][0] != 2.0:  # state invalid for every parent (no IK branch)
+                if j < 0 and M.info[0] != 2.0:  # state invalid for every parent (no IK branch)
                     if dense:
                         grid[gi] = _BAD
                         if n_bad == bad.shape[0]:
@@ -396,7 +392,7 @@ def lattice_search(xs, qs, xg, qg, M, E, unit, anchor, lmax_cap, w_g, max_exp, d
                         if 2 * n_keys > keys.shape[0]:
                             keys, vals = _ht_grow(keys, vals)
                 continue
-            elif not edge_ok(Q[i], qn, M, E, F, P, C, spacing):
+            elif not edge_ok(Q[i], qn, M, E, F, P, C, tol):
                 continue
             if j < 0:
                 if nn >= cap:

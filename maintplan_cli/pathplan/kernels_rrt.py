@@ -15,7 +15,7 @@ import numpy as np
 from numba import njit
 
 from maintplan_cli.robots.kernels_ik import realize, tcp_of
-from maintplan_cli.robots.kernels_robot import _edge_point, clearance_at, edge_ok, fk_frames, step_at
+from maintplan_cli.robots.kernels_robot import _edge_point, edge_ok, fk_frames, point_free, step_at
 
 TRAPPED, ADVANCED, REACHED = 0, 1, 2
 
@@ -195,7 +195,7 @@ def _jumped(qa, qb, ta, xb, M, F, P, res):
     for r in range(dof):
         qm[r] = 0.5 * (qa[r] + qb[r])
     fk_frames(qm, M, F, P)
-    n = M[0].shape[0]
+    n = M.A.shape[0]
     dev = 0.0
     seg = 0.0
     for r in range(3):
@@ -205,7 +205,7 @@ def _jumped(qa, qb, ta, xb, M, F, P, res):
 
 
 @njit(cache=True)
-def _extend(X, Q, T, Par, n, xt, wx, fixed_step, M, E, spacing, F, P, C, xn, qn, tn):
+def _extend(X, Q, T, Par, n, xt, wx, fixed_step, M, E, tol, F, P, C, xn, qn, tn):
     """One RRT extension of a tree of n nodes toward xt; returns (status, new index).
 
     Arms search with the plain scan: their trees are small next to the IK and FK of every
@@ -214,7 +214,7 @@ def _extend(X, Q, T, Par, n, xt, wx, fixed_step, M, E, spacing, F, P, C, xn, qn,
     i, d = _nearest(X, n, xt, wx)
     step = fixed_step if fixed_step > 0.0 else step_at(T[i, 0], T[i, 1], T[i, 2], E)
     D = X.shape[1]
-    if fixed_step <= 0.0 and d > step and M[14][0] == 2.0:  # Cartesian: the step at both ends (_extend_point)
+    if fixed_step <= 0.0 and d > step and M.info[0] == 2.0:  # Cartesian: the step at both ends (_extend_point)
         f = step / d
         s_end = step_at(X[i, 0] + f * (xt[0] - X[i, 0]), X[i, 1] + f * (xt[1] - X[i, 1]),
                         X[i, 2] + f * (xt[2] - X[i, 2]), E)
@@ -233,9 +233,9 @@ def _extend(X, Q, T, Par, n, xt, wx, fixed_step, M, E, spacing, F, P, C, xn, qn,
         return REACHED, i
     if not realize(xn, Q[i], qn, M, E, F, P, C):
         return TRAPPED, -1
-    if M[14][0] == 2.0 and _jumped(Q[i], qn, T[i], xn, M, F, P, E[3][0]):
+    if M.info[0] == 2.0 and _jumped(Q[i], qn, T[i], xn, M, F, P, E.res[0]):
         return TRAPPED, -1  # IK jumped to another branch: not a short motion
-    if not edge_ok(Q[i], qn, M, E, F, P, C, spacing):
+    if not edge_ok(Q[i], qn, M, E, F, P, C, tol):
         return TRAPPED, -1
     tcp_of(qn, xn, M, F, P, tn)
     X[n, :] = xn
@@ -255,7 +255,7 @@ def _dist(X, i, xt, wx):
 
 
 @njit(cache=True, inline="always")
-def _extend_point(X, Q, T, Par, n, i, d, xt, fixed_step, E, rad, spacing, xn):
+def _extend_point(X, Q, T, Par, n, i, d, xt, fixed_step, E, rad, tol, xn):
     """:func:`_extend` from node i (at distance d of xt) for the point robot (state = centre = TCP).
 
     One distance-field read and the exact edge walk, without the calls that take the
@@ -281,10 +281,9 @@ def _extend_point(X, Q, T, Par, n, i, d, xt, fixed_step, E, rad, spacing, xn):
         status = ADVANCED
     if d < 1e-12:
         return REACHED, i
-    E[5][0] += 1
-    if clearance_at(xn[0], xn[1], xn[2], E) <= rad:
+    if not point_free(xn[0], xn[1], xn[2], rad, E):
         return TRAPPED, -1
-    if not _edge_point(X[i], xn, E, rad, spacing):
+    if not _edge_point(X[i], xn, E, rad, tol):
         return TRAPPED, -1
     X[n, :] = xn
     Q[n, :] = xn
@@ -294,7 +293,7 @@ def _extend_point(X, Q, T, Par, n, i, d, xt, fixed_step, E, rad, spacing, xn):
 
 
 @njit(cache=True)
-def birrt_chunk(XA, QA, TA, PA, XB, QB, TB, PB, cnt, U, lo, hi, wx, fixed_step, M, E, spacing, GA, GB, GFA, GFB, PX, PQ):
+def birrt_chunk(XA, QA, TA, PA, XB, QB, TB, PB, cnt, U, lo, hi, wx, fixed_step, M, E, tol, GA, GB, GFA, GFB, PX, PQ):
     """RRT-Connect (Kuffner & LaValle): extend one tree, connect the other, swap.
 
     cnt : int64 [n_start_tree, n_goal_tree, a_is_goal_tree, i_start_conn, i_goal_conn, path length];
@@ -304,18 +303,18 @@ def birrt_chunk(XA, QA, TA, PA, XB, QB, TB, PB, cnt, U, lo, hi, wx, fixed_step, 
     """
     D = XA.shape[1]
     dof = QA.shape[1]
-    n = M[0].shape[0]
+    n = M.A.shape[0]
     F = np.empty((n + 2, 4, 4))
     P = np.empty((n + 2, 4, 4))
-    C = np.empty((M[7].shape[0], 3))
+    C = np.empty((M.sph.shape[0], 3))
     xr = np.empty(D)
     xn = np.empty(D)
     xt = np.empty(D)
     qn = np.empty(dof)
     tn = np.empty(3)
     cap = XA.shape[0]
-    point = M[14][0] == 0.0
-    rad = M[8][0]
+    point = M.info[0] == 0.0
+    rad = M.srad[0]
     for it in range(U.shape[0]):
         if cnt[0] >= cap - 2 or cnt[1] >= cap - 2:
             return 2
@@ -334,9 +333,9 @@ def birrt_chunk(XA, QA, TA, PA, XB, QB, TB, PB, cnt, U, lo, hi, wx, fixed_step, 
                 i0, d0 = _nearest(Xe, cnt[ke], xr, wx)
             else:
                 i0, d0 = _nearest_ix(Xe, cnt[ke], xr, wx, Ge, GFe)
-            st, ia = _extend_point(Xe, Qe, Te, Pe, cnt[ke], i0, d0, xr, fixed_step, E, rad, spacing, xn)
+            st, ia = _extend_point(Xe, Qe, Te, Pe, cnt[ke], i0, d0, xr, fixed_step, E, rad, tol, xn)
         else:
-            st, ia = _extend(Xe, Qe, Te, Pe, cnt[ke], xr, wx, fixed_step, M, E, spacing, F, P, C, xn, qn, tn)
+            st, ia = _extend(Xe, Qe, Te, Pe, cnt[ke], xr, wx, fixed_step, M, E, tol, F, P, C, xn, qn, tn)
         if st != TRAPPED and ia >= 0:
             if ia == cnt[ke]:
                 cnt[ke] += 1
@@ -358,20 +357,20 @@ def birrt_chunk(XA, QA, TA, PA, XB, QB, TB, PB, cnt, U, lo, hi, wx, fixed_step, 
                             ib, dd = _nearest_ix(Xo, cnt[ko], xt, wx, Go, GFo)
                     else:
                         dd = _dist(Xo, ib, xt, wx)
-                    s2, ib = _extend_point(Xo, Qo, To, Po, cnt[ko], ib, dd, xt, fixed_step, E, rad, spacing, xn)
+                    s2, ib = _extend_point(Xo, Qo, To, Po, cnt[ko], ib, dd, xt, fixed_step, E, rad, tol, xn)
                 else:
-                    s2, ib = _extend(Xo, Qo, To, Po, cnt[ko], xt, wx, fixed_step, M, E, spacing, F, P, C, xn, qn, tn)
+                    s2, ib = _extend(Xo, Qo, To, Po, cnt[ko], xt, wx, fixed_step, M, E, tol, F, P, C, xn, qn, tn)
                 if ib == cnt[ko]:
                     cnt[ko] += 1
                 if s2 != ADVANCED:
                     break
-            if s2 == REACHED and ib >= 0 and M[14][0] == 2.0:
+            if s2 == REACHED and ib >= 0 and M.info[0] == 2.0:
                 # Cartesian: the trees meet at one TCP position, but position-only IK may
                 # reach it with another configuration than the other tree's node there
                 if a_goal:
-                    ok = edge_ok(QA[ib], QB[ia], M, E, F, P, C, spacing)
+                    ok = edge_ok(QA[ib], QB[ia], M, E, F, P, C, tol)
                 else:
-                    ok = edge_ok(QA[ia], QB[ib], M, E, F, P, C, spacing)
+                    ok = edge_ok(QA[ia], QB[ib], M, E, F, P, C, tol)
                 if not ok:
                     ib = -1
             if s2 == REACHED and ib >= 0:
@@ -386,7 +385,7 @@ def birrt_chunk(XA, QA, TA, PA, XB, QB, TB, PB, cnt, U, lo, hi, wx, fixed_step, 
 
 
 @njit(cache=True)
-def rrt_chunk(X, Q, T, Par, cnt, U, lo, hi, wx, fixed_step, goal, goal_bias, M, E, spacing, qgoal, G, GF):
+def rrt_chunk(X, Q, T, Par, cnt, U, lo, hi, wx, fixed_step, goal, goal_bias, M, E, tol, qgoal, G, GF):
     """RRT with goal bias; solved when a new node connects to the goal state.
 
     cnt : int64 [n_nodes, goal_parent]; U : (k, D + 1) uniforms (the last one decides
@@ -395,17 +394,17 @@ def rrt_chunk(X, Q, T, Par, cnt, U, lo, hi, wx, fixed_step, goal, goal_bias, M, 
     """
     D = X.shape[1]
     dof = Q.shape[1]
-    n = M[0].shape[0]
+    n = M.A.shape[0]
     F = np.empty((n + 2, 4, 4))
     P = np.empty((n + 2, 4, 4))
-    C = np.empty((M[7].shape[0], 3))
+    C = np.empty((M.sph.shape[0], 3))
     xr = np.empty(D)
     xn = np.empty(D)
     qn = np.empty(dof)
     tn = np.empty(3)
     cap = X.shape[0]
-    point = M[14][0] == 0.0
-    rad = M[8][0]
+    point = M.info[0] == 0.0
+    rad = M.srad[0]
     for it in range(U.shape[0]):
         if cnt[0] >= cap - 2:
             return 2
@@ -420,9 +419,9 @@ def rrt_chunk(X, Q, T, Par, cnt, U, lo, hi, wx, fixed_step, goal, goal_bias, M, 
                 i0, d0 = _nearest(X, cnt[0], xr, wx)
             else:
                 i0, d0 = _nearest_ix(X, cnt[0], xr, wx, G, GF)
-            st, i = _extend_point(X, Q, T, Par, cnt[0], i0, d0, xr, fixed_step, E, rad, spacing, xn)
+            st, i = _extend_point(X, Q, T, Par, cnt[0], i0, d0, xr, fixed_step, E, rad, tol, xn)
         else:
-            st, i = _extend(X, Q, T, Par, cnt[0], xr, wx, fixed_step, M, E, spacing, F, P, C, xn, qn, tn)
+            st, i = _extend(X, Q, T, Par, cnt[0], xr, wx, fixed_step, M, E, tol, F, P, C, xn, qn, tn)
         if st == TRAPPED or i < 0:
             continue
         if i == cnt[0]:
@@ -433,24 +432,24 @@ def rrt_chunk(X, Q, T, Par, cnt, U, lo, hi, wx, fixed_step, goal, goal_bias, M, 
             d += ((X[i, r] - goal[r]) * wx[r]) ** 2
         d = np.sqrt(d)
         if d <= step:
-            if d < 1e-12 and M[14][0] != 2.0:
+            if d < 1e-12 and M.info[0] != 2.0:
                 cnt[1] = i
                 return 1
             if d < 1e-12:  # a Cartesian node at the goal position: only the oriented goal can follow it
                 for r in range(dof):
                     qn[r] = qgoal[r]
-                if not edge_ok(Q[i], qn, M, E, F, P, C, spacing):
+                if not edge_ok(Q[i], qn, M, E, F, P, C, tol):
                     cnt[1] = i
                     return 1
             ok = False
-            if M[14][0] != 0.0:
+            if M.info[0] != 0.0:
                 # arms end in the goal configuration itself where they can: in Cartesian space a
                 # node's IK is position-only, so the last motion goes to the goal's oriented solution
                 for r in range(dof):
                     qn[r] = qgoal[r]
-                ok = edge_ok(Q[i], qn, M, E, F, P, C, spacing)
-            if not ok and M[14][0] != 1.0:  # else (Cartesian) the position-only solution at the goal
-                ok = realize(goal, Q[i], qn, M, E, F, P, C) and edge_ok(Q[i], qn, M, E, F, P, C, spacing)
+                ok = edge_ok(Q[i], qn, M, E, F, P, C, tol)
+            if not ok and M.info[0] != 1.0:  # else (Cartesian) the position-only solution at the goal
+                ok = realize(goal, Q[i], qn, M, E, F, P, C) and edge_ok(Q[i], qn, M, E, F, P, C, tol)
             if ok:
                 j = cnt[0]
                 X[j, :] = goal

@@ -39,6 +39,7 @@ def reserve(pm) -> None:
 def search(pm, M, E, xs, qs, xg, qg, *, greedy: bool, max_expansions: int, time_limit: float = 0.0):
     """Returns (positions (k, 3), configurations (k, dof), stats dict); ``time_limit`` in s
     (<= 0: none). Without a path, stats["stop"] says why the search ended."""
+    from maintplan_cli.geometry.tol import DEFAULT
     from maintplan_cli.pathplan import kernels_lattice as kl
 
     fixed = pm.fixed_step
@@ -54,7 +55,7 @@ def search(pm, M, E, xs, qs, xg, qg, *, greedy: bool, max_expansions: int, time_
     # C-contiguous float64: a strided view would be a second numba signature (a second compile)
     xs, qs, xg, qg = (np.ascontiguousarray(a, float) for a in (xs, qs, xg, qg))
     X, Q = kl.lattice_search(xs, qs, xg, qg, M, E, float(unit), np.asarray(pm.origin, float), lmax,
-                             0.0 if greedy else 1.0, int(max_expansions), deadline, 0.5 * pm.resolution, grid,
+                             0.0 if greedy else 1.0, int(max_expansions), deadline, DEFAULT.motion, grid,
                              stats)
     if len(_INDEXES) >= 4:  # a few maps' worth (16 MB at most each)
         _INDEXES.pop(next(iter(_INDEXES)))

@@ -30,7 +30,7 @@ class PlanOptions:
     time_limit: float = 1.0
     goal_bias: float = 0.05
     max_expansions: int = 5_000_000
-    stage2: bool = True
+    clearance: float = 0.0  # --clearance: a body is free iff its exact distance to occupied voxels exceeds it (m)
     self_collision: bool = True
     smooth: bool = True
     orientation: bool = False  # hold the start TCP orientation in Cartesian arm planning
@@ -91,7 +91,7 @@ def resolve_state(robot, pmap, value, which: str, *, q_hint=None, options: PlanO
         raise InputError(f"--{which} {_fmt(tcp)} lies outside the map {_fmt(lo)}..{_fmt(hi)}")
     from maintplan_cli.robots.collision import CollisionChecker
 
-    cc = checker or CollisionChecker(pmap, robot, stage2=options.stage2 if options else True,
+    cc = checker or CollisionChecker(pmap, robot, clearance=options.clearance if options else 0.0,
                                      self_collision=options.self_collision if options else True)
     free = cc.check(q[None])[0]
     if not free and branches and T is not None:
@@ -99,13 +99,12 @@ def resolve_state(robot, pmap, value, which: str, *, q_hint=None, options: PlanO
         if alt is not None:  # (checked free by _free_branch)
             q, tcp, free = alt, robot.fk(alt)[0, :3, 3], True
     if not free:
-        clear = cc.clearance(q[None])[0]
         from maintplan_cli.pathplan.world import unknown_collision_hint
 
-        hint = unknown_collision_hint(pmap, robot, q, stage2=options.stage2 if options else True,
+        hint = unknown_collision_hint(pmap, robot, q, clearance=options.clearance if options else 0.0,
                                       self_collision=options.self_collision if options else True)
-        raise InputError(f"--{which} {_fmt(tcp)} is in collision: clearance {clear:.4f} m "
-                         f"(needs > 0 beyond the robot's radius; move it or use a smaller robot){hint}")
+        raise InputError(f"--{which} {_fmt(tcp)} is not collision-free: {cc.explain(q)} (move it, or use a smaller "
+                         f"robot or --clearance){hint}")
     return tcp, q
 
 
@@ -179,16 +178,16 @@ def plan_path(pmap, robot, start, goal, options: PlanOptions | None = None, rng:
         raise UsageError("--planner greedy/astar search a Cartesian lattice: use --space cartesian or an RRT")
     from maintplan_cli.robots.collision import CollisionChecker
 
-    cc = CollisionChecker(pm, robot, stage2=o.stage2, self_collision=o.self_collision)  # (one per query)
+    cc = CollisionChecker(pm, robot, clearance=o.clearance, self_collision=o.self_collision)  # (one per query)
     xs, qs = resolve_state(robot, pm, start, "start", options=o, checker=cc)
     xg, qg = resolve_state(robot, pm, goal, "goal", q_hint=qs, options=o, checker=cc, branches=mode != POINT)
 
     def model(q):
         return robot_model(robot, mode, target=robot.fk(q)[0] if mode == CARTESIAN else None, orient=o.orientation,
-                           self_collision=o.self_collision, stage2=o.stage2)
+                           self_collision=o.self_collision)
 
     M = model(qs)  # (set-up, outside t_p: 10-15 us, a tenth of a bin bi-RRT query)
-    E = env_tuple(pm)
+    E = env_tuple(pm, o.clearance)
     if o.planner in ("greedy", "astar"):
         lattice.reserve(pm)  # (set-up too: the lattice index of this map)
     t0 = time.perf_counter()
@@ -208,10 +207,10 @@ def plan_path(pmap, robot, start, goal, options: PlanOptions | None = None, rng:
     if len(X) and q_from is not qs:  # the change of branch where the arm stands comes first
         X, Q = np.vstack((X[:1], X)), np.vstack((qs[None], Q))
     t_p = time.perf_counter() - t0
-    checks = int(E[5][0])
+    checks = int(E.counters[0])
     from maintplan_cli.robots.kernels_robot import checker_seconds
 
-    t_c = checker_seconds(E)  # measured inside the checker (both stages), not estimated
+    t_c = checker_seconds(E)  # measured inside the checker, not estimated
     if len(X) == 0:
         why = stats.get("stop") or f"the time limit ({o.time_limit:g} s) was reached"
         hint = ("; in the start's IK branch the arm collides at the goal, Cartesian search keeps that branch, and no "
@@ -255,7 +254,7 @@ def free_along(robot, pmap, point, direction, options: PlanOptions | None = None
         quat = Pose.from_matrix(T).quaternion
     from maintplan_cli.robots.collision import CollisionChecker
 
-    cc = CollisionChecker(pmap, robot, stage2=options.stage2 if options else True,
+    cc = CollisionChecker(pmap, robot, clearance=options.clearance if options else 0.0,
                           self_collision=options.self_collision if options else True)
     for s in np.arange(0.0, reach + 1e-12, 0.5 * pmap.resolution):
         cand = np.concatenate((p + s * d, quat))
@@ -306,7 +305,7 @@ def plan_line(pmap, robot, start, goal, options: PlanOptions | None = None, name
         if not ok.all():
             bad = X[int(np.argmin(ok))]
             raise NoSolution(f"{name}: no IK solution along the straight motion at {_fmt(bad)}")
-    cc = CollisionChecker(pmap, robot, stage2=o.stage2, self_collision=o.self_collision)
+    cc = CollisionChecker(pmap, robot, clearance=o.clearance, self_collision=o.self_collision)
     if not contact and not cc.check_motion(Q):
         free = cc.check(Q)
         bad = X[int(np.argmin(free))] if not free.all() else X[-1]

@@ -13,6 +13,7 @@ import time
 
 import numpy as np
 
+from maintplan_cli.geometry.tol import DEFAULT
 from maintplan_cli.pathplan.kernels_rrt import GRID_MIN, birrt_chunk, branch_indices, rrt_chunk
 from maintplan_cli.robots.pack import JOINT
 
@@ -112,7 +113,7 @@ def search(pm, M, E, mode, robot, xs, qs, xg, qg, *, bidirectional: bool, time_l
     xs, xg = (np.ascontiguousarray(a, float) for a in (xs, xg))
     D = len(x_s)
     fixed = float(pm.fixed_step)
-    spacing = 0.5 * pm.resolution
+    tol = DEFAULT.motion
     cap = 1024
     point = bool(robot.is_point)
     A, B = _take_trees(cap, D, dof, point, bidirectional)
@@ -139,9 +140,9 @@ def search(pm, M, E, mode, robot, xs, qs, xg, qg, *, bidirectional: bool, time_l
         U = rng.random((chunk, D + (0 if bidirectional else 1)))
         n_sig = len(kernel.overloads)  # (.signatures builds a list: 19 us a call)
         if bidirectional:
-            status = birrt_chunk(*A, *B, cnt, U, lo, hi, wx, fixed, M, E, spacing, GA, GB, GFA, GFB, PX, PQ)
+            status = birrt_chunk(*A, *B, cnt, U, lo, hi, wx, fixed, M, E, tol, GA, GB, GFA, GFB, PX, PQ)
         else:
-            status = rrt_chunk(*A, cnt, U, lo, hi, wx, fixed, x_g, goal_bias, M, E, spacing, qg, GA, GFA)
+            status = rrt_chunk(*A, cnt, U, lo, hi, wx, fixed, x_g, goal_bias, M, E, tol, qg, GA, GFA)
         if len(kernel.overloads) != n_sig:
             t0 = time.perf_counter()
         if status == 1:

@@ -1,11 +1,13 @@
-"""Shortcutting, then a Bernstein-Bezier curve re-checked at half-voxel spacing.
+"""Shortcutting, then a Bernstein-Bezier curve sampled at half-voxel spacing, every piece checked.
 
 1. Shortcut: from each vertex jump to the farthest later vertex reachable by a
    collision-free straight motion (then a few seeded random shortcuts).
 2. Bezier: the shortened vertices are the control points of one Bernstein-Bezier
    curve ``B(t) = sum_i C(n,i) t^i (1-t)^(n-i) P_i``; its ends are the path's ends.
    The curve is sampled so no robot point moves more than half a voxel between
-   samples, and every sample-to-sample motion is checked. Where it collides it is
+   samples; the path is the polyline through the samples, and every sample-to-sample
+   motion is checked continuously (exact for the point robot, conservative advancement
+   for arms). Where it collides it is
    refined: the control polygon is split at its interior vertex nearest the collision
    and each half gets its own curve (C0 at the split), down to straight segments,
    which are known to be free; so smoothing never returns a colliding path.
@@ -19,15 +21,16 @@ from scipy.special import comb
 
 
 def _scratch(M):
-    n = M[0].shape[0]
-    return np.empty((n + 2, 4, 4)), np.empty((n + 2, 4, 4)), np.empty((M[7].shape[0], 3))
+    n = M.A.shape[0]
+    return np.empty((n + 2, 4, 4)), np.empty((n + 2, 4, 4)), np.empty((M.sph.shape[0], 3))
 
 
 def shortcut(Q, M, E, res, rng, tries: int = 20) -> np.ndarray:
+    from maintplan_cli.geometry.tol import DEFAULT
     from maintplan_cli.robots.kernels_robot import edge_ok
 
     F, P, C = _scratch(M)
-    sp = 0.5 * res
+    sp = DEFAULT.motion
     Q = np.ascontiguousarray(Q)
     out, i = [0], 0
     while i < len(Q) - 1:
@@ -65,11 +68,12 @@ def bezier(CP, k) -> np.ndarray:
 
 
 def _first_collision(S, M, E, res):
+    from maintplan_cli.geometry.tol import DEFAULT
     from maintplan_cli.robots.kernels_robot import edge_ok
 
     F, P, C = _scratch(M)
     for i in range(len(S) - 1):
-        if not edge_ok(S[i], S[i + 1], M, E, F, P, C, 0.5 * res):
+        if not edge_ok(S[i], S[i + 1], M, E, F, P, C, DEFAULT.motion):
             return i
     return -1
 

@@ -211,7 +211,7 @@ def _unknown_as_occupied(grid, unknown: str) -> np.ndarray | None:
     return ~grid.known
 
 
-def unknown_collision_hint(pmap: PlanningMap, robot, q, *, stage2: bool = True, self_collision: bool = True) -> str:
+def unknown_collision_hint(pmap: PlanningMap, robot, q, *, clearance: float = 0.0, self_collision: bool = True) -> str:
     """A hint for an 'in collision' message when the unknown voxels are why: the state is free
     in the same map with its unknown voxels free. Empty when they are not (or there are none).
 
@@ -223,7 +223,7 @@ def unknown_collision_hint(pmap: PlanningMap, robot, q, *, stage2: bool = True, 
 
     known_only = build_map(pmap.occupied & ~pmap.unknown, pmap.origin, pmap.resolution, leaves=pmap.leaves,
                            source=pmap.source)
-    cc = CollisionChecker(known_only, robot, stage2=stage2, self_collision=self_collision)
+    cc = CollisionChecker(known_only, robot, clearance=clearance, self_collision=self_collision)
     if not cc.check(np.asarray(q, float)[None])[0]:
         return ""
     share = 100.0 * pmap.unknown.mean()

@@ -23,7 +23,7 @@ import numpy as np
 import yaml
 
 from maintplan_cli.errors import InputError
-from maintplan_cli.robots.robot import Robot, frame_with_x, rot_x, rot_z, trans
+from maintplan_cli.robots.robot import Robot, rot_x, rot_z, trans
 
 _COLS = "a, alpha, d, theta_offset, q_min, q_max"
 
@@ -77,58 +77,48 @@ def chain_from_dh(rows, *, convention: str = "standard", limits=None, radii=None
 
 
 def add_link_geometry(r: Robot, radii) -> None:
-    """Spheres along each link's segment (origin i-1 -> origin i) and a box inside them.
+    """The declared geometry of a DH link: a cylinder of radius 0.85 r_i along its segment
+    (origin i-1 -> origin i), covered by spheres of radius r_i at most r_i apart (their
+    union contains the cylinder: at spacing r the spheres' cross-section stays >= 0.866 r).
 
-    Sphere spacing is at most the radius, so the spheres cover a cylinder of radius
-    0.87 r; the box (half cross-section 0.6 r) lies inside it, which is what lets a
-    sphere that stage 1 clears skip stage 2. The box is attached to whichever frame the
-    segment is rigid in (frame i for standard DH, frame i-1 for modified DH).
+    The first link stands on the robot's mount: only its top (the shoulder) gets a sphere.
     """
     n = r.A.shape[0]
-    rng = np.random.default_rng(0)
     Fa = r.frames(np.zeros(n))[0]
-    Fb = r.frames(np.clip(rng.uniform(-1, 1, n), r.limits[:, 0], r.limits[:, 1]))[0]
-    rows, rad, bpose, bhalf, bframe, blink = [], [], [], [], [], []
+    rows, rad = [], []
     for i in range(1, n + 1):
         ri = float(radii[i - 1])
         L = float(np.linalg.norm(Fa[i][:3, 3] - Fa[i - 1][:3, 3]))
         k = max(int(np.ceil(L / ri)), 1)
-        # the first link stands on the robot's mount: only its top (the shoulder) gets a
-        # sphere, no box, or every arm would collide with the table it is bolted to
-        for t in ([1.0] if i == 1 else np.linspace(1.0 / k, 1.0, k)):
+        for t in ([1.0] if i == 1 else np.linspace(0.0, 1.0, k + 1)):
             rows.append([1, i, t, 0, 0, 0, i])
             rad.append(ri)
-        if i == 1:
-            continue
-        for f, other in ((i, i - 1), (i - 1, i)):  # which frame is the segment rigid in?
-            pa = np.linalg.inv(Fa[f]) @ Fa[other][:, 3]
-            pb = np.linalg.inv(Fb[f]) @ Fb[other][:, 3]
-            if np.allclose(pa, pb, atol=1e-9):
-                mid, u = 0.5 * pa[:3], pa[:3]
-                h = 0.6 * ri
-                T = np.eye(4)
-                T[:3, :3] = frame_with_x(u)
-                T[:3, 3] = mid
-                bpose.append(T)
-                bhalf.append([0.5 * L + h, h, h])
-                bframe.append(f)
-                blink.append(i)
-                break
     r.spheres, r.sphere_r = np.array(rows, float), np.array(rad, float)
-    r.box_pose = np.array(bpose).reshape(-1, 4, 4)
-    r.box_half = np.array(bhalf, float).reshape(-1, 3)
-    r.box_frame = np.array(bframe, np.int64)
-    r.box_link = np.array(blink, np.int64)
+    r.self_pairs = None
+
+
+# joint and link names of the published URDFs (ur_description, franka_description), so that
+# trajectories drop into ROS tools
+UR5_JOINTS = ["shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint",
+              "wrist_3_joint"]
+UR5_LINKS = ["base_link", "shoulder_link", "upper_arm_link", "forearm_link", "wrist_1_link", "wrist_2_link",
+             "wrist_3_link", "tool0"]
+PANDA_JOINTS = [f"panda_joint{i}" for i in range(1, 8)]
+PANDA_LINKS = [f"panda_link{i}" for i in range(8)] + ["panda_link8"]
 
 
 def builtin(name: str) -> Robot:
     if name == "ur5":
-        return chain_from_dh(UR5_DH, convention="standard", radii=UR5_RADII, name="ur5",
-                             max_velocity=[3.15] * 6, max_acceleration=[8.0] * 6)
+        r = chain_from_dh(UR5_DH, convention="standard", radii=UR5_RADII, name="ur5",
+                          max_velocity=[3.15] * 6, max_acceleration=[8.0] * 6)
+        r.joint_names, r.link_names = list(UR5_JOINTS), list(UR5_LINKS)
+        return r
     if name == "panda":
-        return chain_from_dh(PANDA_DH, convention="modified", limits=PANDA_LIMITS, radii=PANDA_RADII,
-                             name="panda", flange=0.107, max_velocity=[2.175] * 4 + [2.61] * 3,
-                             max_acceleration=[15, 7.5, 10, 12.5, 15, 20, 20])
+        r = chain_from_dh(PANDA_DH, convention="modified", limits=PANDA_LIMITS, radii=PANDA_RADII,
+                          name="panda", flange=0.107, max_velocity=[2.175] * 4 + [2.61] * 3,
+                          max_acceleration=[15, 7.5, 10, 12.5, 15, 20, 20])
+        r.joint_names, r.link_names = list(PANDA_JOINTS), list(PANDA_LINKS)
+        return r
     raise InputError(f"unknown built-in robot {name!r} (use one of {', '.join(BUILTIN)})")
 
 
@@ -218,7 +208,5 @@ def robot_from_reference(meta: dict) -> Robot:
             raise InputError(f"reference problem: unknown sphere kind {kind!r} (o, seg or tool)")
         rad.append(radius)
     r.spheres, r.sphere_r = np.array(sph, float), np.array(rad, float)
-    r.box_pose, r.box_half = np.zeros((0, 4, 4)), np.zeros((0, 3))
-    r.box_frame, r.box_link = np.zeros(0, np.int64), np.zeros(0, np.int64)
     r.self_pairs = None
     return r

@@ -3,7 +3,7 @@
 ``realize`` turns a planning state into a configuration: the point robot and joint
 space planning use it as is; Cartesian arm planning (mode 2) solves IK for the new TCP
 position warm-started from the parent's configuration, holding the TCP orientation
-``M[16]`` when ``info[4]`` is set, so neighbouring nodes get neighbouring
+``M.target`` when ``info[4]`` is set, so neighbouring nodes get neighbouring
 configurations (the paper's Cartesian planning with the whole arm checked).
 """
 
@@ -60,7 +60,7 @@ def ik_dls(target, q0, M, F, P, qout, iters, tol, lam, orient):
     -------
     bool, True when converged within the joint limits.
     """
-    A, axis, jtype, lim = M[0], M[2], M[3], M[6]
+    A, axis, jtype, lim = M.A, M.axis, M.jtype, M.lim
     n = A.shape[0]
     m = 6 if orient else 3
     for i in range(n):
@@ -134,7 +134,7 @@ def ik_dls(target, q0, M, F, P, qout, iters, tol, lam, orient):
 @njit(cache=True)
 def realize(x, q_parent, qout, M, E, F, P, C):
     """Planning state x -> configuration qout; False when IK fails or it collides."""
-    if M[14][0] != 2.0:
+    if M.info[0] != 2.0:
         for r in range(x.shape[0]):
             qout[r] = x[r]
         return valid_q(qout, M, E, F, P, C)
@@ -143,8 +143,8 @@ def realize(x, q_parent, qout, M, E, F, P, C):
 
 @njit(cache=True)
 def _realize_ik(x, q_parent, qout, M, E, F, P, C):
-    info = M[14]
-    target = M[16].copy()
+    info = M.info
+    target = M.target.copy()
     target[0, 3], target[1, 3], target[2, 3] = x[0], x[1], x[2]
     ok = ik_dls(target, q_parent, M, F, P, qout, int(info[1]), info[2], info[3], info[4] != 0.0)
     if not ok:
@@ -155,10 +155,10 @@ def _realize_ik(x, q_parent, qout, M, E, F, P, C):
 @njit(cache=True)
 def tcp_of(q, x, M, F, P, out):
     """The TCP position of a node (for the local stepsize): x itself unless joint space."""
-    mode = int(M[14][0])
+    mode = int(M.info[0])
     if mode == 1:
         fk_frames(q, M, F, P)
-        n = M[0].shape[0]
+        n = M.A.shape[0]
         out[0], out[1], out[2] = F[n + 1, 0, 3], F[n + 1, 1, 3], F[n + 1, 2, 3]
     else:
         out[0], out[1], out[2] = x[0], x[1], x[2]
@@ -170,7 +170,7 @@ def ik_batch(targets, q0, M, iters, tol, lam, orient):
 
     targets : (k, 4, 4) TCP poses; returns ((k, n) configurations, (k,) converged).
     """
-    n = M[0].shape[0]
+    n = M.A.shape[0]
     F = np.empty((n + 2, 4, 4))
     P = np.empty((n + 2, 4, 4))
     Q = np.empty((targets.shape[0], n))

@@ -265,15 +265,15 @@ def _groups_free(C, srad, Lk, h, Ob):
 @njit(cache=True)
 def valid_prim(q, M, Ob, E, F, P, C):
     """Validity of one arm configuration: joint limits, spheres against the obstacles,
-    self-collision pairs ``M[9]``, and (``Ob[3][1]``) the two-stage voxel-map check."""
-    lim = M[6]
+    self-collision pairs ``M.pairs``, and (``Ob[3][1]``) the exact voxel-map check."""
+    lim = M.lim
     for i in range(lim.shape[0]):
         if q[i] < lim[i, 0] or q[i] > lim[i, 1]:
             return False
-    E[5][0] += 1
+    E.counters[0] += 1
     fk_frames(q, M, F, P)
     sphere_centres(M, F, C)
-    if not _groups_free(C, M[8], Ob[10], 0.0, Ob):
+    if not _groups_free(C, M.srad, Ob[10], 0.0, Ob):
         return False
     if Ob[3][1] != 0.0:
         return valid_arm(q, M, E, F, P, C)
@@ -283,10 +283,10 @@ def valid_prim(q, M, Ob, E, F, P, C):
 @njit(cache=True)
 def valid_prim_batch(Q, M, Ob, E):
     """(k, dof) configurations -> (k,) bool."""
-    n = M[0].shape[0]
+    n = M.A.shape[0]
     F = np.empty((n + 2, 4, 4))
     P = np.empty((n + 2, 4, 4))
-    C = np.empty((M[7].shape[0], 3))
+    C = np.empty((M.sph.shape[0], 3))
     out = np.empty(Q.shape[0], np.bool_)
     q = np.empty(Q.shape[1])
     for i in range(Q.shape[0]):
@@ -300,7 +300,7 @@ def clearance_prim(q, M, Ob, F, P, C, cap):
     """Smallest sphere clearance (m) to the obstacles at q, capped at ``cap``; negative in collision."""
     fk_frames(q, M, F, P)
     sphere_centres(M, F, C)
-    srad = M[8]
+    srad = M.srad
     m = cap
     for k in range(C.shape[0]):
         c = sphere_clear(C[k, 0], C[k, 1], C[k, 2], srad[k], Ob, m)
@@ -316,7 +316,7 @@ def _free_swept(q, M, Ob, F, P, C, Lk, h):
     radius + margin + ``Lk[k] h`` (and a self pair by the sum of both motions). Early exit."""
     fk_frames(q, M, F, P)
     sphere_centres(M, F, C)
-    return _groups_free(C, M[8], Lk, h, Ob)
+    return _groups_free(C, M.srad, Lk, h, Ob)
 
 
 @njit(cache=True)
@@ -324,13 +324,13 @@ def edge_prim(qa, qb, M, Ob, E, F, P, C, Lk, eps):
     """Is the straight joint motion qa -> qb free (qa and qb valid)? Continuous, by certified
     bisection: an interval [t0, t1] of the motion is free when its midpoint clears the obstacles
     with every sphere grown by how far it can move in half the interval (:func:`_free_swept`,
-    per-sphere lever arms ``M[17]``); otherwise both halves are tested, down to halves in which
+    per-sphere lever arms ``M.W``); otherwise both halves are tested, down to halves in which
     no sphere moves more than ``eps`` m; an interval that fails there makes the motion invalid
     (a motion that would pass within ``eps`` of an obstacle may be refused, never one that
     touches it). With a voxel map (``Ob[3][1]``) the map's own motion check runs too.
     ``Lk`` (m,) is scratch."""
     dof = qa.shape[0]
-    W = M[17]
+    W = M.W
     Lmax = 0.0
     for k in range(W.shape[0]):
         s = 0.0
@@ -353,7 +353,7 @@ def edge_prim(qa, qb, M, Ob, E, F, P, C, Lk, eps):
         h = 0.5 * (t1 - t0)
         for r in range(dof):
             q[r] = qa[r] + tm * (qb[r] - qa[r])
-        E[5][0] += 1
+        E.counters[0] += 1
         if _free_swept(q, M, Ob, F, P, C, Lk, h):
             continue
         if Lmax * h <= eps or top >= 126:
@@ -362,5 +362,5 @@ def edge_prim(qa, qb, M, Ob, E, F, P, C, Lk, eps):
         st0[top + 1], st1[top + 1] = t0, tm
         top += 2
     if Ob[3][1] != 0.0:
-        return edge_valid(qa, qb, M, E, F, P, C, 0.5 * E[3][0])
+        return edge_valid(qa, qb, M, E, F, P, C, eps)
     return True

@@ -1,41 +1,16 @@
-"""Compiled kinematics and validity kernels (numba), shared by every planner.
+"""Compiled kinematics and exact validity kernels (numba), shared by every planner.
 
-A robot reaches the kernels as a *model* tuple of arrays, an environment as an *env*
-tuple (built by :mod:`maintplan_cli.robots.pack`); the planners' inner loops call
-:func:`realize` (make a planning state concrete: a configuration, IK included),
-:func:`valid_q` (two-stage collision check of one configuration) and
-:func:`edge_valid` (a straight motion at half-voxel spacing).
+A robot reaches the kernels as a :class:`~maintplan_cli.robots.pack.RobotModel`, a map as an
+:class:`~maintplan_cli.robots.pack.EnvGrid` (named records of arrays; their fields are
+documented there). The planners' inner loops call :func:`realize` (kernels_ik: make a
+planning state concrete, IK included), :func:`valid_q` (exact validity of one
+configuration) and :func:`edge_ok` (a straight motion, checked continuously).
 
-Model tuple ``M`` (index: content)::
-
-    0 A      (n, 4, 4) fixed transform before joint i        (T_i = A_i J(q_i) B_i)
-    1 B      (n, 4, 4) fixed transform after joint i
-    2 axis   (n, 3)    unit joint axis in the frame after A_i
-    3 jtype  (n,)      0 revolute, 1 prismatic
-    4 base   (4, 4)    robot base in the world
-    5 tool   (4, 4)    TCP in the flange frame (tool + held part)
-    6 lim    (n, 2)    joint limits
-    7 sph    (m, 7)    [kind, frame, t, x, y, z, link]; kind 0 point in frame, 1 at t on
-                       the segment origin(frame-1) -> origin(frame)
-    8 srad   (m,)      sphere radii, m
-    9 pairs  (p, 2)    sphere pairs checked for self-collision
-    10 boxes (b, 4, 4) oriented box pose in its frame (rotation + centre)
-    11 bhalf (b, 3)    box half extents, m
-    12 bframe (b,)     frame of each box
-    13 link_box (L,)   box index of a link or -1 (a link's spheres must enclose its box)
-    14 info  (8,)      [mode, ik_iters, ik_tol, ik_lambda, orient, all A_i = I, ...]; mode 0 point robot,
-                       1 arm joint space, 2 arm Cartesian (TCP planning with IK)
-    15 w     (n,)      lever arm of joint j: a bound of |dp| / |dq_j| for any robot point, m
-    16 target (4, 4)   TCP orientation held in Cartesian arm planning
-    17 W     (m, n)    per-sphere lever arms: a bound of |dc_k| / |dq_j| (0 if joint j does
-                       not move sphere k)
-
-Env tuple ``E``: ``(clear (nx,ny,nz) f4, occ (nx,ny,nz) u1, origin (3,), res (1,),
-step (nx,ny,nz) f4, counters (4,) i8)`` where ``clear = edt_m - 0.5 res`` (the validity rule of
-../shared/data/scenes/README.md) and ``step`` is the local ASD stepsize per voxel. Counters:
-``[0]`` checks, ``[1]`` cycles spent inside :func:`valid_q` and :func:`edge_ok` (t_c, see
-:func:`checker_seconds`; the point robot's inlined distance-field reads in the planners are
-counted in ``[0]`` but not timed: a timer pair costs as much as the read).
+The validity rule (../shared/data/scenes/README.md, exact): a body sphere of radius r is
+free iff its exact distance to every occupied voxel's box exceeds r + ``E.margin``; the
+point robot's centre must also lie in the map. The distance field bounds the exact
+distance from both sides (:func:`df_bounds`) and decides most states; only those in the
+band between compute point-box distances to the occupied voxels near them.
 """
 
 from __future__ import annotations
@@ -83,9 +58,9 @@ def cycles_per_second() -> float:
 
 
 def checker_seconds(E) -> float:
-    """Seconds spent inside the collision checker (``valid_q`` and ``edge_ok``, both stages)
-    since ``E``'s counters were zeroed: ``E[5][1]`` cycles over the counter's rate."""
-    return float(E[5][1]) / cycles_per_second()
+    """Seconds spent inside the collision checker (``valid_q`` and ``edge_ok``) since ``E``'s
+    counters were zeroed: ``E.counters[1]`` cycles over the counter's rate."""
+    return float(E.counters[1]) / cycles_per_second()
 
 
 @njit(cache=True)
@@ -111,13 +86,13 @@ def fk_frames(q, M, F, P):
     ``P[i]`` (i < n) is the frame in which joint i rotates (F[i-1] A_i), used by the
     Jacobian; ``P[n]`` and ``P[n+1]`` are scratch (P has n + 2 entries, no allocation).
     """
-    A, B, axis, jtype, base, tool = M[0], M[1], M[2], M[3], M[4], M[5]
+    A, B, axis, jtype, base, tool = M.A, M.B, M.axis, M.jtype, M.base, M.tool
     n = A.shape[0]
     for r in range(4):
         for c in range(4):
             F[0, r, c] = base[r, c]
     J, T = n, n + 1  # scratch slots of P
-    info = M[14]
+    info = M.info
     for i in range(n):
         if info[5] != 0.0:  # every A_i is the identity (standard DH): P_i = F_i
             for r in range(4):
@@ -166,7 +141,7 @@ def fk_frames(q, M, F, P):
 
 @njit(cache=True)
 def sphere_centres(M, F, C):
-    sph = M[7]
+    sph = M.sph
     for k in range(sph.shape[0]):
         f = int(sph[k, 1])
         if sph[k, 0] == 0.0:
@@ -178,195 +153,340 @@ def sphere_centres(M, F, C):
                 C[k, r] = (1.0 - t) * F[f - 1, r, 3] + t * F[f, r, 3]
 
 
-@njit(cache=True)
-def clearance_at(x, y, z, E):
-    """clear[voxel(p)] (m), or -1 outside the map."""
-    clear, origin, res = E[0], E[2], E[3][0]
-    i = int(np.floor((x - origin[0]) / res))
-    j = int(np.floor((y - origin[1]) / res))
-    k = int(np.floor((z - origin[2]) / res))
-    if i < 0 or j < 0 or k < 0 or i >= clear.shape[0] or j >= clear.shape[1] or k >= clear.shape[2]:
-        return -1.0
-    return clear[i, j, k]
+# ---------------------------------------------------------------- exact validity against voxel boxes
+#
+# The rule (../shared/data/scenes/README.md): a body is free iff its centre lies in the map
+# and its exact Euclidean distance to every occupied voxel's box (voxel [i, j, k] spans
+# origin + [i, j, k] res .. + res) is greater than its radius plus the margin ``E.margin``.
+# The distance field decides most states at once; only states in a band about two voxels
+# wide around the threshold compute exact point-box distances to the occupied voxels near
+# them.
+
+SQ3H = 0.8660254037844386  # half the diagonal of a unit cube
+NO_CUT = -1e300  # zcut of a body with no allowed-collision surface
+_EPS = 1e-7  # float32 rounding of the distance field (m), taken against the body
+
+
+@njit(cache=True, inline="always")
+def _cell(x, o, res):
+    return int(np.floor((x - o) / res))
 
 
 @njit(cache=True)
-def step_at(x, y, z, E):
-    """Local ASD stepsize at p (m); the step of the nearest border voxel outside the map."""
-    st, origin, res = E[4], E[2], E[3][0]
-    i = min(max(int(np.floor((x - origin[0]) / res)), 0), st.shape[0] - 1)
-    j = min(max(int(np.floor((y - origin[1]) / res)), 0), st.shape[1] - 1)
-    k = min(max(int(np.floor((z - origin[2]) / res)), 0), st.shape[2] - 1)
-    return st[i, j, k]
+def df_bounds(x, y, z, E):
+    """(inside the map, lower, upper bound) of the exact distance from p to the occupied boxes.
 
-
-@njit(cache=True)
-def box_hits_voxels(T, half, E, cx, cy, cz, rad):
-    """Stage 2: does the oriented box (pose T, half extents) overlap an occupied voxel
-    inside the cube of the sphere (cx, cy, cz, rad)?
-
-    The link's spheres cover its box, and spheres that passed stage 1 cover only free
-    space, so a collision of the box can only lie inside a failed sphere: the exact
-    separating-axis test (15 axes) runs on the occupied voxels of that sphere's cube
-    that also lie in the box's axis-aligned bounds.
+    With e the distance from p's voxel centre c to the nearest occupied voxel centre (the
+    distance field) and δ = |p - c|: every occupied box lies at least e - √3/2 res from c,
+    and the nearest one's face at most e - res/2 from c (the point of its box toward c), so
+    ``e - δ - √3/2 res <= d(p) <= e + δ - res/2``. Outside the map: (False, the distance to
+    the map's box (every voxel lies inside it), inf).
     """
-    occ, origin, res = E[1], E[2], E[3][0]
-    lo0 = lo1 = lo2 = 0
-    hi0 = hi1 = hi2 = 0
-    cc = (cx, cy, cz)
-    for r in range(3):
-        ext = abs(T[r, 0]) * half[0] + abs(T[r, 1]) * half[1] + abs(T[r, 2]) * half[2]
-        a = max(T[r, 3] - ext, cc[r] - rad)
-        b = min(T[r, 3] + ext, cc[r] + rad)
-        if a > b:
-            return False
-        la = int(np.floor((a - origin[r]) / res))
-        hb = int(np.floor((b - origin[r]) / res))
-        if la < 0 or hb >= occ.shape[r]:
-            return True  # leaves the map: the workspace bound is an obstacle
-        if r == 0:
-            lo0, hi0 = la, hb
-        elif r == 1:
-            lo1, hi1 = la, hb
-        else:
-            lo2, hi2 = la, hb
-    h = 0.5 * res
-    absR = np.empty((3, 3))
-    for r in range(3):
-        for c in range(3):
-            absR[r, c] = abs(T[r, c]) + 1e-12
-    d = np.empty(3)
-    for i in range(lo0, hi0 + 1):
-        for j in range(lo1, hi1 + 1):
-            for k in range(lo2, hi2 + 1):
+    origin, res = E.origin, E.res[0]
+    clear = E.clear
+    i, j, k = _cell(x, origin[0], res), _cell(y, origin[1], res), _cell(z, origin[2], res)
+    if i < 0 or j < 0 or k < 0 or i >= clear.shape[0] or j >= clear.shape[1] or k >= clear.shape[2]:
+        d2 = 0.0
+        for v, o, nv in ((x, origin[0], clear.shape[0]), (y, origin[1], clear.shape[1]), (z, origin[2], clear.shape[2])):
+            if v < o:
+                d2 += (o - v) ** 2
+            elif v > o + nv * res:
+                d2 += (v - o - nv * res) ** 2
+        return False, np.sqrt(d2) - _EPS, np.inf
+    e = float(clear[i, j, k]) + 0.5 * res
+    cx = x - (origin[0] + (i + 0.5) * res)
+    cy = y - (origin[1] + (j + 0.5) * res)
+    cz = z - (origin[2] + (k + 0.5) * res)
+    dl = np.sqrt(cx * cx + cy * cy + cz * cz)
+    return True, e - dl - SQ3H * res - _EPS, e + dl - 0.5 * res + _EPS
+
+
+@njit(cache=True, inline="always")
+def _box_d2(x, y, z, lo0, lo1, lo2, res):
+    """Squared distance from p to the box [lo, lo + res]^3."""
+    d2 = 0.0
+    t = lo0 - x
+    if t > 0.0:
+        d2 += t * t
+    else:
+        t = x - lo0 - res
+        if t > 0.0:
+            d2 += t * t
+    t = lo1 - y
+    if t > 0.0:
+        d2 += t * t
+    else:
+        t = y - lo1 - res
+        if t > 0.0:
+            d2 += t * t
+    t = lo2 - z
+    if t > 0.0:
+        d2 += t * t
+    else:
+        t = z - lo2 - res
+        if t > 0.0:
+            d2 += t * t
+    return d2
+
+
+@njit(cache=True)
+def near_min_d2(x, y, z, R, E, zcut, first):
+    """Smallest squared distance from p to an occupied box within R of it (inf when none;
+    ``first``: return at the first box within R). Boxes whose top face is at or below ``zcut``
+    are allowed (the surface a robot's base stands on) and skipped."""
+    occ, origin, res = E.occ, E.origin, E.res[0]
+    i0, i1 = max(_cell(x - R, origin[0], res), 0), min(_cell(x + R, origin[0], res), occ.shape[0] - 1)
+    j0, j1 = max(_cell(y - R, origin[1], res), 0), min(_cell(y + R, origin[1], res), occ.shape[1] - 1)
+    k0, k1 = max(_cell(z - R, origin[2], res), 0), min(_cell(z + R, origin[2], res), occ.shape[2] - 1)
+    if zcut > NO_CUT:
+        kc = int(np.floor((zcut - origin[2]) / res + 1e-9))  # voxels k < kc have their top at or below zcut
+        if kc > k0:
+            k0 = kc
+    RR = R * R
+    best = np.inf
+    for i in range(i0, i1 + 1):
+        lo0 = origin[0] + i * res
+        for j in range(j0, j1 + 1):
+            lo1 = origin[1] + j * res
+            for k in range(k0, k1 + 1):
                 if occ[i, j, k] == 0:
                     continue
-                d[0] = T[0, 3] - (origin[0] + (i + 0.5) * res)
-                d[1] = T[1, 3] - (origin[1] + (j + 0.5) * res)
-                d[2] = T[2, 3] - (origin[2] + (k + 0.5) * res)
-                sep = False
-                for a in range(3):  # world axes (the voxel's)
-                    if abs(d[a]) > h + absR[a, 0] * half[0] + absR[a, 1] * half[1] + absR[a, 2] * half[2]:
-                        sep = True
-                        break
-                if not sep:
-                    for b in range(3):  # box axes
-                        proj = abs(d[0] * T[0, b] + d[1] * T[1, b] + d[2] * T[2, b])
-                        if proj > h * (absR[0, b] + absR[1, b] + absR[2, b]) + half[b]:
-                            sep = True
-                            break
-                if not sep:
-                    for a in range(3):  # cross products e_a x u_b
-                        a1, a2 = (a + 1) % 3, (a + 2) % 3
-                        for b in range(3):
-                            b1, b2 = (b + 1) % 3, (b + 2) % 3
-                            proj = abs(d[a2] * T[a1, b] - d[a1] * T[a2, b])
-                            ra = h * (absR[a2, b] + absR[a1, b])
-                            rb = half[b1] * absR[a, b2] + half[b2] * absR[a, b1]
-                            if proj > ra + rb:
-                                sep = True
-                                break
-                        if sep:
-                            break
-                if not sep:
+                d2 = _box_d2(x, y, z, lo0, lo1, origin[2] + k * res, res)
+                if d2 <= RR and d2 < best:
+                    best = d2
+                    if first:
+                        return best
+    return best
+
+
+@njit(cache=True)
+def sphere_free(x, y, z, R, E, zcut, bounded):
+    """Is a sphere of radius R (body radius + margin) centred at p free (the exact rule)?
+    ``bounded``: its centre must lie in the map (the point robot, the README's workspace
+    rule); an arm's bodies are checked against the occupied voxels only."""
+    inside, lo, hi = df_bounds(x, y, z, E)
+    if not inside and bounded:
+        return False
+    if lo > R:
+        return True
+    if hi <= R and zcut <= NO_CUT:
+        return False
+    return near_min_d2(x, y, z, R, E, zcut, True) > R * R
+
+
+@njit(cache=True)
+def sphere_gap(x, y, z, R, want, E, zcut):
+    """A lower bound of (distance to the nearest occupied box - R) of an arm's body sphere,
+    exact where below ``want``: how far the sphere may move with certainty. <= 0: not
+    certainly free."""
+    inside, lo, hi = df_bounds(x, y, z, E)
+    if lo - R >= want:
+        return lo - R
+    if hi <= R and zcut <= NO_CUT:
+        return hi - R
+    d = np.sqrt(min(near_min_d2(x, y, z, R + want, E, zcut, False), (R + want) ** 2))
+    return d - R
+
+
+@njit(cache=True)
+def exact_distance(x, y, z, E, zcut, cap):
+    """The exact distance from p to the nearest occupied box, where it is below ``cap`` (m);
+    else the distance field's lower bound (at least about cap - 2 res)."""
+    inside, lo, hi = df_bounds(x, y, z, E)
+    if lo >= cap:
+        return lo
+    d2 = near_min_d2(x, y, z, min(hi, cap) if zcut <= NO_CUT else cap, E, zcut, False)
+    return np.sqrt(d2) if d2 < np.inf else max(lo, cap)
+
+
+@njit(cache=True, inline="always")
+def _segbox_fp(t, a0, a1, a2, d0, d1, d2, lo0, lo1, lo2, res):
+    """(1/2) d/dt of the squared distance from a + t d to the box [lo, lo + res]^3."""
+    s = 0.0
+    x = a0 + t * d0
+    if x < lo0:
+        s += d0 * (x - lo0)
+    elif x > lo0 + res:
+        s += d0 * (x - lo0 - res)
+    x = a1 + t * d1
+    if x < lo1:
+        s += d1 * (x - lo1)
+    elif x > lo1 + res:
+        s += d1 * (x - lo1 - res)
+    x = a2 + t * d2
+    if x < lo2:
+        s += d2 * (x - lo2)
+    elif x > lo2 + res:
+        s += d2 * (x - lo2 - res)
+    return s
+
+
+@njit(cache=True)
+def seg_box_d2(a0, a1, a2, d0, d1, d2, lo0, lo1, lo2, res):
+    """Exact squared distance from the segment a + t d (t in [0, 1]) to the box [lo, lo + res]^3.
+
+    The squared distance is convex and piecewise quadratic in t, its derivative piecewise
+    linear with kinks where a coordinate crosses a box face: the minimum lies where the
+    derivative changes sign, between the two consecutive kinks bracketing it (linear there).
+    """
+    fl = _segbox_fp(0.0, a0, a1, a2, d0, d1, d2, lo0, lo1, lo2, res)
+    if fl >= 0.0:
+        return _box_d2(a0, a1, a2, lo0, lo1, lo2, res)
+    fr = _segbox_fp(1.0, a0, a1, a2, d0, d1, d2, lo0, lo1, lo2, res)
+    if fr <= 0.0:
+        return _box_d2(a0 + d0, a1 + d1, a2 + d2, lo0, lo1, lo2, res)
+    tl, tr = 0.0, 1.0
+    for c in range(6):
+        ax = c >> 1
+        if ax == 0:
+            a, d, lo = a0, d0, lo0
+        elif ax == 1:
+            a, d, lo = a1, d1, lo1
+        else:
+            a, d, lo = a2, d2, lo2
+        if d == 0.0:
+            continue
+        t = ((lo + res if c & 1 else lo) - a) / d
+        if t <= tl or t >= tr:
+            continue
+        g = _segbox_fp(t, a0, a1, a2, d0, d1, d2, lo0, lo1, lo2, res)
+        if g <= 0.0:
+            tl, fl = t, g
+        if g >= 0.0:
+            tr, fr = t, g
+    ts = tl + (tr - tl) * (-fl) / (fr - fl) if fr > fl else tl
+    return _box_d2(a0 + ts * d0, a1 + ts * d1, a2 + ts * d2, lo0, lo1, lo2, res)
+
+
+@njit(cache=True)
+def capsule_hits(a0, a1, a2, b0, b1, b2, R, E):
+    """Does the capsule of radius R around segment a-b reach an occupied box (distance <= R)?"""
+    occ, origin, res = E.occ, E.origin, E.res[0]
+    i0 = max(_cell(min(a0, b0) - R, origin[0], res), 0)
+    i1 = min(_cell(max(a0, b0) + R, origin[0], res), occ.shape[0] - 1)
+    j0 = max(_cell(min(a1, b1) - R, origin[1], res), 0)
+    j1 = min(_cell(max(a1, b1) + R, origin[1], res), occ.shape[1] - 1)
+    k0 = max(_cell(min(a2, b2) - R, origin[2], res), 0)
+    k1 = min(_cell(max(a2, b2) + R, origin[2], res), occ.shape[2] - 1)
+    d0, d1, d2 = b0 - a0, b1 - a1, b2 - a2
+    RR = R * R
+    for i in range(i0, i1 + 1):
+        lo0 = origin[0] + i * res
+        for j in range(j0, j1 + 1):
+            lo1 = origin[1] + j * res
+            for k in range(k0, k1 + 1):
+                if occ[i, j, k] == 0:
+                    continue
+                if seg_box_d2(a0, a1, a2, d0, d1, d2, lo0, lo1, origin[2] + k * res, res) <= RR:
                     return True
     return False
 
 
 @njit(cache=True)
-def valid_q(q, M, E, F, P, C):
-    """Two-stage validity of one configuration (point robot: q is the centre).
+def step_at(x, y, z, E):
+    """Local ASD stepsize at p (m); the step of the nearest border voxel outside the map."""
+    st, origin, res = E.step, E.origin, E.res[0]
+    i = min(max(_cell(x, origin[0], res), 0), st.shape[0] - 1)
+    j = min(max(_cell(y, origin[1], res), 0), st.shape[1] - 1)
+    k = min(max(_cell(z, origin[2], res), 0), st.shape[2] - 1)
+    return st[i, j, k]
 
-    The point robot's test is inlined into the planners (one distance-field read);
-    arms go through :func:`valid_arm`. ``E[5][0]`` counts the checks, ``E[5][1]`` the cycles
-    spent here (t_c).
-    """
+
+@njit(cache=True)
+def point_free(x, y, z, rad, E):
+    """The point robot's state test (radius ``rad``, the margin added here)."""
+    E.counters[0] += 1
+    return sphere_free(x, y, z, rad + E.margin[0], E, NO_CUT, True)
+
+
+@njit(cache=True)
+def point_gap(x, y, z, rad, E):
+    """The distance field's certificate of a point-robot state: every state within this
+    distance of p is free (<= 0: none)."""
+    inside, lo, hi = df_bounds(x, y, z, E)
+    if not inside:
+        return -1.0
+    return lo - rad - E.margin[0]
+
+
+@njit(cache=True)
+def valid_q(q, M, E, F, P, C):
+    """Exact validity of one configuration (point robot: q is the centre). ``E.counters[0]``
+    counts the checks, ``E.counters[1]`` the cycles spent here (t_c; the point robot's tests
+    inlined into the planners are counted, not timed: a timer pair costs as much as the test)."""
     t0 = _cycles()
     ok = _valid_q(q, M, E, F, P, C)
-    E[5][1] += _cycles() - t0
+    E.counters[1] += _cycles() - t0
     return ok
 
 
 @njit(cache=True)
 def _valid_q(q, M, E, F, P, C):
-    """:func:`valid_q` untimed (inside a timed edge check)."""
-    E[5][0] += 1
-    if M[14][0] == 0.0:
-        return clearance_at(q[0], q[1], q[2], E) > M[8][0]
+    """:func:`valid_q` untimed."""
+    if M.info[0] == 0.0:
+        return point_free(q[0], q[1], q[2], M.srad[0], E)
+    E.counters[0] += 1
     return valid_arm(q, M, E, F, P, C)
 
 
 @njit(cache=True)
 def valid_arm(q, M, E, F, P, C):
-    """Two-stage validity of an arm configuration.
-
-    Stage 1: every sphere's clearance in the distance field; a sphere clearly free
-    passes. Stage 2: a link whose sphere failed is checked with its oriented box
-    against the occupied voxels (links without a box collide). Then joint limits and
-    self-collision between the sphere pairs in ``M[9]``.
-    """
-    srad = M[8]
-    lim = M[6]
+    """Joint limits, then every body sphere by the exact rule (its allowed surface skipped),
+    then self-collision between the sphere pairs in ``M.pairs``."""
+    srad, lim, zcut = M.srad, M.lim, M.zcut
     n = lim.shape[0]
     for i in range(n):
         if q[i] < lim[i, 0] or q[i] > lim[i, 1]:
             return False
     fk_frames(q, M, F, P)
     sphere_centres(M, F, C)
-    sph, link_box = M[7], M[13]
-    boxes, bhalf, bframe = M[10], M[11], M[12]
-    T = P[n]  # scratch once FK is done
-    for k in range(sph.shape[0]):
-        c = clearance_at(C[k, 0], C[k, 1], C[k, 2], E)
-        if c <= srad[k]:
-            b = link_box[int(sph[k, 6])]
-            if c < 0.0 or b < 0:
-                return False
-            _mul44(F[int(bframe[b])], boxes[b], T)
-            if box_hits_voxels(T, bhalf[b], E, C[k, 0], C[k, 1], C[k, 2], srad[k]):
-                return False
-    pairs = M[9]
+    m = E.margin[0]
+    for k in range(C.shape[0]):
+        if not sphere_free(C[k, 0], C[k, 1], C[k, 2], srad[k] + m, E, zcut[k], False):
+            return False
+    pairs = M.pairs
     for p in range(pairs.shape[0]):
         a, b = pairs[p, 0], pairs[p, 1]
         dx = C[a, 0] - C[b, 0]
         dy = C[a, 1] - C[b, 1]
         dz = C[a, 2] - C[b, 2]
         rr = srad[a] + srad[b]
-        if dx * dx + dy * dy + dz * dz < rr * rr:
+        if dx * dx + dy * dy + dz * dz <= rr * rr:
             return False
     return True
 
 
 @njit(cache=True)
-def margin(q, M, E, F, P, C):
-    """min over spheres of (clearance - radius) at q, m (negative: stage 1 fails)."""
-    srad = M[8]
-    if M[14][0] == 0.0:
-        return clearance_at(q[0], q[1], q[2], E) - srad[0]
+def body_distances(q, M, E, F, P, C, cap, out):
+    """out[k] = exact distance of body sphere k's surface to the nearest occupied box (m;
+    negative inside; exact below ``cap``; its allowed surface skipped). Point robot: out[0]
+    (-1 - radius outside the map)."""
+    srad = M.srad
+    if M.info[0] == 0.0:
+        if not df_bounds(q[0], q[1], q[2], E)[0]:
+            out[0] = -1.0 - srad[0]
+            return
+        out[0] = exact_distance(q[0], q[1], q[2], E, NO_CUT, cap + srad[0]) - srad[0]
+        return
     fk_frames(q, M, F, P)
     sphere_centres(M, F, C)
-    m = 1e300
     for k in range(C.shape[0]):
-        c = clearance_at(C[k, 0], C[k, 1], C[k, 2], E) - srad[k]
-        if c < m:
-            m = c
-    return m
+        out[k] = exact_distance(C[k, 0], C[k, 1], C[k, 2], E, M.zcut[k], cap + srad[k]) - srad[k]
 
 
 @njit(cache=True)
 def motion_bound(qa, qb, M):
     """Upper bound (m) of how far any point of the robot moves from qa to qb.
 
-    Point robot: the Euclidean distance. Arm: sum_j w_j |dq_j| with w_j = ``M[15][j]``
+    Point robot: the Euclidean distance. Arm: sum_j w_j |dq_j| with w_j = ``M.w[j]``
     the lever arm of joint j.
     """
-    info = M[14]
-    if info[0] == 0.0:
+    if M.info[0] == 0.0:
         s = 0.0
         for r in range(3):
             s += (qb[r] - qa[r]) ** 2
         return np.sqrt(s)
-    w = M[15]
+    w = M.w
     s = 0.0
     for i in range(qa.shape[0]):
         s += w[i] * abs(qb[i] - qa[i])
@@ -374,25 +494,27 @@ def motion_bound(qa, qb, M):
 
 
 @njit(cache=True)
-def advance_dt(q, Lk, M, E, F, P, C):
-    """Largest fraction dt of the edge that is certainly valid from q (0: none).
+def advance_dt(q, Lk, rem, M, E, F, P, C):
+    """Largest fraction dt of the edge that is certainly valid from q (0: none), up to ``rem``.
 
-    Sphere k keeps ``m_k = clearance - r_k - sqrt(3) res`` of free space and moves at
-    most ``Lk[k] * dt`` (its own lever-arm bound, ``M[17]``), so dt = min_k m_k / Lk[k];
-    a self-collision pair's gap g shrinks at most by (Lk[a] + Lk[b]) dt.
+    Sphere k has a certified gap g_k (:func:`sphere_gap`: the distance field far from
+    obstacles, the exact distance near them) and moves at most ``Lk[k] * dt`` (its own
+    lever-arm bound, ``M.W``), so dt = min_k g_k / Lk[k]; a self-collision pair's gap g
+    shrinks at most by (Lk[a] + Lk[b]) dt.
     """
     fk_frames(q, M, F, P)
     sphere_centres(M, F, C)
-    srad = M[8]
-    res = E[3][0]
-    dt = 1e300
+    srad, zcut = M.srad, M.zcut
+    m = E.margin[0]
+    dt = rem
     for k in range(C.shape[0]):
-        m = clearance_at(C[k, 0], C[k, 1], C[k, 2], E) - srad[k] - 1.7321 * res
-        if m <= 0.0:
+        want = Lk[k] * dt
+        g = sphere_gap(C[k, 0], C[k, 1], C[k, 2], srad[k] + m, max(want, 1e-9), E, zcut[k])
+        if g <= 0.0:
             return 0.0
-        if Lk[k] > 0.0 and m < dt * Lk[k]:
-            dt = m / Lk[k]
-    pairs = M[9]
+        if g < want:
+            dt = g / Lk[k]
+    pairs = M.pairs
     for p in range(pairs.shape[0]):
         a, b = pairs[p, 0], pairs[p, 1]
         g = np.sqrt((C[a, 0] - C[b, 0]) ** 2 + (C[a, 1] - C[b, 1]) ** 2 + (C[a, 2] - C[b, 2]) ** 2)
@@ -406,23 +528,25 @@ def advance_dt(q, Lk, M, E, F, P, C):
 
 
 @njit(cache=True)
-def edge_valid(qa, qb, M, E, F, P, C, spacing):
-    """Straight motion qa -> qb (qa valid): conservative advancement.
-
-    From each configuration the motion advances by its certificate
-    (:func:`advance_dt`, per-sphere lever arms) without checks; where the certificate
-    is shorter than ``spacing`` of robot motion it advances by ``spacing`` and checks
-    that configuration with the full two-stage test. So every configuration at most
-    ``spacing`` apart along the motion is valid, at a fraction of the checks of uniform
-    sampling in free space.
+def edge_valid(qa, qb, M, E, F, P, C, tol):
+    """Straight joint motion qa -> qb (qa valid), by conservative advancement: from each
+    configuration the motion advances by its certificate (:func:`advance_dt`), which bounds
+    how far every body sphere moves against its exact clearance; no fixed sampling step.
+    Joint limits hold along it (a box in joint space, qa and qb inside). A certificate
+    shorter than ``tol`` metres of robot motion (a body grazing an obstacle within that)
+    rejects the motion: conservative, never a collision let through.
     """
-    if M[14][0] == 0.0:
-        return _edge_point(qa, qb, E, M[8][0], spacing)
+    if M.info[0] == 0.0:
+        return _edge_point(qa, qb, E, M.srad[0], tol)
+    lim = M.lim
+    for i in range(qb.shape[0]):
+        if qb[i] < lim[i, 0] or qb[i] > lim[i, 1]:
+            return False
     L = motion_bound(qa, qb, M)
     if L <= 0.0:
         return True
     dof = qa.shape[0]
-    W = M[17]
+    W = M.W
     Lk = np.zeros(W.shape[0])
     for k in range(W.shape[0]):
         for j in range(dof):
@@ -431,113 +555,79 @@ def edge_valid(qa, qb, M, E, F, P, C, spacing):
     for r in range(dof):
         q[r] = qa[r]
     t = 0.0
-    ds = spacing / L
+    dmin = tol / L
     while True:
-        E[5][0] += 1
-        dt = advance_dt(q, Lk, M, E, F, P, C)
+        E.counters[0] += 1
+        dt = 0.999999 * advance_dt(q, Lk, 1.0 - t + 1e-9, M, E, F, P, C)
         if dt >= 1.0 - t:
             return True  # the rest of the motion, qb included, is certified
-        if dt > ds:
-            t += 0.999999 * dt
-            for r in range(dof):
-                q[r] = qa[r] + t * (qb[r] - qa[r])
-            continue
-        t += ds
-        if t >= 1.0:
-            return _valid_q(qb, M, E, F, P, C)
+        if dt < dmin:
+            return False
+        t += dt
         for r in range(dof):
             q[r] = qa[r] + t * (qb[r] - qa[r])
-        if not _valid_q(q, M, E, F, P, C):
-            return False
 
 
 @njit(cache=True, inline="always")
-def _edge_point(qa, qb, E, rad, spacing):
+def _edge_point(qa, qb, E, rad, tol):
     """edge_valid for the point robot (qa valid), inlined into the planners (numba inline=always).
 
-    Exact, not sampled: validity is per voxel (``clear[voxel(p)] > rad``), so the edge is
-    valid iff every voxel it passes through is. A voxel of clearance c certifies every
-    point within c - rad - sqrt(3) voxels of any of its points (the distance field is
-    1-Lipschitz between voxel centres), so the walk jumps by that radius through free
-    space (sphere tracing) and, where the radius is below ``spacing``, visits the voxels
-    the segment crosses one by one (3D DDA). Any sampling of the edge, e.g. the
-    independent half-voxel check, then finds only valid voxels, with far fewer reads
-    than uniform samples on long coarse-lattice and RRT edges.
+    Exact: the sphere swept along the segment is a capsule. Far from obstacles the walk
+    jumps by the distance field's certificate (sphere tracing); where that is under a voxel
+    it tests the next voxel-long piece of the segment exactly (segment-to-box distances to
+    the occupied voxels near it), so no corner can be cut. ``tol`` is unused (the test is
+    exact); kept for one signature with :func:`edge_valid`.
     """
-    clear, origin, res = E[0], E[2], E[3][0]
+    R = rad + E.margin[0]
+    res = E.res[0]
+    if not df_bounds(qb[0], qb[1], qb[2], E)[0]:
+        return False
     dx, dy, dz = qb[0] - qa[0], qb[1] - qa[1], qb[2] - qa[2]
     L = np.sqrt(dx * dx + dy * dy + dz * dz)
     if L <= 0.0:
         return True
-    u = (dx / L, dy / L, dz / L)
-    marg = 1.7321 * res
-    n0, n1, n2 = clear.shape[0], clear.shape[1], clear.shape[2]
+    u0, u1, u2 = dx / L, dy / L, dz / L
     t = 0.0
-    first = True
     while True:
-        # (re)start the voxel walk at distance t along the edge
-        p0, p1, p2 = qa[0] + t * u[0], qa[1] + t * u[1], qa[2] + t * u[2]
-        i = int(np.floor((p0 - origin[0]) / res))
-        j = int(np.floor((p1 - origin[1]) / res))
-        k = int(np.floor((p2 - origin[2]) / res))
-        tm0, td0, s0 = _dda_axis(p0, u[0], origin[0], res, i, t)
-        tm1, td1, s1 = _dda_axis(p1, u[1], origin[1], res, j, t)
-        tm2, td2, s2 = _dda_axis(p2, u[2], origin[2], res, k, t)
-        while True:
-            E[5][0] += 1
-            if i < 0 or j < 0 or k < 0 or i >= n0 or j >= n1 or k >= n2:
-                c = -1.0
-            else:
-                c = clear[i, j, k]
-            if c <= rad and not first:
-                return False
-            first = False
-            adv = c - rad - marg
-            if t + adv >= L:
-                return True  # the rest of the edge, qb included, is certified
-            if adv > spacing:
-                t += 0.999999 * adv
-                break
-            # next voxel along the segment
-            if tm0 <= tm1 and tm0 <= tm2:
-                t, i, tm0 = tm0, i + s0, tm0 + td0
-            elif tm1 <= tm2:
-                t, j, tm1 = tm1, j + s1, tm1 + td1
-            else:
-                t, k, tm2 = tm2, k + s2, tm2 + td2
-            if t > L:
-                return True  # qb's voxel was the last one visited
+        E.counters[0] += 1
+        p0, p1, p2 = qa[0] + t * u0, qa[1] + t * u1, qa[2] + t * u2
+        inside, lo, hi = df_bounds(p0, p1, p2, E)
+        if not inside:
+            return False
+        g = 0.999999 * (lo - R)
+        if t + g >= L:
+            return True  # the rest of the edge, qb included, lies in the certified ball
+        if g > 0.5 * res:
+            t += g
+            continue
+        t2 = min(L, t + res)
+        if capsule_hits(p0, p1, p2, qa[0] + t2 * u0, qa[1] + t2 * u1, qa[2] + t2 * u2, R, E):
+            return False
+        if t2 >= L:
+            return True
+        t = t2
 
 
 @njit(cache=True)
-def _dda_axis(p, ur, o, res, idx, t):
-    """(distance along the edge to the next voxel border on this axis, distance between borders, index step)."""
-    if ur > 0.0:
-        return t + (o + (idx + 1) * res - p) / ur, res / ur, 1
-    if ur < 0.0:
-        return t + (o + idx * res - p) / ur, -res / ur, -1
-    return 1e300, 1e300, 0
-
-
-@njit(cache=True)
-def edge_ok(qa, qb, M, E, F, P, C, spacing):
-    """The planners' edge test: inlined point-robot path, else :func:`edge_valid` (timed in ``E[5][1]``)."""
+def edge_ok(qa, qb, M, E, F, P, C, tol):
+    """The planners' edge test: inlined point-robot path, else :func:`edge_valid` (timed in
+    ``E.counters[1]``)."""
     t0 = _cycles()
-    if M[14][0] == 0.0:
-        ok = _edge_point(qa, qb, E, M[8][0], spacing)
+    if M.info[0] == 0.0:
+        ok = _edge_point(qa, qb, E, M.srad[0], tol)
     else:
-        ok = edge_valid(qa, qb, M, E, F, P, C, spacing)
-    E[5][1] += _cycles() - t0
+        ok = edge_valid(qa, qb, M, E, F, P, C, tol)
+    E.counters[1] += _cycles() - t0
     return ok
 
 
 @njit(cache=True)
 def valid_batch(Q, M, E):
     """(k, dof) configurations -> (k,) bool."""
-    n = M[0].shape[0]
+    n = M.A.shape[0]
     F = np.empty((n + 2, 4, 4))
     P = np.empty((n + 2, 4, 4))
-    C = np.empty((M[7].shape[0], 3))
+    C = np.empty((M.sph.shape[0], 3))
     out = np.empty(Q.shape[0], np.bool_)
     q = np.empty(Q.shape[1])
     for i in range(Q.shape[0]):
@@ -549,7 +639,7 @@ def valid_batch(Q, M, E):
 @njit(cache=True)
 def fk_batch(Q, M):
     """(k, n) -> (k, n+2, 4, 4): every frame (base, joints, TCP) of every configuration."""
-    n = M[0].shape[0]
+    n = M.A.shape[0]
     out = np.empty((Q.shape[0], n + 2, 4, 4))
     P = np.empty((n + 2, 4, 4))
     for i in range(Q.shape[0]):

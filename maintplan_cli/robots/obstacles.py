@@ -5,7 +5,7 @@
 :mod:`maintplan_cli.pathplan.moveit`, or a scene file's boxes, cylinders, spheres and meshes)
 and ``pack()`` gives the tuple the compiled kernels read (:mod:`.kernels_primitives`): one row per
 primitive, mesh triangles with a bounding-volume hierarchy. A voxel map is one more, optional,
-obstacle source: ``pack(use_map=True)`` makes the validity kernels also run the two-stage voxel
+obstacle source: ``pack(use_map=True)`` makes the validity kernels also run the exact voxel
 check on the map passed with them.
 
 ``ObstacleChecker(robot, obstacles, pmap=None)`` is the batched API: ``.check(Q) -> (n,) bool``,
@@ -148,14 +148,14 @@ class Obstacles:
 
 def robot_groups(M) -> tuple:
     """The robot half of the checker tuple (entries 4-10 of :mod:`.kernels_primitives`' ``Ob``):
-    spheres grouped by their link column, the self-collision pairs ``M[9]`` ordered by link pair."""
-    link = M[7][:, 6].astype(np.int64)
+    spheres grouped by their link column, the self-collision pairs ``M.pairs`` ordered by link pair."""
+    link = M.sph[:, 6].astype(np.int64)
     m = len(link)
     gidx = np.argsort(link, kind="stable").astype(np.int64)
     ids, counts = np.unique(link, return_counts=True)
     gstart = np.concatenate(([0], np.cumsum(counts))).astype(np.int64)
     gof = np.searchsorted(ids, link)
-    pairs = np.asarray(M[9], np.int64).reshape(-1, 2)
+    pairs = np.asarray(M.pairs, np.int64).reshape(-1, 2)
     ga, gb = gof[pairs[:, 0]], gof[pairs[:, 1]]
     lo, hi = np.minimum(ga, gb), np.maximum(ga, gb)
     order = np.lexsort((hi, lo))
@@ -170,17 +170,20 @@ def robot_groups(M) -> tuple:
     return (gidx, gstart, gpair, gpst, sp, np.zeros((len(ids), 6)), np.zeros(m))
 
 
-def empty_env() -> tuple:
-    """An env tuple with no voxel map (the kernels' signature needs one; nothing reads it)."""
+def empty_env():
+    """An EnvGrid with no voxel map (the kernels' signature needs one; nothing reads it)."""
+    from maintplan_cli.robots.pack import EnvGrid
+
     z = np.zeros((1, 1, 1), np.float32)
-    return (z, np.zeros((1, 1, 1), np.uint8), np.zeros(3), np.array([1.0]), z.copy(), np.zeros(4, np.int64))
+    return EnvGrid(z, np.zeros((1, 1, 1), np.uint8), np.zeros(3), np.array([1.0]), z.copy(), np.zeros(4, np.int64),
+                   np.zeros(1))
 
 
 class ObstacleChecker:
     """Batched validity of arm configurations against exact obstacles (and an optional voxel map).
 
     ``margin``: the clearance a sphere must keep, m. ``pmap``: a PlanningMap whose voxels are
-    obstacles too (camera data), checked by the two-stage voxel rule."""
+    obstacles too (camera data), checked by the exact voxel rule."""
 
     def __init__(self, robot, obstacles: Obstacles, pmap=None, *, margin: float = 0.0, self_collision: bool = True):
         from maintplan_cli.robots.pack import JOINT, env_tuple, robot_model
@@ -192,10 +195,10 @@ class ObstacleChecker:
         self.robot, self.obstacles, self.map = robot, obstacles, pmap
         self.M = robot_model(robot, JOINT, self_collision=self_collision)
         self.Ob = obstacles.pack(margin=margin, use_map=pmap is not None) + robot_groups(self.M)
-        self.E = env_tuple(pmap) if pmap is not None else empty_env()
-        n = self.M[0].shape[0]
+        self.E = env_tuple(pmap, margin) if pmap is not None else empty_env()
+        n = self.M.A.shape[0]
         self._F, self._P = np.empty((n + 2, 4, 4)), np.empty((n + 2, 4, 4))
-        self._C, self._L = np.empty((self.M[7].shape[0], 3)), np.empty(self.M[7].shape[0])
+        self._C, self._L = np.empty((self.M.sph.shape[0], 3)), np.empty(self.M.sph.shape[0])
         self.spacing = 0.001  # eps of the motion check: no sphere passes within it of an obstacle unchecked
 
     def check(self, qs) -> np.ndarray:

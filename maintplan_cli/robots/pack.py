@@ -1,15 +1,55 @@
-"""Pack a Robot and a PlanningMap into the array tuples the compiled kernels read.
+"""Pack a Robot and a PlanningMap into the named records the compiled kernels read.
 
-All arrays are C-contiguous float64 / int64 (float32 / uint8 for the grids), so every
-robot and map shares one compiled specialisation of each kernel.
+``RobotModel`` and ``EnvGrid`` are NamedTuples of arrays (numba passes them by field, the
+kernels read ``M.srad``, ``E.occ``). All arrays are C-contiguous float64 / int64 (float32 /
+uint8 for the grids), so every robot and map shares one compiled specialisation of each
+kernel.
 """
 
 from __future__ import annotations
+
+from typing import NamedTuple
 
 import numpy as np
 
 #: planning modes of the kernels
 from maintplan_cli.codes import CARTESIAN, JOINT, POINT  # noqa: F401 (re-exported; codes.py holds every mode and stop code)
+
+
+class RobotModel(NamedTuple):
+    """A robot as the kernels see it (n joints, m body spheres)."""
+
+    A: np.ndarray  # (n, 4, 4) fixed transform before joint i        (T_i = A_i J(q_i) B_i)
+    B: np.ndarray  # (n, 4, 4) fixed transform after joint i
+    axis: np.ndarray  # (n, 3) unit joint axis in the frame after A_i
+    jtype: np.ndarray  # (n,) int64: 0 revolute, 1 prismatic
+    base: np.ndarray  # (4, 4) robot base in the world
+    tool: np.ndarray  # (4, 4) TCP in the flange frame (tool + held part)
+    lim: np.ndarray  # (n, 2) joint limits
+    sph: np.ndarray  # (m, 7) [kind, frame, t, x, y, z, link]; kind 0 a point in the frame,
+    #                  1 at t on the segment origin(frame-1) -> origin(frame)
+    srad: np.ndarray  # (m,) sphere radii, m
+    pairs: np.ndarray  # (p, 2) int64 sphere pairs checked for self-collision
+    info: np.ndarray  # (8,) [mode, ik_iters, ik_tol, ik_lambda, orient, all A_i = I, 0, 0]; mode 0 point
+    #                  robot, 1 arm joint space, 2 arm Cartesian (TCP planning with IK)
+    w: np.ndarray  # (n,) lever arm of joint j: a bound of |dp| / |dq_j| for any robot point, m
+    target: np.ndarray  # (4, 4) TCP orientation held in Cartesian arm planning
+    W: np.ndarray  # (m, n) per-sphere lever arms: a bound of |dc_k| / |dq_j| (0 if j does not move k)
+    zcut: np.ndarray  # (m,) allowed collision with the mounting surface: sphere k ignores occupied
+    #                  voxels whose top face is at or below zcut[k] (NO_CUT: none)
+
+
+class EnvGrid(NamedTuple):
+    """A voxel map as the kernels see it."""
+
+    clear: np.ndarray  # (nx, ny, nz) float32: edt_m - 0.5 res (edt between voxel centres)
+    occ: np.ndarray  # (nx, ny, nz) uint8: 1 occupied (unknown included under --unknown occupied)
+    origin: np.ndarray  # (3,) m
+    res: np.ndarray  # (1,) voxel edge, m
+    step: np.ndarray  # (nx, ny, nz) float32: the local ASD stepsize, m
+    counters: np.ndarray  # (4,) int64: [state checks, ...]
+    margin: np.ndarray  # (1,) --clearance, m: a body is free iff its distance exceeds it
+
 
 
 def _f(a, shape=None) -> np.ndarray:
@@ -43,25 +83,21 @@ def self_collision_pairs(robot) -> np.ndarray:
 
 
 def robot_model(robot, mode: int = JOINT, *, target=None, orient: bool = False, ik_iters: int = 60,
-                ik_tol: float = 1e-4, ik_lambda: float = 0.05, pairs=None, self_collision: bool = True, stage2: bool = True) -> tuple:
-    """The model tuple ``M`` of :mod:`kernels_robot` (see its docstring for the layout).
-
-    ``stage2=False`` drops the boxes: a sphere that fails stage 1 is a collision (the
-    pure sphere rule of ../shared/data/scenes/README.md).
-    """
+                ik_tol: float = 1e-4, ik_lambda: float = 0.05, pairs=None, self_collision: bool = True) -> RobotModel:
+    """The kernels' :class:`RobotModel` of a robot in a planning mode."""
     if robot.is_point:
         mode = POINT
     if pairs is None:
         pairs = self_collision_pairs(robot) if self_collision else np.zeros((0, 2), np.int64)
     info = np.zeros(8)
     info[:5] = [mode, ik_iters, ik_tol, ik_lambda, 1.0 if orient else 0.0]
-    S = _static_arrays(robot, stage2)
-    info[5] = S[15]  # standard DH: skip A_i
-    return (*S[:9], np.ascontiguousarray(pairs, dtype=np.int64).reshape(-1, 2), *S[9:13], info, S[13],
-            _f(np.eye(4) if target is None else target, (4, 4)), S[14])
+    S = _static_arrays(robot)
+    info[5] = S[12]  # standard DH: skip A_i
+    return RobotModel(*S[:9], np.ascontiguousarray(pairs, dtype=np.int64).reshape(-1, 2), info, S[9],
+                      _f(np.eye(4) if target is None else target, (4, 4)), S[10], S[11])
 
 
-def _static_arrays(robot, stage2: bool) -> tuple:
+def _static_arrays(robot) -> tuple:
     """The arrays of ``M`` that depend on the robot only, memoised on the robot.
 
     Planning calls ``robot_model`` for every IK and validity query (hundreds per
@@ -69,8 +105,8 @@ def _static_arrays(robot, stage2: bool) -> tuple:
     the identity of the robot's arrays, so ``attach`` (a new robot) or replacing an
     array invalidates it."""
     fields = (robot.A, robot.B, robot.axis, robot.jtype, robot.base, robot.tool, robot.limits, robot.spheres,
-              robot.sphere_r, robot.box_pose, robot.box_half, robot.box_frame, robot.box_link)
-    key = (bool(stage2), *(id(a) for a in fields))
+              robot.sphere_r)
+    key = tuple(id(a) for a in fields)
     memo = robot.__dict__.setdefault("_static_memo", {})
     if key in memo:
         return memo[key]
@@ -85,15 +121,12 @@ def _static_arrays(robot, stage2: bool) -> tuple:
         _f(robot.limits, (n, 2)),
         _f(robot.spheres, (-1, 7)),
         _f(robot.sphere_r, (-1,)),
-        _f(robot.box_pose, (-1, 4, 4)),
-        _f(robot.box_half, (-1, 3)),
-        np.ascontiguousarray(robot.box_frame, dtype=np.int64).reshape(-1),
-        np.ascontiguousarray(robot.link_box if stage2 else -np.ones(n + 2), dtype=np.int64),
         _f(robot.lever_arms(), (-1,)),
         _f(sphere_levers(robot), (len(robot.sphere_r), max(n, 1)) if n else (len(robot.sphere_r), 1)),
+        _f(mount_cuts(robot), (-1,)),
         1.0 if n and np.allclose(robot.A, np.eye(4)) else 0.0,
     )
-    memo.clear()  # stale keys (replaced arrays) go; both stage2 variants are rebuilt on demand
+    memo.clear()  # stale keys (replaced arrays) go
     memo[key] = S
     return S
 
@@ -123,7 +156,25 @@ def sphere_levers(robot) -> np.ndarray:
     return W
 
 
-def env_tuple(pmap) -> tuple:
-    """The env tuple ``E``: clearance, occupancy, origin, resolution, local step."""
-    return (pmap.clear, pmap.occ_u8, _f(pmap.origin, (3,)), np.array([pmap.resolution], np.float64),
-            np.ascontiguousarray(pmap.step, dtype=np.float32), np.zeros(4, np.int64))
+def mount_cuts(robot) -> np.ndarray:
+    """(m,) the allowed collision of the bodies the mount carries with the surface the robot
+    stands on: spheres of the links the first joint alone moves (and of the base) ignore
+    occupied voxels whose top face is at or below the base origin's height plus
+    ``robot.mount_clearance`` (NO_CUT for every other sphere)."""
+    from maintplan_cli.robots.kernels_robot import NO_CUT
+
+    m = len(robot.sphere_r)
+    out = np.full(m, NO_CUT)
+    if robot.is_point or not robot.mount_links:
+        return out
+    link = robot.spheres[:, 6].astype(int)
+    cut = float(robot.base[2, 3]) + float(robot.mount_clearance)
+    out[np.isin(link, list(robot.mount_links))] = cut
+    return out
+
+
+def env_tuple(pmap, clearance: float = 0.0) -> EnvGrid:
+    """The kernels' :class:`EnvGrid` of a map; ``clearance`` the margin (m, >= 0)."""
+    return EnvGrid(pmap.clear, pmap.occ_u8, _f(pmap.origin, (3,)), np.array([pmap.resolution], np.float64),
+                   np.ascontiguousarray(pmap.step, dtype=np.float32), np.zeros(4, np.int64),
+                   np.array([float(clearance)], np.float64))

@@ -42,9 +42,12 @@ def trans(x: float = 0.0, y: float = 0.0, z: float = 0.0) -> np.ndarray:
 class Robot:
     """A point robot (``dof == 0`` chain, ``radius``) or a serial chain.
 
-    Spheres: rows ``[kind, frame, t, x, y, z, link]`` with radii ``sphere_r`` (see
-    :mod:`kernels_robot`); boxes: ``box_pose`` (b, 4, 4) in frame ``box_frame`` with
-    half extents ``box_half``; ``link_box[link]`` is the box of a link or -1.
+    Collision bodies: spheres, rows ``[kind, frame, t, x, y, z, link]`` with radii
+    ``sphere_r`` (see :class:`maintplan_cli.robots.pack.RobotModel`); link 0 is the base,
+    1..n the moving links, n+1 the tool, n+2 a held part. ``link_names[link]`` names them
+    (URDF link names, or the published ones of the built-in arms). ``mount_links``: the
+    links the mount carries (allowed to touch the surface the base stands on, up to
+    ``mount_clearance`` m above the base origin).
     """
 
     name: str
@@ -57,11 +60,10 @@ class Robot:
     tool: np.ndarray = field(default_factory=lambda: np.eye(4))
     spheres: np.ndarray = field(default_factory=lambda: np.zeros((0, 7)))
     sphere_r: np.ndarray = field(default_factory=lambda: np.zeros(0))
-    box_pose: np.ndarray = field(default_factory=lambda: np.zeros((0, 4, 4)))
-    box_half: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
-    box_frame: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))
-    box_link: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))
     joint_names: list[str] = field(default_factory=list)
+    link_names: list[str] = field(default_factory=list)
+    mount_links: tuple = (1,)
+    mount_clearance: float = 0.0
     radius: float = 0.0
     max_velocity: np.ndarray | None = None
     max_acceleration: np.ndarray | None = None
@@ -76,12 +78,19 @@ class Robot:
     def dof(self) -> int:
         return 3 if self.is_point else self.A.shape[0]
 
-    @property
-    def link_box(self) -> np.ndarray:
-        lb = -np.ones(self.A.shape[0] + 2, np.int64)
-        for b, link in enumerate(self.box_link):
-            lb[int(link)] = b
-        return lb
+    def link_label(self, k: int) -> str:
+        """Words for body sphere k's link: ``link wrist_3_link``, ``the tool``, ``the held part``."""
+        if self.is_point:
+            return "the robot"
+        link = int(self.spheres[k, 6])
+        n = self.A.shape[0]
+        if link == n + 1:
+            return "the tool"
+        if link == n + 2:
+            return "the held part"
+        if link < len(self.link_names) and self.link_names[link]:
+            return f"link {self.link_names[link]}"
+        return f"link {link}"
 
     def lever_arms(self) -> np.ndarray:
         """w_j >= |dp| / |dq_j| for every robot point (sphere centre or TCP), m."""
@@ -92,8 +101,6 @@ class Robot:
         extra = np.linalg.norm(self.tool[:3, 3])
         if len(self.spheres):
             extra = max(extra, float(np.max(np.linalg.norm(self.spheres[:, 3:6], axis=1))))
-        if len(self.box_pose):
-            extra = max(extra, float(np.max(np.linalg.norm(self.box_pose[:, :3, 3], axis=1) + np.linalg.norm(self.box_half, axis=1))))
         w = np.array([seg[i + 1 :].sum() + np.linalg.norm(self.B[i][:3, 3]) + extra for i in range(n)])
         return np.maximum(w, 1e-3)
 
@@ -167,7 +174,7 @@ class Robot:
             rows.append([0, n, 0, *p, n + 1])
             radii.append(radius)
         if part_radius:
-            rows.append([0, n, 0, *T[:3, 3], n + 1])
+            rows.append([0, n, 0, *T[:3, 3], n + 2])
             radii.append(part_radius)
         r = replace(self, tool=self.tool @ T, spheres=np.array(rows, float), sphere_r=np.array(radii, float))
         r.self_pairs = None

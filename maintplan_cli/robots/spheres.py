@@ -117,9 +117,7 @@ def sphere_model(robot, urdf: str | Path, srdf: str | Path | None = None, pad: d
         if pair in adjacent or pair in disabled:
             continue
         keep.append((a, b))
-    r = replace(robot, spheres=np.array(rows, float), sphere_r=np.array(rad, float),
-                box_pose=np.zeros((0, 4, 4)), box_half=np.zeros((0, 3)), box_frame=np.zeros(0, np.int64),
-                box_link=np.zeros(0, np.int64))
+    r = replace(robot, spheres=np.array(rows, float), sphere_r=np.array(rad, float))
     r.self_pairs = np.array(keep, np.int64).reshape(-1, 2)
     r.sphere_links = owner
     return r

@@ -242,17 +242,17 @@ def load_urdf(path: str | Path, tip: str | None = None, *, geometry: bool = True
     if n == 0:
         raise InputError(f"{p}: the chain to {tip!r} has no movable joint")
     r = Robot(name=p.stem, A=np.array(A), B=np.tile(np.eye(4), (n, 1, 1)), axis=np.array(axes),
-              jtype=np.array(jt, np.int64), limits=np.array(lim), tool=acc, joint_names=names)
+              jtype=np.array(jt, np.int64), limits=np.array(lim), tool=acc, joint_names=names,
+              link_names=[chain[0].parent if chain else "base", *child_links, tip])
     if geometry:
         _geometry(r, [links[c] for c in child_links], p.parent)
     return r
 
 
 def _geometry(r: Robot, links, urdf_dir: Path) -> None:
-
     n = r.A.shape[0]
     F = r.frames(np.clip(np.zeros(n), r.limits[:, 0], r.limits[:, 1]))[0]
-    rows, rad, bpose, bhalf, bframe, blink = [], [], [], [], [], []
+    rows, rad = [], []
     for i, link in enumerate(links, start=1):
         P = _link_points(link, urdf_dir)
         if P is None:  # spheres of 5 cm along the segment to the next joint
@@ -262,15 +262,8 @@ def _geometry(r: Robot, links, urdf_dir: Path) -> None:
                 rows.append([1, i, t, 0, 0, 0, i])
                 rad.append(0.05)
             continue
-        C, R, T, h = _fit(P)
+        C, R, _T, _h = _fit(P)
         for pnt, radius in zip(C, R):
             rows.append([0, i, 0, *pnt, i])
             rad.append(float(radius))
-        bpose.append(T)
-        bhalf.append(h)
-        bframe.append(i)
-        blink.append(i)
     r.spheres, r.sphere_r = np.array(rows, float).reshape(-1, 7), np.array(rad, float)
-    r.box_pose = np.array(bpose).reshape(-1, 4, 4)
-    r.box_half = np.array(bhalf, float).reshape(-1, 3)
-    r.box_frame, r.box_link = np.array(bframe, np.int64), np.array(blink, np.int64)

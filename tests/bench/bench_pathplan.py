@@ -24,7 +24,7 @@ def _ours(pm, robot, start, goal, planner, step, runs, **kw):
     ts, ok, res = [], 0, None
     for k in range(runs):
         try:
-            res = plan_path(pm, robot, start, goal, PlanOptions(planner=planner, step=step, stage2=False,
+            res = plan_path(pm, robot, start, goal, PlanOptions(planner=planner, step=step,
                                                                 self_collision=False, **kw), np.random.default_rng(k))
             ts.append(res.metrics["t_p"])
             ok += 1
@@ -237,7 +237,7 @@ def run(quick: bool = False) -> dict:
 
     for name, (pm, meta) in maps.items():
         res = run_benchmark(pm, robot, meta["start"], meta["goal"], runs_search=3 if quick else 5,
-                            runs_sampling=10 if quick else 30, time_limit=1.0, stage2=False, self_collision=False)
+                            runs_sampling=10 if quick else 30, time_limit=1.0, self_collision=False)
         print("\n" + format_table(res, f"{name}: paper layout (Tables II/III)"))
         (OUT / f"pathplan_{name}.json").write_text(json.dumps(to_json(res), indent=1) + "\n")
         (OUT / f"pathplan_{name}.log").write_text(ompl_log(res, f"maintplan_{name}", 1.0))

@@ -6,7 +6,6 @@ import json
 from pathlib import Path
 
 import numpy as np
-from scipy import ndimage
 
 RES = 0.02
 ORIGIN = np.array([0.0, 0.0, 0.0])
@@ -58,17 +57,11 @@ def write_problem(tmp: Path, hole: bool = True, name: str = "wall") -> Path:
     return p
 
 
-def independent_point_check(points, occ, origin, res, radius) -> bool:
-    """The README's rule on the polyline sampled every half voxel, from scratch (scipy EDT)."""
-    edt = ndimage.distance_transform_edt(occ == 0) * res
-    P = np.asarray(points, float)
-    samples = [P[:1]]
-    for a, b in zip(P[:-1], P[1:]):
-        k = max(int(np.ceil(np.linalg.norm(b - a) / (0.5 * res))), 1)
-        samples.append(a + np.linspace(0, 1, k + 1)[1:, None] * (b - a))
-    S = np.concatenate(samples)
-    idx = np.floor((S - origin) / res).astype(int)
-    inside = np.all((idx >= 0) & (idx < np.asarray(occ.shape)), axis=1)
-    if not inside.all():
-        return False
-    return bool(np.all(edt[idx[:, 0], idx[:, 1], idx[:, 2]] - 0.5 * res > radius))
+def independent_point_check(points, occ, origin, res, radius, margin: float = 0.0) -> bool:
+    """The exact rule of ../shared/data/scenes/README.md on the polyline densely sampled
+    (every 1 mm), from scratch: brute-force distances to the occupied voxels' boxes
+    (tests.robots.reference, which shares no code with the planner)."""
+    from tests.robots.reference import VoxelBoxes, densify
+
+    S = densify(np.asarray(points, float), 0.001)
+    return bool(VoxelBoxes(occ, origin, res).clearance(S).min() > radius + margin)

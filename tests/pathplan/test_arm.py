@@ -40,8 +40,11 @@ def test_cartesian_arm_nodes_are_ik_solutions(scene, planner):
 def test_joint_space_arm(scene):
     pm, r = scene
     down = np.diag([1.0, -1.0, -1.0])
+    from maintplan_cli.pathplan.planner import resolve_state
+
     qa = r.ik(np.r_[np.c_[down, [0.35, -0.3, 0.3]], [[0, 0, 0, 1]]])
-    qb = r.ik(np.r_[np.c_[down, [0.35, 0.3, 0.3]], [[0, 0, 0, 1]]], qa)
+    # the goal's collision-free IK branch nearest to the start's
+    qb = resolve_state(r, pm, [0.35, 0.3, 0.3, 1.0, 0.0, 0.0, 0.0], "goal", q_hint=qa, branches=True)[1]
     res = plan_path(pm, r, qa, qb, PlanOptions(planner="birrt", space="joint"), np.random.default_rng(0))
     np.testing.assert_allclose(res.smoothed_q[[0, -1]], [qa, qb])
     assert CollisionChecker(pm, r).check_motion(res.smoothed_q)
@@ -113,14 +116,14 @@ def test_ik_branch_test_accepts_wrist_motion_rejects_flips():
     T[:3, 3] = [0.428, -0.012, 0.25]
     qa = r.ik(T)
     M = robot_model(r, CARTESIAN, target=T)
-    n = M[0].shape[0]
+    n = M.A.shape[0]
     F, P = np.empty((n + 2, 4, 4)), np.empty((n + 2, 4, 4))
     Tb = T.copy()
     Tb[0, 3] += 0.01
     qb = r.ik(Tb, qa, orientation=False)
     xa, xb = T[:3, 3].copy(), Tb[:3, 3].copy()
     assert not _jumped(qa, qb, xa, xb, M, F, P, 0.01)
-    assert motion_bound(qa, qb, M) > 0.041  # the old bound, 4 x 1 cm + 1 mm, rejected it
+    assert motion_bound(qa, qb, M) > 0.025  # a lever-arm bound: several times the TCP's 1 cm
     seed = qa.copy()
     seed[1:3] = [-0.5, -1.8]  # another elbow branch
     qf = r.ik(T, seed)

@@ -10,7 +10,7 @@ from tests.pathplan.helpers import ROOM_GOAL, ROOM_START, room_map
 
 def test_benchmark_layout_json_and_log():
     res = run_benchmark(room_map(), load_robot("sphere:0.03"), ROOM_START, ROOM_GOAL, planners=("astar", "birrt"),
-                        runs_search=2, runs_sampling=3, stage2=False, self_collision=False)
+                        runs_search=2, runs_sampling=3, self_collision=False)
     assert set(res) == {(p, s) for p in ("astar", "birrt") for s in ("min", "adaptive", "max")}
     js = to_json(res)
     for key, r in js.items():

@@ -109,7 +109,7 @@ def test_reference_problems_birrt(shared_data, name):
 
     pm, meta = load_reference_problem(shared_data / "scenes" / f"{name}_1cm.json")
     res = plan_path(pm, load_robot("sphere:0.03"), meta["start"], meta["goal"],
-                    PlanOptions(planner="birrt", stage2=False), np.random.default_rng(0))
+                    PlanOptions(planner="birrt"), np.random.default_rng(0))
     for path in (res.raw, res.smoothed):
         assert np.linalg.norm(path[0] - meta["start"]) <= 0.005 and np.linalg.norm(path[-1] - meta["goal"]) <= 0.005
         assert independent_point_check(path, pm.occupied, pm.origin, pm.resolution, 0.03)
@@ -124,11 +124,11 @@ def test_reference_ur5_joint_space(shared_data):
     pm, meta = load_reference_problem(shared_data / "scenes" / "bin_1cm_ur5_problem.json")
     r = robot_from_reference(meta)
     pr = meta["problem"]
-    res = plan_path(pm, r, pr["q_start"], pr["q_goal"], PlanOptions(planner="birrt", space="joint", stage2=False,
+    res = plan_path(pm, r, pr["q_start"], pr["q_goal"], PlanOptions(planner="birrt", space="joint",
                                                                     self_collision=False), np.random.default_rng(0))
     np.testing.assert_allclose(res.raw_q[0], pr["q_start"])
     np.testing.assert_allclose(res.smoothed_q[-1], pr["q_goal"])
-    cc = CollisionChecker(pm, r, stage2=False, self_collision=False)
+    cc = CollisionChecker(pm, r, self_collision=False)
     assert cc.check_motion(res.raw_q) and cc.check_motion(res.smoothed_q)
     assert np.linalg.norm(res.smoothed[-1] - r.fk(np.array(pr["q_goal"]))[0, :3, 3]) <= 0.005
 
@@ -149,20 +149,20 @@ def test_reference_ur5_cartesian_search_changes_ik_branch_first(shared_data, pla
     pm, meta = load_reference_problem(shared_data / "scenes" / "bin_1cm_ur5_problem.json")
     r, pr = robot_from_reference(meta), meta["problem"]
     qs, qg = np.array(pr["q_start"]), np.array(pr["q_goal"])
-    o = PlanOptions(planner=planner, stage2=False, self_collision=False, time_limit=5.0)
+    o = PlanOptions(planner=planner, self_collision=False, time_limit=5.0)
     res = plan_path(pm, r, qs, qg, o, np.random.default_rng(0))
     np.testing.assert_allclose(res.raw_q[0], qs)
     np.testing.assert_allclose(res.raw_q[-1], qg)
     assert np.sign(res.raw_q[1, 4]) == np.sign(qg[4]) != np.sign(qs[4])  # the wrist's branch, at the start
     np.testing.assert_allclose(res.raw[1], res.raw[0], atol=1e-4)  # ... where the TCP stands
-    cc = CollisionChecker(pm, r, stage2=False, self_collision=False)
+    cc = CollisionChecker(pm, r, self_collision=False)
     assert cc.check_motion(res.raw_q) and cc.check_motion(res.smoothed_q)
     if planner != "greedy":
         return
     # no change of branch allowed (every joint motion refused): the search fails and says why
     monkeypatch.setattr(CollisionChecker, "check_motion", lambda self, qs, spacing=None: False)
     with pytest.raises(NoSolution, match="in the start's IK branch the arm collides at the goal"):
-        plan_path(pm, r, qs, qg, PlanOptions(planner=planner, stage2=False, self_collision=False, time_limit=0.3))
+        plan_path(pm, r, qs, qg, PlanOptions(planner=planner, self_collision=False, time_limit=0.3))
 
 
 def test_tcp_goal_takes_a_free_ik_branch(shared_data):
@@ -176,8 +176,8 @@ def test_tcp_goal_takes_a_free_ik_branch(shared_data):
     r, pr = robot_from_reference(meta), meta["problem"]
     qs = np.array(pr["q_start"])
     xg = r.fk(np.array(pr["q_goal"]))[0, :3, 3]
-    o = PlanOptions(planner="astar", stage2=False, self_collision=False)
-    with pytest.raises(InputError, match="--goal .* is in collision"):
+    o = PlanOptions(planner="astar", self_collision=False)
+    with pytest.raises(InputError, match="--goal .* is not collision-free: link .* mm inside occupied voxels near"):
         resolve_state(r, pm, xg, "goal", q_hint=qs, options=o)
     x, q = resolve_state(r, pm, xg, "goal", q_hint=qs, options=o, branches=True)
     np.testing.assert_allclose(x, xg, atol=2e-4)

@@ -84,7 +84,7 @@ def test_benchmark_log_counts_runs_per_planner(tmp_path):
     from tests.pathplan.helpers import ROOM_GOAL, ROOM_START, room_map
 
     res = run_benchmark(room_map(), load_robot("sphere:0.03"), ROOM_START, ROOM_GOAL, planners=("astar", "birrt"),
-                        runs_search=2, runs_sampling=3, stage2=False, self_collision=False, time_limit=2.0)
+                        runs_search=2, runs_sampling=3, self_collision=False, time_limit=2.0)
     log = tmp_path / "bench.log"
     log.write_text(ompl_log(res, "room", 2.0, seed=0))
     con = database(log, tmp_path)

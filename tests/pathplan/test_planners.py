@@ -141,7 +141,7 @@ def test_search_planners_say_why_they_stopped(planner):
 
 def test_bad_ends_name_start_goal_and_clearance(pmap):
     robot = load_robot("sphere:0.03")
-    with pytest.raises(InputError, match=r"--start .* in collision: clearance"):
+    with pytest.raises(InputError, match=r"--start .* is not collision-free: the robot is [0-9.]+ mm inside occupied voxels near \("):
         plan_path(pmap, robot, [0.4, 0.1, 0.1], GOAL)
     with pytest.raises(InputError, match=r"--goal .* outside the map"):
         plan_path(pmap, robot, START, [2.0, 0.3, 0.3])

@@ -85,8 +85,8 @@ def test_urdf_ur5_matches_dh_up_to_the_base_turn():
     d = load_robot("ur5")
     Q = np.random.default_rng(2).uniform(-2, 2, (5, 6))
     # ROS's UR description turns base_link by pi about z relative to the DH base
-    np.testing.assert_allclose(u.fk(Q)[:, :3, 3], (rot_z(np.pi)[:3, :3] @ d.fk(Q)[:, :3, 3].T).T, atol=1e-4)
-    assert len(u.spheres) > 6 and len(u.box_half) == 6
+    np.testing.assert_allclose(u.fk(Q)[:, :3, 3], (rot_z(np.pi)[:3, :3] @ d.fk(Q)[:, :3, 3].T).T, atol=1e-6, rtol=0)
+    assert len(u.spheres) > 6 and len(np.unique(u.spheres[:, 6])) == 6
 
 
 _JOINT = "<robot name='x'>\n<link name='a'/>\n<link name='b'/>\n<joint name='j' type='{t}'>\n<parent link='a'/>\n" \
@@ -136,7 +136,7 @@ def test_urdf_link_spheres_and_box_contain_its_collision_geometry(name):
         fitted += 1
     assert fitted >= 6
     r = load_robot(str(path))
-    assert len(r.box_half) >= 6 and len(r.spheres) >= len(r.box_half)
+    assert len(np.unique(r.spheres[:, 6])) >= 6
 
 
 def test_urdf_primitives_become_polyhedra_that_contain_them():
