@@ -22,7 +22,7 @@ def test_seven_joint_goal_in_collision_is_a_clean_error():
     pm = build_map(occ, [-1.0, -1.0, -0.1], 0.02, s_max=0.16, rho_limit=0.02, max_depth=3)
     robot = load_robot("panda")
     q = np.array([0.0, 1.5, 0.0, -0.2, 0.0, 1.5, 0.0])  # reaching down into the floor
-    with pytest.raises(InputError, match="--goal .* is in collision"):
+    with pytest.raises(InputError, match="--goal .* is not collision-free: link panda_link"):
         resolve_state(robot, pm, q, "goal", q_hint=robot.home(), branches=True)
 
 

@@ -36,10 +36,10 @@ def _box(g, a, b):
 def test_hint_names_unknown_voxels_only_when_they_are_the_cause(half_known_map):
     robot = load_robot("sphere:0.01")
     pm = load_map(half_known_map)
-    with pytest.raises(InputError, match=r"in collision.*voxels in the way are unknown \(50% of the map is\).*"
+    with pytest.raises(InputError, match=r"not collision-free.*voxels in the way are unknown \(50% of the map is\).*"
                                          r"--unknown free"):
         resolve_state(robot, pm, [0.3, 0.1, 0.1], "start")
-    with pytest.raises(InputError, match="in collision") as e:  # a known obstacle: no hint
+    with pytest.raises(InputError, match="not collision-free") as e:  # a known obstacle: no hint
         resolve_state(robot, pm, [0.05, 0.1, 0.1], "start")
     assert "unknown" not in str(e.value)
     free = load_map(half_known_map, unknown="free")
