@@ -165,6 +165,7 @@ def sphere_centres(M, F, C):
 SQ3H = 0.8660254037844386  # half the diagonal of a unit cube
 NO_CUT = -1e300  # zcut of a body with no allowed-collision surface
 _EPS = 1e-7  # float32 rounding of the distance field (m), taken against the body
+TIE = 1e-9  # exact distances within this of the threshold count as touching (float rounding), m
 
 
 @njit(cache=True, inline="always")
@@ -271,7 +272,8 @@ def sphere_free(x, y, z, R, E, zcut, bounded):
         return True
     if hi <= R and zcut <= NO_CUT:
         return False
-    return near_min_d2(x, y, z, R, E, zcut, True) > R * R
+    Rt = R + TIE
+    return near_min_d2(x, y, z, Rt, E, zcut, True) > Rt * Rt
 
 
 @njit(cache=True)
@@ -285,7 +287,7 @@ def sphere_gap(x, y, z, R, want, E, zcut):
     if hi <= R and zcut <= NO_CUT:
         return hi - R
     d = np.sqrt(min(near_min_d2(x, y, z, R + want, E, zcut, False), (R + want) ** 2))
-    return d - R
+    return d - R - TIE
 
 
 @njit(cache=True)
@@ -369,7 +371,7 @@ def capsule_hits(a0, a1, a2, b0, b1, b2, R, E):
     k0 = max(_cell(min(a2, b2) - R, origin[2], res), 0)
     k1 = min(_cell(max(a2, b2) + R, origin[2], res), occ.shape[2] - 1)
     d0, d1, d2 = b0 - a0, b1 - a1, b2 - a2
-    RR = R * R
+    RR = (R + TIE) * (R + TIE)
     for i in range(i0, i1 + 1):
         lo0 = origin[0] + i * res
         for j in range(j0, j1 + 1):

@@ -39,21 +39,29 @@ class VoxelBoxes:
         P = np.atleast_2d(P)
         return np.all((P >= self.origin) & (P < self.origin + self.shape * self.res), axis=1)
 
-    def clearance(self, P, cap: float = 0.2) -> np.ndarray:
+    def clearance(self, P, cap: float = 0.2, bounded: bool = True) -> np.ndarray:
         """(n,) exact distance from each point to the nearest occupied box (capped at ``cap``;
-        -1 for points outside the map)."""
+        ``bounded``: -1 for points outside the map, the point robot's rule; an arm's bodies may
+        leave it)."""
         P = np.atleast_2d(np.asarray(P, float))
         out = np.full(len(P), cap)
         if self.tree is None:
-            out[~self.inside(P)] = -1.0
+            if bounded:
+                out[~self.inside(P)] = -1.0
             return out
         dc, _ = self.tree.query(P, distance_upper_bound=cap + self.res)
         near = np.nonzero(np.isfinite(dc))[0]
-        for i in near:
-            # the nearest box is within (nearest centre's box distance) + √3/2 res of its centre
-            cand = self.tree.query_ball_point(P[i], dc[i] + SQ3H * self.res + 1e-12)
-            lo = self.lo[cand]
-            c = np.clip(P[i], lo, lo + self.res)
-            out[i] = min(cap, float(np.sqrt(((c - P[i]) ** 2).sum(axis=1)).min()))
-        out[~self.inside(P)] = -1.0
+        if len(near):
+            # the nearest box lies within (nearest centre's box distance) + √3/2 res of its centre
+            cand = self.tree.query_ball_point(P[near], dc[near] + SQ3H * self.res + 1e-12)
+            lens = np.array([len(c) for c in cand])
+            idx = np.concatenate([np.asarray(c, np.int64) for c in cand])
+            owner = np.repeat(near, lens)
+            lo = self.lo[idx]
+            c = np.clip(P[owner], lo, lo + self.res)
+            d = np.sqrt(((c - P[owner]) ** 2).sum(axis=1))
+            starts = np.concatenate(([0], np.cumsum(lens)[:-1]))
+            out[near] = np.minimum(cap, np.minimum.reduceat(d, starts))
+        if bounded:
+            out[~self.inside(P)] = -1.0
         return out
