@@ -286,8 +286,13 @@ def sphere_gap(x, y, z, R, want, E, zcut):
         return lo - R
     if hi <= R and zcut <= NO_CUT:
         return hi - R
-    d = np.sqrt(min(near_min_d2(x, y, z, R + want, E, zcut, False), (R + want) ** 2))
-    return d - R - TIE
+    # the exact scan reaches at most 2 voxels beyond R: farther, the distance field's bound is
+    # within its own error of the truth, and a wide cube of voxels would cost more than it saves
+    w = min(want, 2.0 * E.res[0])
+    d2 = near_min_d2(x, y, z, R + w, E, zcut, False)
+    if d2 == np.inf:
+        return max(w, lo - R) - TIE
+    return np.sqrt(d2) - R - TIE
 
 
 @njit(cache=True)

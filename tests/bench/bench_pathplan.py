@@ -33,20 +33,22 @@ def _ours(pm, robot, start, goal, planner, step, runs, **kw):
     return (float(np.median(ts)) if ts else float("nan")), ok, res
 
 
-def _ompl(pm, start, goal, radius, rng_range, runs):
-    """OMPL RRTConnect, Python validity checker with the README's rule."""
-    from ompl import base as ob
-    from ompl import geometric as og
-    from ompl import util as ou
-
-    ou.setLogLevel(ou.LogLevel.LOG_WARN)
-
+def exact_checker(pm, radius):
+    """The README's exact rule as a peer would write it (no maintplan code): p is valid iff it lies
+    in the map and its distance to every occupied voxel's box exceeds the radius. The distance
+    field between voxel centres bounds that distance from both sides (e - |p - c| - √3/2 res,
+    e + |p - c| - res/2); the states in between measure it exactly against the occupied voxels of
+    the cube around p (numpy)."""
     lo, hi = pm.bounds
-    # plain Python floats and ints, and ndarray.item: the cheapest checker Python allows (numpy
-    # scalar arithmetic and indexing per call made the peer 2-3x slower than it need be)
     o0, o1, o2 = (float(v) for v in pm.origin)
     n0, n1, n2 = (int(v) for v in pm.shape)
-    inv, r, item = 1.0 / float(pm.resolution), float(radius), pm.clear.item
+    res = float(pm.resolution)
+    inv, r = 1.0 / res, float(radius)
+    edt = (pm.clear.astype(np.float64) + 0.5 * res)
+    item, occ = edt.item, pm.occupied
+    sq3h, h = 0.8660254037844386 * res, 0.5 * res
+    w = int(np.ceil(r * inv)) + 1
+    origin = np.asarray(pm.origin, float)
 
     def valid(s):
         x, y, z = s[0], s[1], s[2]
@@ -55,7 +57,34 @@ def _ompl(pm, start, goal, radius, rng_range, runs):
         i, j, k = int((x - o0) * inv), int((y - o1) * inv), int((z - o2) * inv)
         if i >= n0 or j >= n1 or k >= n2:
             return False
-        return item(i, j, k) > r
+        e = item(i, j, k)
+        dx, dy, dz = x - (o0 + (i + 0.5) * res), y - (o1 + (j + 0.5) * res), z - (o2 + (k + 0.5) * res)
+        dl = (dx * dx + dy * dy + dz * dz) ** 0.5
+        if e - dl - sq3h - 1e-7 > r:
+            return True
+        if e + dl - h + 1e-7 <= r:
+            return False
+        sub = occ[max(i - w, 0):i + w + 1, max(j - w, 0):j + w + 1, max(k - w, 0):k + w + 1]
+        idx = np.argwhere(sub)
+        if not len(idx):
+            return True
+        blo = origin + (idx + [max(i - w, 0), max(j - w, 0), max(k - w, 0)]) * res
+        p = np.array((x, y, z))
+        c = np.clip(p, blo, blo + res)
+        return bool(((c - p) ** 2).sum(axis=1).min() > r * r)
+
+    return valid, lo, hi
+
+
+def _ompl(pm, start, goal, radius, rng_range, runs):
+    """OMPL RRTConnect, Python validity checker with the README's exact rule; motions by OMPL's
+    discrete motion validator at its default resolution (1 % of the space's extent)."""
+    from ompl import base as ob
+    from ompl import geometric as og
+    from ompl import util as ou
+
+    ou.setLogLevel(ou.LogLevel.LOG_WARN)
+    valid, lo, hi = exact_checker(pm, radius)
 
     space = ob.RealVectorStateSpace(3)
     b = ob.RealVectorBounds(3)
