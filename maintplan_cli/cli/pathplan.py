@@ -30,6 +30,8 @@ def register(app: typer.Typer) -> None:
         no_time_limit: NoTimeLimitOpt = False,
         goal_bias: Annotated[float, typer.Option("--goal-bias", help="RRT goal sampling probability.")] = 0.05,
         unknown: Annotated[str, typer.Option("--unknown", help="Unknown voxels: occupied | free.")] = "occupied",
+        clearance: Annotated[float, typer.Option("--clearance", help="Margin, m (>= 0): a body is free iff its exact "
+                             "distance to every occupied voxel's box exceeds it.")] = 0.0,
         tool_length: Annotated[float, typer.Option("--tool-length", help="Tool along the flange z axis, m (arms).")] = 0.0,
         part_radius: Annotated[float, typer.Option("--part-radius", help="Held part: a sphere at the TCP, m (arms).")] = 0.0,
         pairwise: Annotated[bool, typer.Option("--pairwise", help="Plan every pair of approach poses; write a maintplan.costmatrix.")] = False,

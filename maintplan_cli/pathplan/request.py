@@ -38,6 +38,8 @@ class PathplanRequest(StageRequest):
     no_time_limit: bool = Field(False, description="search without a time limit (time_limit is ignored)")
     goal_bias: float = Field(0.05, ge=0, le=1, description="RRT goal sampling probability")
     unknown: str = Field("occupied", description="unknown voxels: occupied | free")
+    clearance: float = Field(0.0, ge=0.0, description="margin, m: a body is free iff its exact distance to every "
+                             "occupied (and, with --unknown occupied, unknown) voxel's box exceeds it")
     tool_length: float = Field(0.0, ge=0, description="tool along the flange z axis, m (arms)")
     part_radius: float = Field(0.0, ge=0, description="held part: a sphere at the TCP, m (arms)")
     pairwise: bool = False

@@ -121,12 +121,12 @@ def run_pathplan(req: PathplanRequest, log: Log = SILENT) -> StageResult:
     limit = resolve(req.time_limit, req.no_time_limit)
     opts = PlanOptions(planner=req.planner, step=req.step, space=req.space,
                        time_limit=math.inf if limit is None else limit,
-                       goal_bias=req.goal_bias, smooth=req.smooth, seed=req.seed)
+                       goal_bias=req.goal_bias, smooth=req.smooth, seed=req.seed, clearance=req.clearance)
     rng = np.random.default_rng(req.seed)
     inputs = [req.map, req.scene, req.queries, req.sequence]
     roles = ["map", "scene", "queries", "sequence"]
     params = {"robot": spec, "planner": req.planner, "step": req.step, "space": req.space, "seed": req.seed,
-              "time_limit": limit, "goal_bias": req.goal_bias, "unknown": req.unknown,
+              "time_limit": limit, "goal_bias": req.goal_bias, "unknown": req.unknown, "clearance": req.clearance,
               "tool_length": req.tool_length, "part_radius": req.part_radius, "smooth": req.smooth,
               "trajectory_rate_hz": TRAJECTORY_RATE_HZ}
 

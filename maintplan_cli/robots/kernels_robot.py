@@ -290,8 +290,8 @@ def sphere_gap(x, y, z, R, want, E, zcut):
     # within its own error of the truth, and a wide cube of voxels would cost more than it saves
     w = min(want, 2.0 * E.res[0])
     d2 = near_min_d2(x, y, z, R + w, E, zcut, False)
-    if d2 == np.inf:
-        return max(w, lo - R) - TIE
+    if d2 == np.inf:  # no box within R + w: w is certified
+        return max(w, lo - R)
     return np.sqrt(d2) - R - TIE
 
 
