@@ -49,9 +49,7 @@ def planner_name(planner: str, step: str) -> str:
 def path_clearance(pm, robot, smoothed_q) -> float:
     """Smallest clearance (m) along a smoothed path: sphere surface to the nearest occupied voxel."""
     Q = np.atleast_2d(np.asarray(smoothed_q, float))
-    if robot.is_point:
-        return float(np.min(pm.clearance(Q[:, :3]) - robot.radius))
-    from maintplan_cli.robots.collision import CollisionChecker
+    from maintplan_cli.robots.collision import CollisionChecker  # (the exact distances, point robot too)
 
     return float(np.min(CollisionChecker(pm, robot).clearance(Q)))
 

@@ -76,10 +76,16 @@ def chain_from_dh(rows, *, convention: str = "standard", limits=None, radii=None
     return r
 
 
+#: a DH link's declared body: a cylinder of LINK_CYLINDER * r along its segment, covered by
+#: spheres of LINK_SPHERE * r at most LINK_SPACING * r apart (sqrt(0.85^2 - 0.4^2) = 0.75)
+LINK_CYLINDER, LINK_SPHERE, LINK_SPACING = 0.75, 0.85, 0.8
+
+
 def add_link_geometry(r: Robot, radii) -> None:
-    """The declared geometry of a DH link: a cylinder of radius 0.85 r_i along its segment
-    (origin i-1 -> origin i), covered by spheres of radius r_i at most r_i apart (their
-    union contains the cylinder: at spacing r the spheres' cross-section stays >= 0.866 r).
+    """The declared geometry of a DH link of radius r_i: a cylinder of radius 0.75 r_i along its
+    segment (origin i-1 -> origin i), covered by spheres of radius 0.85 r_i at most 0.8 r_i
+    apart, ends included (between two spheres the union's cross-section keeps a radius of
+    sqrt(0.85^2 - 0.4^2) r_i = 0.75 r_i).
 
     The first link stands on the robot's mount: only its top (the shoulder) gets a sphere.
     """
@@ -89,10 +95,10 @@ def add_link_geometry(r: Robot, radii) -> None:
     for i in range(1, n + 1):
         ri = float(radii[i - 1])
         L = float(np.linalg.norm(Fa[i][:3, 3] - Fa[i - 1][:3, 3]))
-        k = max(int(np.ceil(L / ri)), 1)
+        k = max(int(np.ceil(L / (LINK_SPACING * ri))), 1)
         for t in ([1.0] if i == 1 else np.linspace(0.0, 1.0, k + 1)):
             rows.append([1, i, t, 0, 0, 0, i])
-            rad.append(ri)
+            rad.append(LINK_SPHERE * ri)
     r.spheres, r.sphere_r = np.array(rows, float), np.array(rad, float)
     r.self_pairs = None
 

@@ -1,7 +1,9 @@
 """pathplan figures (issue 8): bi-RRT vs OMPL RRTConnect, A* s_Delta vs s_min, UR5 joint
 space, and the paper-layout table (Tables II/III) with JSON and an OMPL benchmark log.
 
-Peers run in the same process on the same validity rule (../shared/data/scenes/README.md).
+Peers run in the same process on the same validity rule, the exact one of
+../shared/data/scenes/README.md (a body's distance to every occupied voxel's box exceeds its
+radius), written for them without maintplan code (:func:`exact_checker`).
 """
 
 from __future__ import annotations
@@ -117,8 +119,10 @@ def _ompl(pm, start, goal, radius, rng_range, runs):
 
 
 def _heapq_astar(pm, start, goal, radius):
-    """A plain heapq A* in Python, 26-connected, one voxel per step (the README's peer)."""
-    res, origin, clear = pm.resolution, pm.origin, pm.clear
+    """A plain heapq A* in Python, 26-connected, one voxel per step, voxel centres by the exact rule."""
+    res, origin = pm.resolution, pm.origin
+    valid = exact_checker(pm, radius)[0]
+    o0, o1, o2 = (float(v) + 0.5 * res for v in origin)
     s = tuple(np.floor((np.asarray(start) - origin) / res).astype(int))
     g = tuple(np.floor((np.asarray(goal) - origin) / res).astype(int))
     nb = [(a, b, c) for a in (-1, 0, 1) for b in (-1, 0, 1) for c in (-1, 0, 1) if (a, b, c) != (0, 0, 0)]
@@ -142,7 +146,7 @@ def _heapq_astar(pm, start, goal, radius):
             v = (u[0] + d[0], u[1] + d[1], u[2] + d[2])
             if not (0 <= v[0] < shape[0] and 0 <= v[1] < shape[1] and 0 <= v[2] < shape[2]):
                 continue
-            if v in closed or clear[v] <= radius:
+            if v in closed or not valid((o0 + v[0] * res, o1 + v[1] * res, o2 + v[2] * res)):
                 continue
             gv = G[u] + cost[d]
             if gv < G.get(v, 1e300):
@@ -162,7 +166,7 @@ def run(quick: bool = False) -> dict:
     n_s = 10 if quick else 30
     robot = load_robot("sphere:0.03")
     rounds = 3 if quick else 5
-    print(f"bi-RRT (s_D) vs OMPL RRTConnect, sphere:0.03, README validity rule: OMPL's best range (medians of {n_s}),"
+    print(f"bi-RRT (s_D) vs OMPL RRTConnect, sphere:0.03, the exact validity rule (both): OMPL's best range (medians of {n_s}),"
           f" then {rounds} alternating rounds of {n_s} runs each; ratio = median of the rounds' ratios")
     print(f"{'problem':10}{'ours ms':>10}{'ok':>5}{'OMPL best ms':>14}{'range':>7}{'ok':>5}{'ratio':>8}  rounds")
     maps = {}

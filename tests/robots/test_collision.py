@@ -131,3 +131,17 @@ def test_check_motion_catches_a_wall_between_valid_ends():
     a, b = np.array([0.1, 0.3, 0.5]), np.array([0.7, 0.3, 0.5])
     assert cc.check(np.array([a, b])).all()
     assert not cc.check_motion(np.array([a, b]))
+
+
+def test_bench_peer_checker_is_the_exact_rule():
+    """The OMPL peer's checker of make bench (tests.bench.bench_pathplan.exact_checker) decides
+    like the brute-force reference, near the boxes too."""
+    from tests.bench.bench_pathplan import exact_checker
+
+    occ = wall_grid()
+    pm = build_map(occ, ORIGIN, RES)
+    valid = exact_checker(pm, 0.03)[0]
+    P = np.random.default_rng(3).uniform([0.1, 0.0, 0.0], [0.5, 0.6, 0.6], (1500, 3))
+    d = VoxelBoxes(occ, ORIGIN, RES).clearance(P)
+    keep = np.abs(d - 0.03) > 1e-9
+    np.testing.assert_array_equal([valid(p) for p in P[keep]], d[keep] > 0.03)

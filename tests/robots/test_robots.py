@@ -155,3 +155,33 @@ def test_urdf_primitives_become_polyhedra_that_contain_them():
         # inside every face plane (the polyhedra are convex)
         off = np.einsum("fj,fj->f", mesh.face_normals, mesh.triangles[:, 0])
         assert np.all(pts @ mesh.face_normals.T <= off + 1e-9)
+
+
+@pytest.mark.parametrize("name", ["ur5", "panda"])
+def test_dh_link_spheres_contain_the_declared_cylinders(name):
+    """Every point of each link's declared cylinder (radius 0.75 r along its segment, links 2..n)
+    lies inside one of that link's spheres, at random configurations."""
+    from maintplan_cli.robots import dh
+
+    r = load_robot(name)
+    radii = dict(ur5=dh.UR5_RADII, panda=dh.PANDA_RADII)[name]
+    rng = np.random.default_rng(0)
+    link = r.spheres[:, 6].astype(int)
+    for q in rng.uniform(r.limits[:, 0], r.limits[:, 1], (5, r.dof)):
+        F = r.frames(q)[0]
+        C = np.array([(1 - t) * F[int(f) - 1][:3, 3] + t * F[int(f)][:3, 3] for _, f, t, *_ in r.spheres])
+        for i in range(2, r.dof + 1):
+            a, b = F[i - 1][:3, 3], F[i][:3, 3]
+            u = b - a
+            if np.linalg.norm(u) < 1e-9:
+                continue
+            e1 = np.cross(u, [0, 0, 1.0] if abs(u[2]) < 0.9 * np.linalg.norm(u) else [1.0, 0, 0])
+            e1 /= np.linalg.norm(e1)
+            e2 = np.cross(u / np.linalg.norm(u), e1)
+            t, phi = rng.uniform(0, 1, 400), rng.uniform(0, 2 * np.pi, 400)
+            rho = 0.75 * radii[i - 1] * np.sqrt(rng.uniform(0, 1, 400))
+            rho[:100] = 0.75 * radii[i - 1]  # the surface too
+            P = a + t[:, None] * u + rho[:, None] * (np.cos(phi)[:, None] * e1 + np.sin(phi)[:, None] * e2)
+            own = link == i
+            d = np.linalg.norm(P[:, None] - C[own][None], axis=2) - r.sphere_r[own][None]
+            assert np.all(d.min(axis=1) <= 1e-9), (name, i, float(d.min(axis=1).max()))
