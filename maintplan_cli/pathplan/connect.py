@@ -45,15 +45,15 @@ def check_end(cc, q, which: str) -> None:
         raise InputError(f"--{which} is in collision: a robot sphere is {what}")
 
 
-def plan_connect(cc, qs, qg, options: ConnectOptions | None = None, rng: np.random.Generator | None = None) -> dict:
+def plan_connect(cc, qs, qg, options: ConnectOptions | None, rng: np.random.Generator) -> dict:
     """Plan from qs to qg with checker ``cc`` (:class:`~maintplan_cli.robots.obstacles.ObstacleChecker`).
 
     Returns {raw (k, dof), smoothed (k', dof), t_p, t_smooth, vertices, checks, length,
-    raw_length}; raises InputError for a bad end, NoSolution when the time limit passes."""
+    raw_length}; raises InputError for a bad end, NoSolution when the time limit passes.
+    ``rng`` (required) comes from the request's seed: the same seed gives the same path."""
     from maintplan_cli.pathplan.kernels_connect import connect_chunk, shortcut
 
     o = options or ConnectOptions()
-    rng = rng if rng is not None else np.random.default_rng(0)
     qs = np.ascontiguousarray(qs, float)
     qg = np.ascontiguousarray(qg, float)
     dof = cc.robot.dof

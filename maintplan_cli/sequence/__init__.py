@@ -9,6 +9,6 @@ Modules (one per algorithm; numba kernels in ``kernels_*``):
 * ``astar``    the paper's Dijkstra / A*-NN / A*-MST over (visited set, last node) states
 * ``dp``       bounded bitmask DP over precedence-feasible states (exact, 20-30 nodes)
 * ``bounds``   assignment relaxation and its duals (additive bounding)
-* ``solve``    ``solve_sequence(problem, solver)`` and the ``auto`` strategy
+* ``solve``    ``solve_sequence(problem, solver, rng=...)`` and the ``auto`` strategy
 * ``order``    stage entry points ``order_primitives`` and ``order_tsplib``
 """

@@ -67,7 +67,7 @@ def solve_sequence_ls(
     problem: Problem,
     *,
     time_limit: float = 1.0,
-    rng: np.random.Generator | None = None,
+    rng: np.random.Generator,
     initial: np.ndarray | None = None,
     max_kicks: int | None = None,
     target: float | None = None,
@@ -81,7 +81,7 @@ def solve_sequence_ls(
         Wall-clock budget, s; checked between chunks of kicks (a chunk is sized to take a
         small fraction of it).
     rng : numpy.random.Generator
-        Source of the kernel seeds.
+        Source of the kernel seeds (from the request's seed; required).
     initial : (n,) int, optional
         Feasible start path (else nearest neighbour).
     max_kicks : int, optional
@@ -105,7 +105,6 @@ def solve_sequence_ls(
     from maintplan_cli.sequence import kernels_nn as N
 
     t0 = time.perf_counter()
-    rng = rng or np.random.default_rng(0)
     ptr, idx = problem.pred_lists()
     c = problem.costs
     n = problem.n

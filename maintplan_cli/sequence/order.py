@@ -47,7 +47,7 @@ def order_primitives(
     placement=None,
     solver: str = "auto",
     time_limit: float | None = 10.0,
-    rng: np.random.Generator | None = None,
+    rng: np.random.Generator,
     where: str = "mpset",
     costs_where: str = "costs",
     timing: dict | None = None,
@@ -89,7 +89,7 @@ def order_tsplib(
     *,
     solver: str = "auto",
     time_limit: float | None = 10.0,
-    rng: np.random.Generator | None = None,
+    rng: np.random.Generator,
     timing: dict | None = None,
 ) -> SequenceData:
     """Solve a TSPLIB ``.sop`` (path from node 1 to node n) or ``.atsp`` (closed tour) file.

@@ -61,7 +61,7 @@ def solve_sequence(
     solver: str = "auto",
     *,
     time_limit: float | None = 10.0,
-    rng: np.random.Generator | None = None,
+    rng: np.random.Generator,
     max_states: int | None = None,
 ) -> Solution:
     """Solve ``problem`` with ``solver`` (one of :data:`SOLVERS`).
@@ -74,8 +74,9 @@ def solve_sequence(
         ``optimal`` False, ``note`` says why). None: no limit (the local search then stops
         after :data:`NO_LIMIT_KICKS` kicks per node; the exact searches at their state limit).
     rng : numpy.random.Generator
-        For the local search; the same seed gives the same result unless the clock stops
-        the search after a different number of chunks.
+        For the local search, from the request's seed (required: no hidden fixed seed); the
+        same seed gives the same result unless the clock stops the search after a different
+        number of chunks.
     """
     from maintplan_cli.sequence.astar import solve_sequence_astar
     from maintplan_cli.sequence.dp import DEFAULT_MAX_STATES, solve_sequence_dp
@@ -83,7 +84,6 @@ def solve_sequence(
 
     if solver not in SOLVERS:
         raise UsageError(f"--solver {solver!r} is not one of {', '.join(SOLVERS)}")
-    rng = rng or np.random.default_rng(0)
     t0 = time.perf_counter()
     if solver == "nn":
         path, cost = solve_sequence_nn(problem)
@@ -221,7 +221,8 @@ def _load_local_search() -> float:
 
     t = time.perf_counter()
     p = _probe_problem()
-    solve_sequence_ls(p, time_limit=0.01, max_kicks=2, initial=solve_sequence_nn(p)[0])
+    # a warm-up: the result is discarded, so a fixed seed costs the request nothing
+    solve_sequence_ls(p, time_limit=0.01, rng=np.random.default_rng(0), max_kicks=2, initial=solve_sequence_nn(p)[0])
     _LS_LOADED = True
     return time.perf_counter() - t
 

@@ -35,6 +35,21 @@ def test_mpset_to_sequence_deterministic(tmp_path):
     assert outs[0]["inputs"][0]["role"] == "mpset"
 
 
+def test_local_search_follows_the_seed(shared_data, tmp_path):
+    """The randomised local search on its kick budget (no clock): the same --seed gives the
+    same artifact apart from timing, and the seed reaches the search (params record it)."""
+    docs = []
+    for k, seed in enumerate((7, 7)):
+        out = tmp_path / f"br17_{k}.json"
+        r = runner.invoke(app, ["sequence", "--tsplib", str(shared_data / "tsplib/atsp/br17.atsp"), "--solver", "ls",
+                                "--no-time-limit", "--seed", str(seed), "-o", str(out), "-q"])
+        assert r.exit_code == 0, r.output
+        doc = json.loads(out.read_text())
+        doc.pop("timing")
+        docs.append(doc)
+    assert docs[0] == docs[1] and docs[0]["params"]["seed"] == 7
+    assert docs[0]["data"]["stats"]["kicks"] > 0
+
 def test_tsplib_sop(shared_data, tmp_path):
     out = tmp_path / "esc07.json"
     r = runner.invoke(app, ["sequence", "--tsplib", str(shared_data / "tsplib/sop/ESC07.sop"), "-o", str(out), "-q"])

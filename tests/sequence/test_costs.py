@@ -12,6 +12,12 @@ from maintplan_cli.sequence.costs import build_cost_model
 from maintplan_cli.sequence.order import order_primitives
 from tests.sequence.fixtures import four_screws, prim
 
+
+def _order(mpset, **kw):
+    """``order_primitives`` with the generator a request's ``--seed 0`` gives."""
+    return order_primitives(mpset, rng=np.random.default_rng(0), **kw)
+
+
 BELIEF_BASE = {"components": [], "visible": [], "accessible": []}
 
 
@@ -30,7 +36,7 @@ def test_travel_and_tool_change_matrices():
 
 def test_order_respects_requires_and_sums_steps():
     mp = four_screws()
-    data = order_primitives(mp, start=[0.0, 0.0, 0.2], solver="auto", time_limit=2.0)
+    data = _order(mp, start=[0.0, 0.0, 0.2], solver="auto", time_limit=2.0)
     pos = {pid: k for k, pid in enumerate(data.order)}
     assert all(pos[f"twist:screw_{k}"] < pos["pull:cover"] for k in range(1, 5))
     assert sorted(data.order) == sorted(p.id for p in mp.primitives)
@@ -44,7 +50,7 @@ def test_order_respects_requires_and_sums_steps():
 
 def test_every_solver_same_optimum_on_the_fixture():
     mp = four_screws()
-    costs = {s: order_primitives(mp, start=[0, 0, 0.2], solver=s, time_limit=1.0).cost
+    costs = {s: _order(mp, start=[0, 0, 0.2], solver=s, time_limit=1.0).cost
              for s in ("dijkstra", "astar-nn", "astar-mst", "dp", "auto")}
     assert len({round(v, 9) for v in costs.values()}) == 1
 
@@ -53,7 +59,7 @@ def test_beliefs_exclude_transitively_and_add_precedences():
     mp = four_screws()
     bel = BeliefsData(**BELIEF_BASE, excluded=[{"primitive": "twist:screw_2", "reason": "occluded"}],
                       precedences=[{"before": "pull:pin", "after": "twist:screw_1"}])
-    data = order_primitives(mp, beliefs=bel, start=[0, 0, 0.2])
+    data = _order(mp, beliefs=bel, start=[0, 0, 0.2])
     assert data.excluded == ["twist:screw_2", "pull:cover"]
     assert "pull:cover" not in data.order
     assert data.order.index("pull:pin") < data.order.index("twist:screw_1")
@@ -67,7 +73,7 @@ def test_requires_cycle_named():
     data = MPSetData.model_construct(target="a", primitives=[Primitive.model_validate(p) for p in ps], tools={},
                                      tool_change={})
     with pytest.raises(InputError, match=r"precedence cycle: pull:(a|b) -> pull:(a|b) -> pull:(a|b)"):
-        order_primitives(data)
+        _order(data)
 
 
 def test_tool_without_change_time_named():
@@ -85,17 +91,17 @@ def test_costmatrix_negative_missing_and_no_path():
     ids = ["start"] + [p.id for p in mp.primitives]
     n = len(ids)
     good = [[0.0 if i == j else 1.0 + i + j for j in range(n)] for i in range(n)]
-    data = order_primitives(mp, costmatrix=CostMatrixData(ids=ids, costs=good))
+    data = _order(mp, costmatrix=CostMatrixData(ids=ids, costs=good))
     assert data.optimal
     bad = [row[:] for row in good]
     bad[1][2] = -3.0
     with pytest.raises(InputError, match=r"negative"):
-        order_primitives(mp, costmatrix=CostMatrixData(ids=ids, costs=bad))
+        _order(mp, costmatrix=CostMatrixData(ids=ids, costs=bad))
     with pytest.raises(InputError, match=r"no row for primitive 'pull:pin'"):
-        order_primitives(mp, costmatrix=CostMatrixData(ids=ids[:-1], costs=[r[:-1] for r in good[:-1]]))
+        _order(mp, costmatrix=CostMatrixData(ids=ids[:-1], costs=[r[:-1] for r in good[:-1]]))
     # the cover (node 5) cannot be reached from any screw nor from the pin: no feasible order
     blocked = [row[:] for row in good]
     for i in range(n):
         blocked[i][5] = None
     with pytest.raises(NoSolution):
-        order_primitives(mp, costmatrix=CostMatrixData(ids=ids, costs=blocked))
+        _order(mp, costmatrix=CostMatrixData(ids=ids, costs=blocked))

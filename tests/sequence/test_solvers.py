@@ -74,7 +74,7 @@ def test_every_solver_feasible_and_cost_recomputed(solver):
 def test_local_search_improves_on_nn_and_keeps_precedences():
     rng = np.random.default_rng(3)
     c, before, problem = random_instance(rng, 40, p_prec=0.05)
-    nn = solve_sequence(problem, "nn")
+    nn = solve_sequence(problem, "nn", rng=np.random.default_rng(0))
     ls = solve_sequence(problem, "ls", time_limit=0.3, rng=np.random.default_rng(0))
     assert respects(before, ls.path) and ls.cost <= nn.cost
     assert independent_cost(c, ls.path) == pytest.approx(ls.cost)
@@ -85,7 +85,7 @@ def test_auto_keeps_time_limit_on_a_large_instance():
 
     rng = np.random.default_rng(4)
     _, before, problem = random_instance(rng, 70, p_prec=0.02)
-    solve_sequence(problem, "ls", time_limit=0.05)  # compile outside the measurement
+    solve_sequence(problem, "ls", time_limit=0.05, rng=np.random.default_rng(0))  # compile outside the measurement
     t = time.perf_counter()
     sol = solve_sequence(problem, "auto", time_limit=0.6, rng=np.random.default_rng(0))
     took = time.perf_counter() - t
@@ -106,7 +106,7 @@ def test_auto_on_a_small_job_loads_no_local_search():
         "from maintplan_cli.sequence.solve import solve_sequence, warm_up\n"
         "warm_up('auto')\n"
         "c = np.random.default_rng(0).uniform(1, 9, (11, 11))\n"
-        "s = solve_sequence(open_path_problem(c, np.zeros((11, 11), bool), [str(k) for k in range(11)]), 'auto')\n"
+        "s = solve_sequence(open_path_problem(c, np.zeros((11, 11), bool), [str(k) for k in range(11)]), 'auto', rng=np.random.default_rng(0))\n"
         "print(s.optimal, len(kernels_ls.iterated_local_search.signatures))\n"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split()

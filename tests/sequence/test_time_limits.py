@@ -20,13 +20,13 @@ def test_astar_grows_its_tables_and_stays_exact():
     rng = np.random.default_rng(7)
     for _ in range(2):
         c, before, problem = random_instance(rng, 13, p_prec=0.05)
-        ref = solve_sequence(problem, "dp", time_limit=None)
+        ref = solve_sequence(problem, "dp", time_limit=None, rng=np.random.default_rng(0))
         assert ref.optimal
         for solver in ("dijkstra", "astar-nn", "astar-mst"):
-            sol = solve_sequence(problem, solver, time_limit=None)
+            sol = solve_sequence(problem, solver, time_limit=None, rng=np.random.default_rng(0))
             assert sol.optimal and respects(before, sol.path), solver
             assert independent_cost(c, sol.path) == pytest.approx(ref.cost), solver
-        assert solve_sequence(problem, "dijkstra", time_limit=None).expanded > 4096
+        assert solve_sequence(problem, "dijkstra", time_limit=None, rng=np.random.default_rng(0)).expanded > 4096
 
 
 @pytest.mark.skipif(not FTV33.exists(), reason="shared TSPLIB data not present")
@@ -37,7 +37,7 @@ def test_astar_stops_at_its_time_limit_and_says_so(limit):
     warm_up("astar-mst")
     problem = read_tsplib(FTV33)
     t = time.perf_counter()
-    sol = solve_sequence(problem, "astar-mst", time_limit=limit)
+    sol = solve_sequence(problem, "astar-mst", time_limit=limit, rng=np.random.default_rng(0))
     took = time.perf_counter() - t
     assert took <= 1.1 * limit + 0.15  # (+0.15 s: a loaded 2-core machine deschedules for tens of ms)
     assert not sol.optimal and "time limit" in sol.note
