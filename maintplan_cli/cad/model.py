@@ -33,7 +33,7 @@ def load_step(
     *,
     unit: str | None = None,
     warn: Callable[[str], None] | None = None,
-    rng=None,
+    rng,
     tol=None,
     clearance: float | None = None,
 ):

@@ -69,15 +69,17 @@ def find_assembly(artifact_path: str | Path, inputs) -> Path | None:
     return None
 
 
-def load_geometry(path: str | Path) -> Geometry:
+def load_geometry(path: str | Path, rng: np.random.Generator | None = None) -> Geometry:
     """Read an assembly model (relgraph's reader) and its meshes in metres, assembly frame, CAD pose.
+
+    ``rng`` (from the request's seed) samples the surfaces when ``path`` is a mesh folder or STEP file.
 
     Meshes load through :func:`maintplan_cli.fuse.meshes.load` (numpy for STL).
     """
     from maintplan_cli.fuse.meshes import load
     from maintplan_cli.relgraph.io import load_model
 
-    model = load_model(Path(path))
+    model = load_model(Path(path), rng=rng)
     asm = model.assembly
     poses = {c.id: (c.pose.matrix() if c.pose is not None else np.eye(4)) for c in asm.components}
     attrs = {c.id: dict(c.attributes) for c in asm.components}

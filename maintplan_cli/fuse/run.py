@@ -51,7 +51,7 @@ def run_simulate_detections(req: SimulateRequest, log: Log = SILENT) -> StageRes
         if found is None:
             raise InputError(f"{display(model)}: names no assembly model in its inputs (give the assembly.yaml)")
         model_path = found
-    geo = load_geometry(model_path)
+    geo = load_geometry(model_path, np.random.default_rng(req.seed))
     ids = geo.ids
     gone = [c.strip() for c in (req.absent or "").split(",") if c.strip()]
     for c in gone:
@@ -130,7 +130,7 @@ def run_fuse(req: FuseRequest, log: Log = SILENT) -> StageResult:
             raise InputError(f"{display(mpset)}: names no assembly model in its inputs (give --assembly)")
     else:
         assembly_path = req.assembly
-    geo = load_geometry(assembly_path)
+    geo = load_geometry(assembly_path, np.random.default_rng(req.seed))
     knowledge = load_kb(kb)
     cam = None
     if scene_art is not None and (req.camera is not None or det.data.camera is None):

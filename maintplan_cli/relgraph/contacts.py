@@ -448,7 +448,7 @@ def extract_assembly(
     tol: Tolerances = DEFAULT,
     clearance: float | None = None,
     spacing: float | None = None,
-    rng: np.random.Generator | None = None,
+    rng: np.random.Generator,
     types: dict | None = None,
     prototypes: dict | None = None,
     threads: dict | None = None,
@@ -466,7 +466,8 @@ def extract_assembly(
     tol : tolerances meant for parts of ``REF_SIZE``; scaled to the assembly (step 0)
     clearance : radial clearance accepted between coaxial surfaces, m (default: scaled)
     spacing : sample spacing, m (default: 1/``SPACING_DIVISOR`` of the median part size)
-    rng : generator of the surface samples (default seeded 0: the result is repeatable)
+    rng : generator of the surface samples, from the request's seed (required: the same
+        seed gives the same model)
     types : id -> component type (default: from the id, ``screws.part_type``)
     prototypes : id -> ``(key, matrix, sampler)`` for parts placed several times (a STEP
         assembly): ``sampler(spacing, rng, fine)`` returns the part's ``PartSurface`` in
@@ -479,7 +480,6 @@ def extract_assembly(
     check_overlap : stop (InputError naming ``where``, the pair and the depth) when two
         closed parts interpenetrate deeper than ``OVERLAP_REL`` x L (:func:`overlap_depth`)
     """
-    rng = rng if rng is not None else np.random.default_rng(0)
     ids = sorted(meshes)
     bounds = np.array([np.asarray(meshes[i].bounds, dtype=float) for i in ids]).reshape(-1, 2, 3)
     sizes = {i: part_size(meshes[i]) for i in ids}

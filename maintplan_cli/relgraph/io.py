@@ -72,12 +72,15 @@ def load_model(
 ) -> LoadedModel:
     """Read a ``maintplan.assembly`` model (YAML or JSON), or derive one from a mesh folder.
 
-    ``unit`` (mm|cm|m) and ``clearance`` (m) apply to a mesh folder only.
+    ``unit`` (mm|cm|m) and ``clearance`` (m) apply to a mesh folder only; so does ``rng`` (the
+    surface samples' generator, from the request's seed), which a mesh folder or STEP file needs.
     """
     from maintplan_cli.artifacts.assembly import Assembly
     from maintplan_cli.artifacts.io import read_artifact
 
     p = Path(path)
+    if rng is None and (p.is_dir() or p.suffix.lower() in (".step", ".stp")):
+        raise TypeError(f"load_model({p}): deriving a model samples the surfaces: pass rng (from the request's seed)")
     if p.is_dir():
         return load_mesh_folder(p, unit=unit, warn=warn, tol=tol, rng=rng, clearance=clearance)
     if p.suffix.lower() in (".step", ".stp"):
@@ -132,7 +135,7 @@ def load_mesh_folder(
     *,
     unit: str | None = None,
     warn: Callable[[str], None] | None = None,
-    rng=None,
+    rng,
     tol=None,
     clearance: float | None = None,
 ) -> LoadedModel:

@@ -77,7 +77,6 @@ def verify_relation_graph(
     *,
     delta: float | None = None,
     tol: Tolerances = DEFAULT,
-    rng: np.random.Generator | None = None,
     clearance: float | None = None,
 ) -> list[VerifyComponent]:
     """Short-translation and far sweeps of every component that has a mesh.

@@ -84,7 +84,7 @@ def bench_mesh_extraction(n_parts: int, runs: int) -> dict:
 
     model, meshes = generate_assembly_meshes(n_parts, np.random.default_rng(0))
     faces = sum(len(m.faces) for m in meshes.values())
-    med, lo, hi, derived = _timed(lambda: extract_assembly(meshes), runs)
+    med, lo, hi, derived = _timed(lambda: extract_assembly(meshes, rng=np.random.default_rng(0)), runs)
     same = {frozenset((c.a, c.b)) for c in derived.connections} == {frozenset((c.a, c.b)) for c in model.connections}
     return {"parts": n_parts, "faces": faces, "connections_found": len(derived.connections),
             "connections_model": len(model.connections), "same_pairs": same, "total_s": med, "min_s": lo, "max_s": hi,
@@ -105,10 +105,10 @@ def bench_step(runs: int) -> dict:
         path = corpus / f"{name}.step"
         if not path.is_file():
             return {"missing": str(path), "hint": "make corpus"}
-        load_step(path)  # warm: OCP's and numba's first-call costs are not the assembly's
+        load_step(path, rng=np.random.default_rng(0))  # warm: OCP's and numba's first-call costs are not the assembly's
 
         def once(path=path):
-            loaded = load_step(path)
+            loaded = load_step(path, rng=np.random.default_rng(0))
             return loaded, build_relation_graph(loaded.assembly, n_samples=10_000, rng=np.random.default_rng(0))
 
         med, lo, hi, (loaded, rg) = _timed(once, runs)

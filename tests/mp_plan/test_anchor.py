@@ -60,7 +60,7 @@ def test_gear_base_is_inferred(shared_data):
     folder = shared_data / "assemblies" / "industreal_gears"
     if not folder.is_dir():
         pytest.skip("no industreal_gears mesh folder")
-    loaded = load_model(folder, warn=lambda _msg: None)
+    loaded = load_model(folder, rng=np.random.default_rng(0), warn=lambda _msg: None)
     rg = build_relation_graph(loaded.assembly, n_samples=1000, rng=np.random.default_rng(0))
     data = plan_primitives(rg, "gear_small", meshes=loaded.meshes)
     assert data.anchors == ["gear_base"]

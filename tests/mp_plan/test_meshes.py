@@ -18,7 +18,7 @@ def test_every_part_of_every_mesh_folder(shared_data):
         pytest.skip("no mesh folders in the shared data")
     outcomes = {}
     for folder in folders:
-        loaded = load_model(folder, warn=lambda _msg: None)
+        loaded = load_model(folder, rng=np.random.default_rng(0), warn=lambda _msg: None)
         rg = build_relation_graph(loaded.assembly, n_samples=2000, rng=np.random.default_rng(0))
         for comp in rg.assembly.components:
             try:

@@ -26,7 +26,7 @@ def test_broad_phase_pairs():
 
 @pytest.mark.parametrize("name", ["valve", "screwed_block", "block"])
 def test_mesh_folder_reproduces_sample_models(samples, name):
-    loaded = load_mesh_folder(samples / name)
+    loaded = load_mesh_folder(rng=np.random.default_rng(0), folder=samples / name)
     got, _ = _sdof(loaded.assembly)
     assert got == GOLDEN[name]
     model = load_model(samples / name / "assembly.yaml").assembly
@@ -56,7 +56,7 @@ def test_verify_catches_a_missing_contact(samples):
 
 
 def test_peg_in_hole(shared_data):
-    loaded = load_mesh_folder(shared_data / "assemblies" / "factory_round_peg_hole_8mm", unit="m")
+    loaded = load_mesh_folder(rng=np.random.default_rng(0), folder=shared_data / "assemblies" / "factory_round_peg_hole_8mm", unit="m")
     got, rg = _sdof(loaded.assembly)
     assert got == {"hole": "fits", "peg": "fits"}
     f = loaded.assembly.connections[0].features
@@ -66,7 +66,7 @@ def test_peg_in_hole(shared_data):
 
 
 def test_nut_on_bolt_is_screwed(shared_data):
-    loaded = load_mesh_folder(shared_data / "assemblies" / "factory_nut_bolt_m16", unit="m")
+    loaded = load_mesh_folder(rng=np.random.default_rng(0), folder=shared_data / "assemblies" / "factory_nut_bolt_m16", unit="m")
     got, _ = _sdof(loaded.assembly)
     assert got == {"bolt": "rot", "nut": "rot"}
     assert "screwed" in [f.ssr for f in loaded.assembly.connections[0].features]
@@ -84,5 +84,5 @@ def test_generator_counts_and_seed():
 def test_generator_meshes_agree_with_model():
     model, meshes = generate_assembly_meshes(15, np.random.default_rng(3))
     assert sorted(meshes) == sorted(c.id for c in model.components)
-    derived = extract_assembly(meshes)
+    derived = extract_assembly(meshes, rng=np.random.default_rng(0))
     assert _sdof(derived)[0] == _sdof(model)[0]

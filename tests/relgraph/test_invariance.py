@@ -55,7 +55,7 @@ def _transform(meshes: dict, T: np.ndarray) -> dict:
 
 
 def _graph(meshes: dict, types: dict, clearance: float | None = None):
-    asm = extract_assembly(meshes, types=types, clearance=clearance)
+    asm = extract_assembly(meshes, rng=np.random.default_rng(0), types=types, clearance=clearance)
     return build_relation_graph(asm, n_samples=2000, rng=np.random.default_rng(7))
 
 
@@ -105,7 +105,7 @@ def _target(rg) -> str:
 @pytest.mark.parametrize("name", SAMPLE_FOLDERS + SHARED_FOLDERS)
 def test_pose_and_unit_invariance(samples, shared_data, name):
     folder, unit = _folder(samples, shared_data, name)
-    loaded = load_mesh_folder(folder, unit=unit)
+    loaded = load_mesh_folder(rng=np.random.default_rng(0), folder=folder, unit=unit)
     meshes = loaded.meshes
     types = {c.id: c.type for c in loaded.assembly.components}
     clr = CLEARANCE.get(name)

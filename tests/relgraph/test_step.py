@@ -55,7 +55,7 @@ GOLDEN_PLAN = {
 def _load(corpus, name):
     from maintplan_cli.cad.model import load_step
 
-    return load_step(corpus / f"{name}.step")
+    return load_step(rng=np.random.default_rng(0), path=corpus / f"{name}.step")
 
 
 def _graph(asm):
@@ -191,7 +191,7 @@ def test_corpus_golden_from_tessellated_meshes(corpus, name, tmp_path):
     folder.mkdir()
     for cid, mesh in step.meshes.items():
         mesh.export(folder / f"{cid}.stl")
-    meshes = load_mesh_folder(folder, unit="m")
+    meshes = load_mesh_folder(rng=np.random.default_rng(0), folder=folder, unit="m")
     pairs = {frozenset((c.a, c.b)) for c in meshes.assembly.connections}
     assert pairs == {frozenset((c.a, c.b)) for c in step.assembly.connections}
     rg = _graph(meshes.assembly)
