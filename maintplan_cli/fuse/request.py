@@ -11,7 +11,7 @@ from typing import Optional
 
 from pydantic import Field, model_validator
 
-from maintplan_cli.errors import InputError
+from maintplan_cli.errors import InputError, UsageError
 from maintplan_cli.runner import StageRequest
 
 # frames one simulation writes at most (an hour of a 30 Hz camera is 108,000): more is a typo
@@ -44,6 +44,15 @@ class SimulateRequest(StageRequest):
     displace: Optional[list[str]] = Field(None, description="COMP:dx,dy,dz, m (repeatable)")
     seed: int = 0
     fmt: Optional[str] = None
+
+    @model_validator(mode="after")
+    def _camera_options(self) -> SimulateRequest:
+        if self.scene is not None and (self.eye is not None or self.look_at is not None):
+            given = "--eye" if self.eye is not None else "--look-at"
+            raise UsageError(f"{given} with --scene: the scene's camera is used; give one of the two")
+        if self.look_at is not None and self.eye is None:
+            raise UsageError(f"--look-at {self.look_at}: needs --eye (the camera position it is seen from)")
+        return self
 
 
 class FuseRequest(StageRequest):

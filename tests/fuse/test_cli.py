@@ -257,3 +257,16 @@ def test_a_part_no_frame_saw_exits_3_unless_admitted(tmp_path, mp):
     data = json.loads(out.read_text())["data"]
     assert "twist:screw_1" in data["accessible"] and data["unseen"][0]["admitted"]
     assert json.loads(out.read_text())["params"]["admit_unseen"] is True
+
+
+@pytest.mark.parametrize("extra,words", [
+    (["--look-at", "0,0,0"], "--look-at 0,0,0: needs --eye"),
+    (["--eye", "0,0,1", "--scene", "SCENE"], "--eye with --scene"),
+    (["--look-at", "0,0,0", "--scene", "SCENE"], "--look-at with --scene"),
+])
+def test_camera_options_that_would_be_ignored_are_usage_errors(tmp_path, extra, words):
+    scene = SAMPLES / "scenes" / "scenario1_bin.yaml"
+    det = tmp_path / "det.json"
+    extra = [str(scene) if a == "SCENE" else a for a in extra]
+    r = runner.invoke(app, ["simulate-detections", str(MODEL), "-o", str(det), "--frames", "2", "-q", *extra])
+    assert r.exit_code == 2 and words in r.output and not det.exists(), r.output

@@ -126,6 +126,7 @@ STAGES: dict[str, dict] = {
             (["--fov-deg", "-5"], "reject"), (["--fov-deg", "360"], "reject"), (["--eye", "nan,0,0"], "reject"),
             (["--eye", "1,2"], "reject"), (["--eye", "a,b,c"], "reject"), (["--eye", "inf,0,0"], "reject"),
             (["--eye", "0,0,0.05", "--look-at", "0,0,0.05"], "reject"), (["--look-at", "nan,0,0"], "reject"),
+            (["--look-at", "0,0,0"], "reject"),
         ],
     },
     "fuse": {
