@@ -17,6 +17,12 @@ class SensorModel(Strict):
     clamp_max: float = Field(default=0.971, gt=0, lt=1)
     occupied: float = Field(default=0.5, gt=0, lt=1, description="occupancy threshold")
 
+    @model_validator(mode="after")
+    def _clamp_order(self) -> SensorModel:
+        if self.clamp_min >= self.clamp_max:
+            raise ValueError(f"clamp_min {self.clamp_min:g} must be below clamp_max {self.clamp_max:g}")
+        return self
+
 
 class VoxelMapData(Strict):
     origin: list[float] = Field(description="world position of voxel [0,0,0]'s lower corner, m")
