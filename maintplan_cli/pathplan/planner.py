@@ -53,6 +53,20 @@ def _fmt(p) -> str:
 IK_SEEDS = 16  # other IK branches tried for a TCP goal whose first solution collides
 
 
+def check_end_size(robot, value, which: str) -> None:
+    """Raise InputError naming ``which`` unless ``value`` has a length this robot takes as a query end.
+
+    A sphere takes x,y,z; an arm x,y,z, x,y,z + quaternion, or one value per joint. Cheap, so a
+    run checks every query's ends with it before it plans (or reports progress on) the first.
+    """
+    n = np.asarray(value, dtype=float).reshape(-1).size
+    if robot.is_point:
+        if n != 3:
+            raise InputError(f"--{which}: a sphere robot needs x,y,z (m), got {n} numbers")
+    elif n not in (3, 7, robot.dof):
+        raise InputError(f"--{which}: give x,y,z (+ quaternion x,y,z,w) or {robot.dof} joint values, got {n}")
+
+
 def resolve_state(robot, pmap, value, which: str, *, q_hint=None, options: PlanOptions | None = None, checker=None,
                   branches: bool = False):
     """A query end (TCP position, or a joint vector for an arm) -> (tcp (3,), q (dof,)).
@@ -64,10 +78,9 @@ def resolve_state(robot, pmap, value, which: str, *, q_hint=None, options: PlanO
     solution nearest to it from IK_SEEDS seeded restarts instead (another IK branch).
     """
     v = np.asarray(value, dtype=float).reshape(-1)
+    check_end_size(robot, v, which)
     T = None  # the TCP pose of a TCP end (a joint vector has none: no other IK branch to try)
     if robot.is_point:
-        if v.size != 3:
-            raise InputError(f"--{which}: a sphere robot needs x,y,z (m), got {v.size} numbers")
         q = v
     elif v.size == robot.dof:
         q = v
@@ -83,8 +96,6 @@ def resolve_state(robot, pmap, value, which: str, *, q_hint=None, options: PlanO
             q = robot.ik(T, q0, orientation=v.size == 7)
         except InputError as e:  # name the query end, as the other checks do
             raise InputError(f"--{which} {_fmt(v[:3])}: {e}") from None
-    else:
-        raise InputError(f"--{which}: give x,y,z (+ quaternion x,y,z,w) or {robot.dof} joint values, got {v.size}")
     tcp = q[:3] if robot.is_point else robot.fk(q)[0, :3, 3]
     lo, hi = pmap.bounds
     if np.any(tcp < lo) or np.any(tcp >= hi):

@@ -163,6 +163,11 @@ def run_pathplan(req: PathplanRequest, log: Log = SILENT) -> StageResult:
     else:
         raise InputError("no query: give --start/--goal, --queries, --sequence or a --scene with queries")
 
+    from maintplan_cli.pathplan.planner import check_end_size
+
+    for q in qs:  # every query end has a length this robot takes, before any progress line
+        check_end_size(robot, q.start, "start")
+        check_end_size(robot, q.goal, "goal")
     timing = {"t_pre": pm.t_pre}
     _compile_notice(req.planner, progress)
     from maintplan_cli.pathplan.load import load_planner

@@ -47,6 +47,11 @@ def test_start_goal_options_and_bad_ends(tmp_path: Path):
     assert len(r.output.strip().splitlines()) == 1
     r = _run(prob, "-o", out, "--start", "0.1,0.3,0.3")
     assert r.exit_code == 2
+    # a wrong length is refused before any progress line (not "planning query" first)
+    for ends in (["--start", "0.1,0.3", "--goal", "0.7,0.3,0.3"], ["--start", "0.1,0.3,0.3", "--goal", "0.7,0.3,0.3,1"]):
+        r = _run(prob, "-o", out, *ends)
+        assert r.exit_code == 1 and len(r.output.strip().splitlines()) == 1, r.output
+        assert ("--start" if ends[1] == "0.1,0.3" else "--goal") in r.output and "got" in r.output
 
 
 def test_no_path_is_exit_3_with_progress(tmp_path: Path):
