@@ -354,10 +354,10 @@ def dump_text(artifact: BaseModel, fmt: str) -> str:
         doc = artifact.model_dump(mode="json", exclude_none=False, by_alias=True)
         return yaml.safe_dump(doc, sort_keys=False, allow_unicode=True, width=120)
     # pydantic-core's serializer writes the same text as json.dumps(doc, indent=2, ensure_ascii=False)
-    # ~8x faster (with an indent, the json module falls back to its pure-Python encoder: 2.9 ms for
-    # a 350 kB relation graph, 0.4 ms here, the main cost of a batch job's writes)
+    # in compiled code (with an indent, the json module falls back to its pure-Python encoder,
+    # which would be the main cost of a batch job's writes)
     text = artifact.model_dump_json(indent=2, by_alias=True)
-    try:  # the C parser checks (0.4 ms) that no NaN/inf reached the file: it would not read back
+    try:  # the C parser checks (cheaply) that no NaN/inf reached the file: it would not read back
         json.loads(text, parse_constant=_reject_constant)
     except ValueError as exc:
         raise ValueError(f"{artifact.__class__.__name__}: refusing to write a non-finite number ({exc})") from None

@@ -48,8 +48,8 @@ def write_npy_grid(path: str | Path, occupied: np.ndarray) -> bytes:
 
 
 # --------------------------------------------------------------------------- binvox
-# trimesh parses the header and run-length codes (tests/bench: as fast as our own reader,
-# 3x faster writing a 256^3 grid); the geometry follows the binvox spec, not trimesh's
+# trimesh parses the header and run-length codes (as fast as a reader of our own, and faster
+# writing); the geometry follows the binvox spec, not trimesh's
 # VoxelGrid (which spans ``scale`` over dim - 1 voxel centres and refuses a non-cubic grid).
 def read_binvox(path: str | Path) -> tuple[np.ndarray, np.ndarray, float]:
     """Read a ``.binvox`` file.

@@ -41,7 +41,7 @@ def load_planner(name: str) -> float:
     """Load the kernels of planner ``name`` into this process (from the cache; compiling them
     only where ``maintplan warmup`` has not) by planning one query on a tiny map; returns the
     seconds. A stage calls it before its first query and reports the seconds as ``t_load``,
-    so no query's ``t_p`` holds the loading (30-160 ms against 0.08-10 ms per bin query)."""
+    so no query's ``t_p`` holds the loading (which can take longer than a short query)."""
     if name in _LOADED:
         return 0.0
     t = time.perf_counter()

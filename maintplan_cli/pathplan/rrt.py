@@ -40,8 +40,8 @@ def _grow(tree):
 
 
 # trees of the initial capacity, kept between queries: the kernels read only nodes below the
-# count, so a tree is reused as it is (its root rewritten). With the point robot's one array
-# per tree this took 6.6 % off a bin bi-RRT query (16 alternating rounds of 30 seeds).
+# count, so a tree is reused as it is (its root rewritten): a short query then spends nothing
+# on allocating its trees.
 _POOL: dict = {}
 
 
@@ -91,7 +91,7 @@ def _branch(tree, i):
 # between calls, so a call's length bounds the overrun of a time limit. The sizes do not depend
 # on the clock (the random stream, drawn per call, and so the paths stay the same for a seed).
 # A point robot's iteration takes ~1 us (a call's argument checks tens of us); an arm's solves
-# IK, 30-100 us: 4,096 of them overran a 0.01 s limit by 0.1-0.4 s, 64 take 2-6 ms.
+# IK, 30-100 us: thousands per call would overrun a 0.01 s limit many times over, 64 take a few ms.
 CHUNKS_POINT = (256, 1024)
 CHUNKS_ARM = (16, 64)
 

@@ -131,8 +131,8 @@ def scan(root: Path, config: Path | None = None, *, seed: int = 0, max_targets: 
     cfg_file = config or (root / CONFIG_NAME if (root / CONFIG_NAME).exists() else None)
     base = _load_config(cfg_file) if cfg_file else BatchConfig()
     cfg_root = cfg_file.parent if cfg_file else root
-    # one listing per folder and one read per model (pathlib's per-call stat()s made the scan,
-    # the batch's serial part, 0.8 s for 1,000 folders; 0.3 s now)
+    # one listing per folder and one read per model: the scan is the batch's serial part, and
+    # pathlib's per-call stat()s would dominate it on a large dataset
     subs = sorted(d.name for d in os.scandir(root) if d.is_dir() and not d.name.startswith((".", "__")))
     return Scan(_entries(root, subs, base, cfg_root, seed, max_targets, skipped if skipped is not None else []),
                 len(subs))

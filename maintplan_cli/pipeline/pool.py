@@ -24,7 +24,7 @@ PRELOAD = ["numpy", "maintplan_cli.pipeline.batch", "maintplan_cli.relgraph.run"
 
 
 # One thread per worker process: the batch is parallel across processes, and BLAS/OpenMP/numba
-# thread pools in every worker oversubscribe the cores (measured: a job 3x slower on 2 workers).
+# thread pools in every worker would each size themselves to the machine and fight for its cores.
 SINGLE_THREAD = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMBA_NUM_THREADS")
 
 

@@ -58,8 +58,8 @@ from maintplan_cli.relgraph.surface import (
 SPACING_DIVISOR = 50.0
 #: the part size (m) at which ``Tolerances``' lengths are meant; they scale with L.
 REF_SIZE = 0.04
-#: contact gap of non-coaxial contacts, x L: faces in contact coincide (measured on the
-#: shared meshes: 0-0.3 um), rounded edges that only pass by lie 10-100 um off.
+#: contact gap of non-coaxial contacts, x L: faces in contact coincide to well under a
+#: micrometre, rounded edges that only pass by lie 10-100 um off.
 CONTACT_GAP_REL = 1e-4
 #: parts overlapping deeper than this, x L, interpenetrate (an error, not a contact)
 OVERLAP_REL = 4e-3

@@ -238,8 +238,8 @@ def build_relation_graph(
 def _encode_stored(arr: np.ndarray) -> EncodedArray:
     """EncodedArray without compression (encoding ``base64``).
 
-    Random unit vectors in float64 do not compress (zlib level 1 saves ~7 % and costs
-    ~5 ms per 10,000 directions, most of Algorithm 1's time on a small assembly).
+    Random unit vectors in float64 do not compress: zlib would save a few per cent and
+    cost more time than the rest of Algorithm 1 on a small assembly.
     """
     a = np.ascontiguousarray(arr, dtype="<f8")
     return EncodedArray(encoding="base64", dtype="float64", shape=list(a.shape),

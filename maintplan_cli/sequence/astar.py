@@ -19,8 +19,8 @@ from maintplan_cli.timelimit import deadline
 
 HEURISTICS = {"zero": 0, "nn": 1, "mst": 2}
 DEFAULT_MAX_STATES = 2_000_000
-# expansions between two reads of the clock (~1-5 us each): an MST expansion costs O(n^3) (0.1-0.7 ms
-# at 34 nodes, measured), a Dijkstra or NN one O(n) per successor: reads well under 1 ms apart
+# expansions between two reads of the clock (~1-5 us each): an MST expansion costs O(n^3) (a fraction
+# of a millisecond at a few dozen nodes), a Dijkstra or NN one O(n) per successor: reads well under 1 ms apart
 CLOCK_EVERY = {0: 64, 1: 8, 2: 1}
 
 

@@ -14,23 +14,23 @@ import numpy as np
 
 from maintplan_cli.sequence.problem import Problem
 
-# kick: a double bridge over at most KICK_LEN + 2 consecutive positions (tuned on TSPLIB SOP
-# instances at 1 s: 10-30 did best); back to the best path after RESTART_AFTER * n rejected kicks
+# kick: a double bridge over at most KICK_LEN + 2 consecutive positions (local enough for the
+# descent to repair, wide enough to leave a basin); back to the best path after RESTART_AFTER * n rejected kicks
 KICK_LEN = 30
 RESTART_AFTER = 10
 # acceptance: a kicked path may be up to SLACK_PPM * 1e-6 * best worse than the current one (a
-# slow random walk over near-optimal paths; 1 % beat 0 and 0.5 % by far on TSPLIB at 1 s)
+# slow random walk over near-optimal paths; a stricter rule leaves the walk stuck in its basin)
 SLACK_PPM = 10000
 # after a kick the shorter segment of a 3-exchange has at most MAXSEG nodes (8: Or-opt plus)
 MAXSEG = 8
-# polish every new best with the unrestricted neighbourhood (measured: not worth its time)
+# polish every new best with the unrestricted neighbourhood (off: it costs more time than it gains)
 POLISH = False
 # share of kicks (ppm) that reorder a short window at random (feasibly) instead of a double bridge
-SHUFFLE_PPM = 300_000  # 30 %: at equal kicks (12 seeds) mean gap 1.51 -> 1.03 % on ESC47, kro124p.1, rbg048a, ft53.1
+SHUFFLE_PPM = 300_000  # 30 %: the shuffles reach reorderings no double bridge makes; most kicks stay bridges
 # a trajectory restarts from a randomised NN after this many kicks without a new best of its own
 RESTART_KICKS = 8  # x n
-# trajectories run side by side over the first PORTFOLIO_SHARE of the budget (measured at equal
-# kick budgets on ESC47, kro124p.1, rbg048a, ry48p.1, ft53.1: 2 and 0.2 beat 1, 3 and 0.1-0.3)
+# trajectories run side by side over the first PORTFOLIO_SHARE of the budget (two hedge against
+# a poor first basin; a fifth of the budget tells them apart and leaves the rest to the best)
 PORTFOLIO = 2
 PORTFOLIO_SHARE = 0.2
 
@@ -98,7 +98,7 @@ def solve_sequence_ls(
     ``PORTFOLIO`` trajectories (the first from ``initial``, the others from randomised
     nearest neighbours) share the first ``PORTFOLIO_SHARE`` of the budget, then the best
     goes on alone. A trajectory whose best has not improved for ``RESTART_KICKS * n`` kicks (it sits in a poor
-    basin: on ESC47 each seed settles within 0.25 s) restarts from a randomised nearest
+    basin) restarts from a randomised nearest
     neighbour; the best path over all trajectories is returned.
     """
     from maintplan_cli.sequence import kernels_ls as K

@@ -28,9 +28,8 @@ SMALL = 12
 # at most LS_PER_NODE s per node (small instances reach their optimum in a few ms).
 LS_SHARE = 0.15
 LS_PER_NODE = 0.004
-# auto runs the DP only up to this many nodes: beyond 40 the bounded DP did not finish within
-# 5 s on any TSPLIB SOP instance here (rbg048a, p43.1, ry48p.1, ESC47, ft53.1), so the time
-# goes to the local search instead.
+# auto runs the DP only up to this many nodes: beyond 40 the bounded DP does not finish within
+# seconds on the TSPLIB SOP instances, so the time goes to the local search instead.
 DP_MAX_AUTO = 40
 # Share of the time left that the DP may spend trying to prove (the rest goes back to the LS).
 DP_SHARE = 0.8
@@ -212,7 +211,7 @@ def _load_local_search() -> float:
     """Load (or compile) the local-search kernels once per process; returns the seconds spent.
 
     ``auto`` solves a small instance with NN + DP alone, so a first run on a maintenance job
-    (10-20 primitives) no longer compiles the iterated local search (9 s of a 15 s cold run).
+    (10-20 primitives) does not load or compile the iterated local search (most of a cold run).
     """
     global _LS_LOADED
     if _LS_LOADED:
@@ -255,6 +254,6 @@ def warm_up(solver: str = "auto") -> float:
 
         solve_sequence_astar(p, heuristic=_ASTAR[solver])
         # a deadline already past, the clock read at the first expansion: the clock's object-mode
-        # block is made ready here too (its first run took 0.6 s, inside a first time limit)
+        # block is made ready here too (its first run is slow and would fall inside a first time limit)
         K.astar(p.costs, pred_masks(p), HEURISTICS[_ASTAR[solver]], 64, 1e-9, 1)
     return time.perf_counter() - t
