@@ -28,7 +28,7 @@ def _index_size(pm, unit: float | None = None) -> int:
 
 def reserve(pm) -> None:
     """Make the lattice index of ``pm`` ready before a query's clock starts: a first query's
-    allocation (up to 16 MB) is set-up, not search (it made a first bin query 2.5x the next)."""
+    allocation (up to 16 MB) is set-up, not search, and would otherwise be timed as the first query's."""
     from maintplan_cli.pathplan import kernels_lattice as kl
 
     n = _index_size(pm)

@@ -197,7 +197,7 @@ def plan_path(pmap, robot, start, goal, options: PlanOptions | None = None, rng:
         return robot_model(robot, mode, target=robot.fk(q)[0] if mode == CARTESIAN else None, orient=o.orientation,
                            self_collision=o.self_collision)
 
-    M = model(qs)  # (set-up, outside t_p: 10-15 us, a tenth of a bin bi-RRT query)
+    M = model(qs)  # (set-up, kept outside t_p: a noticeable share of a short query)
     E = env_tuple(pm, o.clearance)
     if o.planner in ("greedy", "astar"):
         lattice.reserve(pm)  # (set-up too: the lattice index of this map)

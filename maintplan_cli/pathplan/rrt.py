@@ -53,7 +53,7 @@ def _take_trees(cap, D, dof, point: bool, bidirectional: bool):
 
 
 # no grid (yet): a point-robot tree gets one when it reaches GRID_MIN nodes (building one
-# costs ~20 us, about a third of a whole bi-RRT query on the bin problem); arms never do
+# costs ~20 us, a large share of a short point-robot query); arms never do
 _NO_GRID = np.zeros(4, np.int64)
 _NO_GF = np.zeros(11)
 _ONES3 = np.ones(3)  # Cartesian distance weights (the kernels only read them)

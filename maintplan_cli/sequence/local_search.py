@@ -121,7 +121,7 @@ def solve_sequence_ls(
         return [p, p.copy(), float(N.path_cost(c, p)), 0]  # cur, its best, best cost, last gain
 
     # a portfolio of trajectories shares the first PORTFOLIO_SHARE of the budget round-robin,
-    # then only the best one goes on (a poor first basin is the main risk at 1 s)
+    # then only the best one goes on (a poor first basin is the main risk of a short budget)
     trajs = [[first, first.copy(), best_cost, 0]] + [fresh() for _ in range(PORTFOLIO - 1)]
     restarts = 0
     kicks_done = 0
