@@ -101,12 +101,13 @@ def load_problem_robot(spec: str, srdf: Path | None = None):
     return robot
 
 
-def plan_problems(problems: list[Problem], robot, *, options=None, seed: int = 0, clearance: float = 0.0,
+def plan_problems(problems: list[Problem], robot, *, seed: int, options=None, clearance: float = 0.0,
                   pmap=None, progress: Callable[[str], None] = lambda s: None) -> tuple[list[dict], dict]:
     """Plan every problem; returns (results, timing). A result: {problem, scene, request, success,
     reason | path fields}; timing: ``<name>.t_p`` / ``.t_smooth`` / ``.t_setup`` (reading the files,
     building the obstacles and the checker). ``pmap``: a voxel map (camera data) whose occupied
-    voxels are obstacles in every problem, besides its scene's."""
+    voxels are obstacles in every problem, besides its scene's. ``seed`` (the request's, required)
+    gives problem i the generator ``default_rng([seed, i])``."""
     from maintplan_cli.pathplan.connect import ConnectOptions, plan_connect
     from maintplan_cli.pathplan.moveit import read_motion_request, read_planning_scene
     from maintplan_cli.robots.obstacles import ObstacleChecker, Obstacles
