@@ -19,6 +19,11 @@ def run_compile_dsl(req: CompileDslRequest, log: Log = SILENT) -> StageResult:
     modes = [m for m in (req.sequence, req.check, req.reformat, req.run) if m is not None]
     if len(modes) != 1:
         raise UsageError("give exactly one of SEQUENCE, --check FILE, --reformat FILE or --run FILE")
+    if req.robot is not None:  # written into the header as given: a typo must not reach the program
+        from maintplan_cli.robots.load import check_robot_spec, load_robot
+
+        check_robot_spec(req.robot)
+        load_robot(req.robot)  # the radius / the file itself (exit 1)
     out = req.output
     if req.sequence is not None:
         if out is None:

@@ -9,10 +9,23 @@ from __future__ import annotations
 
 import numpy as np
 
-from maintplan_cli.errors import InputError
+from maintplan_cli.errors import InputError, UsageError, did_you_mean
 from maintplan_cli.robots import dh
 from maintplan_cli.robots.robot import Robot, point_robot
 from maintplan_cli.robots.urdf import load_urdf
+
+
+def check_robot_spec(spec: str) -> None:
+    """Raise UsageError (exit 2) unless ``spec`` is spelt as one of the robots :func:`load_robot` knows.
+
+    For a command that only writes the robot's name (compile-dsl's header): the spelling is
+    checked here, the robot itself (radius, file) by :func:`load_robot`.
+    """
+    s = str(spec).strip()
+    if s.startswith("sphere:") or s.lower() in dh.BUILTIN or s.lower().endswith((".yaml", ".yml", ".urdf")):
+        return
+    raise UsageError(f"--robot {s}: not a known robot (known: {', '.join(dh.BUILTIN)}, sphere:R, "
+                     f"a DH table .yaml or a .urdf file){did_you_mean(s, dh.BUILTIN)}")
 
 
 def load_robot(spec: str, *, base: np.ndarray | None = None) -> Robot:

@@ -93,3 +93,15 @@ def test_usage_and_input_errors(valve, tmp_path):
     bad.write_bytes(b"program x;\n\xff\xfe")
     r = _invoke("--check", bad)
     assert r.exit_code == 1 and f"{bad}:2:1: error: not UTF-8" in r.stderr
+
+
+def test_robot_spelling_is_checked_before_the_header(valve, tmp_path):
+    out = tmp_path / "p.mpl"
+    r = _invoke(valve["sequence"], "--paths", valve["paths"], "-o", out, "--robot", "ur55")
+    assert r.exit_code == 2 and "--robot ur55: not a known robot" in r.stderr and "did you mean 'ur5'" in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1 and not out.exists()
+    r = _invoke(valve["sequence"], "--paths", valve["paths"], "-o", out, "--robot", "sphere:-1")
+    assert r.exit_code == 1 and "sphere" in r.stderr and not out.exists()
+    r = _invoke(valve["sequence"], "--paths", valve["paths"], "-o", out, "--robot", "sphere:0.02")
+    assert r.exit_code == 0, r.output
+    assert "sphere:0.02" in out.read_text()

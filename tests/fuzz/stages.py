@@ -231,7 +231,7 @@ STAGES: dict[str, dict] = {
         "options": [
             (["--guard", "nan"], "reject"), (["--guard", "-0.1"], "any"), (["--guard", "1.5"], "reject"),
             (["--guard", "inf"], "reject"), (["--retry", "11"], "reject"), (["--retry", "-1"], "reject"),
-            (["--robot", "nosuch"], "any"), (["--beliefs", "@mpset.json"], "reject"), (["--retry", "2"], "any"),
+            (["--robot", "nosuch"], "reject"), (["--beliefs", "@mpset.json"], "reject"), (["--retry", "2"], "any"),
         ],
     },
     "run": {
