@@ -112,9 +112,10 @@ class StageRequest(BaseModel):
 def make_request(cls: type[R], values: Mapping[str, Any], *, where: str | None = None) -> R:
     """Validate ``values`` into ``cls``; a bad value becomes one line naming the option.
 
-    ``where`` is None for the command line (errors say ``--option``, exit 2 for an
-    unknown one, 1 for a bad value) or the key path of a config's options
-    (``run.yaml: data.stages.fuse.options``), whose errors name ``<where>.<field>``.
+    ``where`` is None for the command line (errors say ``--option`` and are usage
+    errors, exit 2: an unknown option, a bad value or options that do not fit together)
+    or the key path of a config's options (``run.yaml: data.stages.fuse.options``),
+    whose errors name ``<where>.<field>`` and are bad input (exit 1: the file is wrong).
     """
     unknown = sorted(set(values) - set(cls.model_fields))
     if unknown:
@@ -122,6 +123,7 @@ def make_request(cls: type[R], values: Mapping[str, Any], *, where: str | None =
         if where is None:
             raise UsageError(f"{cls.flag(unknown[0])}: not an option of this command (known: {known})")
         raise InputError(f"{where}.{unknown[0]}: unknown option (known: {known})")
+    error = UsageError if where is None else InputError
     try:
         return cls(**values)
     except ValidationError as exc:
@@ -129,7 +131,11 @@ def make_request(cls: type[R], values: Mapping[str, Any], *, where: str | None =
         name = str(err["loc"][0]) if err.get("loc") else "?"
         label = cls.flag(name) if where is None else f"{where}.{name}"
         more = f" (+{exc.error_count() - 1} more)" if exc.error_count() > 1 else ""
-        raise InputError(f"{label}: {err['msg']} (got {err.get('input')!r}){more}") from None
+        raise error(f"{label}: {err['msg']} (got {err.get('input')!r}){more}") from None
+    except InputError as exc:  # a validator's own check across options (--p-reject below --p-trust)
+        if where is None:
+            raise UsageError(str(exc)) from None
+        raise
 
 
 class Log:

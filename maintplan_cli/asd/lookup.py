@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from maintplan_cli.errors import InputError
+from maintplan_cli.errors import InputError, UsageError
 
 
 @dataclass(frozen=True)
@@ -230,7 +230,7 @@ def fixed_step(mode: str | float, s_min: float, s_max: float) -> float:
     except (TypeError, ValueError):
         s = float("nan")
     if not (s > 0 and np.isfinite(s)):
-        raise InputError(f"--step {mode}: use min, max, adaptive or a positive step in m")
+        raise UsageError(f"--step {mode}: use min, max, adaptive or a positive step in m")
     return s
 
 

@@ -16,7 +16,7 @@ from maintplan_cli.artifacts.voxelmap import VoxelMap
 from maintplan_cli.asd.division import check_params, divide_grid
 from maintplan_cli.asd.lookup import to_asdmap_data
 from maintplan_cli.asd.request import AsdRequest
-from maintplan_cli.errors import InputError
+from maintplan_cli.errors import UsageError
 from maintplan_cli.mapping.grid import VoxelGrid
 from maintplan_cli.runner import SILENT, Log, StageResult, finish
 
@@ -24,7 +24,7 @@ from maintplan_cli.runner import SILENT, Log, StageResult, finish
 def run_asd(req: AsdRequest, log: Log = SILENT) -> StageResult:
     """Divide the map into octree cells by occupancy; write the asdmap (leaves and their stepsizes)."""
     if req.unknown not in ("occupied", "free"):
-        raise InputError(f"--unknown: {req.unknown!r} is not one of occupied, free")
+        raise UsageError(f"--unknown: {req.unknown!r} is not one of occupied, free")
     check_params(1.0 if req.s_max is None else req.s_max, 0.5 if req.rho_limit is None else req.rho_limit,
                  req.max_depth)
     output = req.output
@@ -33,7 +33,7 @@ def run_asd(req: AsdRequest, log: Log = SILENT) -> StageResult:
     grid = VoxelGrid.from_artifact(vm)
     cells = 2 ** req.max_depth
     if cells > 2 * max(vm.data.shape):
-        raise InputError(f"--max-depth {req.max_depth}: {cells} cells per axis at that depth, finer than the "
+        raise UsageError(f"--max-depth {req.max_depth}: {cells} cells per axis at that depth, finer than the "
                          f"{max(vm.data.shape)} voxels of {req.voxelmap} (use at most "
                          f"{max(0, (2 * max(vm.data.shape)).bit_length() - 1)})")
     t1 = time.perf_counter()

@@ -19,7 +19,7 @@ from maintplan_cli.artifacts.detections import Detections, read_detection_column
 from maintplan_cli.artifacts.io import check_inputs, display, read_artifact, refs
 from maintplan_cli.artifacts.mpset import MPSet
 from maintplan_cli.artifacts.scene import read_scene
-from maintplan_cli.errors import InputError, NoSolution
+from maintplan_cli.errors import InputError, NoSolution, UsageError
 from maintplan_cli.fuse.bayes import FilterOptions
 from maintplan_cli.fuse.fusion import FuseOptions, fuse_beliefs
 from maintplan_cli.fuse.inputs import find_assembly, kind_of, load_geometry, parse_vec, scene_camera, scene_obstacles
@@ -77,7 +77,7 @@ def run_simulate_detections(req: SimulateRequest, log: Log = SILENT) -> StageRes
         try:
             cam = look_at(parse_vec(req.eye, 3, "--eye"), target, req.fov_deg)
         except ValueError as exc:  # eye on the target: no viewing direction
-            raise InputError(f"--eye {req.eye}: {exc} (give a camera position away from --look-at)") from None
+            raise UsageError(f"--eye {req.eye}: {exc} (give a camera position away from --look-at)") from None
     else:
         cam = default_camera(geo.meshes, req.fov_deg)
     opts = SimOptions(

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from maintplan_cli.errors import InputError
+from maintplan_cli.errors import InputError, UsageError
 from maintplan_cli.mapping.grid import Sensor, VoxelGrid
 from maintplan_cli.mapping.scene_map import MapReport, load_mesh_in_unit
 
@@ -81,7 +81,7 @@ def build_voxel_map(spec: MapSpec, rng: np.random.Generator | None = None) -> tu
     imports = []
     if spec.npy is not None:
         if spec.npy_origin is None or spec.resolution is None:
-            raise InputError(f"{spec.npy}: --npy needs --origin x,y,z and --resolution r")
+            raise UsageError(f"{spec.npy}: --npy needs --origin x,y,z and --resolution r")
         imports.append((read_npy_grid(spec.npy), np.asarray(spec.npy_origin, float),
                         check_resolution(spec.resolution, "--resolution")))
     if spec.binvox is not None:
@@ -103,18 +103,18 @@ def build_voxel_map(spec: MapSpec, rng: np.random.Generator | None = None) -> tu
             raise InputError(f"{spec.scene}: data.workspace: {exc}") from None
     elif spec.box is not None:
         if spec.resolution is None:
-            raise InputError("--box needs --resolution r (m)")
+            raise UsageError("--box needs --resolution r (m)")
         try:
             grid = VoxelGrid.empty(spec.box[0], spec.box[1], spec.resolution, spec.sensor)
         except InputError as exc:
-            raise InputError(f"--box/--resolution: {exc}") from None
+            raise UsageError(f"--box/--resolution: {exc}") from None
     elif imports:
         occ, org, res = imports.pop(0)
         grid = VoxelGrid.from_occupancy(occ, org, res, spec.sensor)
     elif bt_grid is not None:
         grid, bt_grid = bt_grid, None
     else:
-        raise InputError("no map to build: give --scene, --box with --resolution, --npy, --binvox or --bt")
+        raise UsageError("no map to build: give --scene, --box with --resolution, --npy, --binvox or --bt")
     meshes = scene_meshes(scene, spec.scene, rep, assembly=spec.assembly) if scene is not None else []
     for p in spec.meshes:
         meshes.append((p.stem, load_mesh_in_unit(p, spec.mesh_unit, rep)))

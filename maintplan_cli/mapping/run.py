@@ -47,7 +47,7 @@ def parse_pose(text: Optional[str]) -> np.ndarray:
     if len(vals) == 7:
         q = np.asarray(vals[3:])
         if abs(np.linalg.norm(q) - 1.0) > 1e-3:
-            raise InputError(f"--sensor-pose: quaternion norm is {np.linalg.norm(q):.4g}, not 1 (not a rigid transform)")
+            raise UsageError(f"--sensor-pose: quaternion norm is {np.linalg.norm(q):.4g}, not 1 (not a rigid transform)")
         return pose_matrix(vals[:3], vals[3:])
     return check_rigid(np.asarray(vals).reshape(4, 4), "--sensor-pose")
 
@@ -69,7 +69,7 @@ def run_voxelize(req: VoxelizeRequest, log: Log = SILENT) -> StageResult:
     if poses and len(poses) not in (1, len(clouds)):
         raise UsageError(f"--sensor-pose: give one for all clouds or one per --cloud ({len(clouds)})")
     if clouds and not poses:
-        raise InputError("--cloud needs --sensor-pose (where the sensor was; x,y,z,qx,qy,qz,qw)")
+        raise UsageError("--cloud needs --sensor-pose (where the sensor was; x,y,z,qx,qy,qz,qw)")
     mats = [parse_pose(p) for p in poses]
     scans = [Scan(c, mats[i if len(mats) > 1 else 0], req.fov) for i, c in enumerate(clouds)]
     spec = MapSpec(scene=req.scene, meshes=list(req.mesh or []), mesh_unit=req.unit,

@@ -152,9 +152,9 @@ def run_problemset(req: ProblemSetRequest, progress: Callable[[str], None] = lam
     if not req.time_limit > 0:  # (math.inf: no limit; the command line checks with maintplan_cli.timelimit)
         raise UsageError(f"--time-limit {req.time_limit}: give a positive time in s")
     if req.range <= 0:
-        raise InputError(f"--range {req.range}: give a positive joint-space step in rad")
+        raise UsageError(f"--range {req.range}: give a positive joint-space step in rad")
     if req.clearance < 0:
-        raise InputError(f"--clearance {req.clearance}: give a margin >= 0 m")
+        raise UsageError(f"--clearance {req.clearance}: give a margin >= 0 m")
     t_all = time.perf_counter()
     probs = find_problems(req.problems)
     if req.names:

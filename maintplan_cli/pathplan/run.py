@@ -96,7 +96,7 @@ def run_pathplan(req: PathplanRequest, log: Log = SILENT) -> StageResult:
     if req.png is not None:  # checked before any planning: a bad --png must not cost the run
         png = Path(req.png)
         if png.suffix.lower() != ".png":
-            raise InputError(f"--png {png}: give a file name ending in .png")
+            raise UsageError(f"--png {png}: give a file name ending in .png")
         from maintplan_cli.artifacts.io import make_parent
 
         make_parent(png)
@@ -161,7 +161,7 @@ def run_pathplan(req: PathplanRequest, log: Log = SILENT) -> StageResult:
         else:
             qs = [qmod.Query(ref_meta["name"], ref_meta["start"], ref_meta["goal"])]
     else:
-        raise InputError("no query: give --start/--goal, --queries, --sequence or a --scene with queries")
+        raise UsageError("no query: give --start/--goal, --queries, --sequence or a --scene with queries")
 
     from maintplan_cli.pathplan.planner import check_end_size
 

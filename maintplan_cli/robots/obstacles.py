@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from maintplan_cli.errors import InputError
+from maintplan_cli.errors import InputError, UsageError
 
 LEAF = 8  # triangles per hierarchy leaf
 
@@ -191,7 +191,7 @@ class ObstacleChecker:
         if robot.is_point:
             raise InputError("exact obstacles are checked for arms; a sphere robot plans on a voxel map (--map)")
         if margin < 0:
-            raise InputError(f"--clearance {margin}: give a margin >= 0 m")
+            raise UsageError(f"--clearance {margin}: give a margin >= 0 m")
         self.robot, self.obstacles, self.map = robot, obstacles, pmap
         self.M = robot_model(robot, JOINT, self_collision=self_collision)
         self.Ob = obstacles.pack(margin=margin, use_map=pmap is not None) + robot_groups(self.M)

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from maintplan_cli.errors import InputError
+from maintplan_cli.errors import InputError, UsageError
 from maintplan_cli.sequence.problem import Problem, open_path_problem
 
 DEFAULT_SPEED = 0.25  # m/s: a cautious Cartesian speed for a collaborative arm near parts
@@ -88,7 +88,7 @@ def build_cost_model(
     before : (m+1, m+1) bool, ``before[i, j]``: node i must precede node j
     """
     if speed <= 0:
-        raise InputError(f"--speed {speed:g} must be positive (m/s)")
+        raise UsageError(f"--speed {speed:g} must be positive (m/s)")
     prims = list(mpset.primitives)
     ids = [p.id for p in prims]
     if len(set(ids)) != len(ids):

@@ -59,9 +59,9 @@ def test_explicit_parameters_are_recorded(tmp_path, voxelmap):
     (["--s-max", "0"], "--s-max"), (["--s-max", "-1"], "--s-max"), (["--rho-limit", "1.2"], "--rho-limit"),
     (["--rho-limit", "-0.1"], "--rho-limit"), (["--max-depth", "-1"], "--max-depth"), (["--unknown", "maybe"], "unknown"),
 ])
-def test_bad_parameters_exit_1_one_line(tmp_path, voxelmap, args, text):
+def test_bad_parameters_are_usage_errors_one_line(tmp_path, voxelmap, args, text):
     r = runner.invoke(app, ["asd", str(voxelmap), "-o", str(tmp_path / "a.json"), *args])
-    assert r.exit_code == 1, r.stderr
+    assert r.exit_code == 2, r.stderr  # a bad option value: usage
     lines = [ln for ln in r.stderr.splitlines() if ln.strip()]
     assert len(lines) == 1 and text in lines[0] and "Traceback" not in r.stderr
     assert not (tmp_path / "a.json").exists()

@@ -62,7 +62,7 @@ def test_argv_round_trips_through_the_command_line():
 def test_bad_values_name_the_option_or_the_config_key():
     from maintplan_cli.errors import InputError, UsageError
 
-    with pytest.raises(InputError, match=r"^--speed: Input should be a valid number"):
+    with pytest.raises(UsageError, match=r"^--speed: Input should be a valid number"):
         make_request(SequenceRequest, {"output": "s.json", "speed": "fast"})
     with pytest.raises(InputError, match=r"^run.yaml: data.stages.sequence.options.speed: "):
         make_request(SequenceRequest, {"output": "s.json", "speed": "fast"},

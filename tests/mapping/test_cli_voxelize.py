@@ -112,27 +112,28 @@ def test_mesh_outside_the_box_is_a_warning(tmp_path):
     assert "far lies outside the workspace" in r.stderr and "edge extends outside" in r.stderr
 
 
-@pytest.mark.parametrize("args, text", [
-    (["--box", "0,0,0,1,1,1", "--resolution", "0"], "resolution"),
-    (["--box", "0,0,0,1,1,1", "--resolution", "-0.1"], "resolution"),
-    (["--box", "0,0,0,0,1,1", "--resolution", "0.1"], "zero or negative size"),
-    (["--box", "0,0,0,1,1", "--resolution", "0.1"], "--box"),
-    ([], "no map to build"),
-    (["--npy", "missing.npy", "--origin", "0,0,0", "--resolution", "0.1"], "no such file"),
-    (["--npy", "g.npy"], "--origin"),
-    (["--box", "0,0,0,1,1,1", "--resolution", "0.1", "--cloud", "c.ply"], "--sensor-pose"),
+# an option value or a combination of options that cannot work is a usage error (exit 2), a file exit 1
+@pytest.mark.parametrize("args, text, code", [
+    (["--box", "0,0,0,1,1,1", "--resolution", "0"], "resolution", 2),
+    (["--box", "0,0,0,1,1,1", "--resolution", "-0.1"], "resolution", 2),
+    (["--box", "0,0,0,0,1,1", "--resolution", "0.1"], "zero or negative size", 2),
+    (["--box", "0,0,0,1,1", "--resolution", "0.1"], "--box", 1),
+    ([], "no map to build", 2),
+    (["--npy", "missing.npy", "--origin", "0,0,0", "--resolution", "0.1"], "no such file", 1),
+    (["--npy", "g.npy"], "--origin", 2),
+    (["--box", "0,0,0,1,1,1", "--resolution", "0.1", "--cloud", "c.ply"], "--sensor-pose", 2),
     (["--box", "0,0,0,1,1,1", "--resolution", "0.1", "--cloud", "c.ply", "--sensor-pose", "0,0,0,0,0,0,2"],
-     "not a rigid"),
+     "not a rigid", 2),
     (["--box", "0,0,0,1,1,1", "--resolution", "0.1", "--cloud", "c.ply",
-      "--sensor-pose", "2,0,0,0,0,1,0,0,0,0,1,0,0,0,0,1"], "rigid"),
-    (["--box", "0,0,0,1,1,1", "--resolution", "0.1", "--mesh", "nope.stl"], "not found"),
+      "--sensor-pose", "2,0,0,0,0,1,0,0,0,0,1,0,0,0,0,1"], "rigid", 1),
+    (["--box", "0,0,0,1,1,1", "--resolution", "0.1", "--mesh", "nope.stl"], "not found", 1),
 ])
-def test_bad_input_is_one_line_exit_1(tmp_path, monkeypatch, args, text):
+def test_bad_input_is_one_line_exit_1_bad_option_exit_2(tmp_path, monkeypatch, args, text, code):
     monkeypatch.chdir(tmp_path)
     np.save(tmp_path / "g.npy", np.zeros((2, 2, 2)))
     (tmp_path / "c.ply").write_bytes(ply_bytes(np.zeros((2, 3))))
     r = runner.invoke(app, ["voxelize", *args, "-o", "m.json"])
-    assert text in one_line_error(r)
+    assert text in one_line_error(r, code)
     assert not (tmp_path / "m.json").exists()
 
 

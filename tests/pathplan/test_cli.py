@@ -201,13 +201,14 @@ def test_png_draws_the_paths_and_repeats(tmp_path: Path):
     assert a.read_bytes() == b.read_bytes()  # same inputs, same picture
 
 
-@pytest.mark.parametrize(("png", "message"), [("file/p.png", "cannot make folder"), ("p.jpg", "ending in .png")])
-def test_bad_png_is_refused_before_planning(tmp_path: Path, png, message):
+@pytest.mark.parametrize(("png", "message", "code"), [("file/p.png", "cannot make folder", 1),  # the file system
+                                                       ("p.jpg", "ending in .png", 2)])  # the option: usage
+def test_bad_png_is_refused_before_planning(tmp_path: Path, png, message, code):
     prob = write_problem(tmp_path)
     (tmp_path / "file").write_text("a file, not a folder")
     out = tmp_path / "out.json"
     r = _run(prob, "-o", out, "--png", tmp_path / png)
-    assert r.exit_code == 1 and message in r.output
+    assert r.exit_code == code and message in r.output
     assert not out.exists()  # nothing written
 
 
