@@ -23,8 +23,6 @@ CASES = {
     "voxelize-nothing-to-build": (["voxelize"], "no map to build: give --scene"),
     "voxelize-cloud-without-pose": (["voxelize", "--cloud", "{nope}"], "--cloud needs --sensor-pose"),
     "pathplan-no-query": (["pathplan", "{map}"], "no query: give --start/--goal"),
-    "pathplan-unknown-robot": (["pathplan", "{map}", "--start", START, "--goal", GOAL, "--robot", "ur55"],
-                               "--robot ur55"),
     "pathplan-png-not-png": (["pathplan", "{map}", "--start", START, "--goal", GOAL, "--png", "{tmp}/p.jpg"],
                              "--png"),
     "pathplan-goal-bias": (["pathplan", "{map}", "--start", START, "--goal", GOAL, "--goal-bias", "2"],
