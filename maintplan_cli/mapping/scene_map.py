@@ -42,7 +42,8 @@ def load_mesh(path: Path, unit_to_m: float = 1.0):
     try:
         with warnings.catch_warnings(), np.errstate(all="ignore"):  # a corrupt file's casts: the checks below say why
             warnings.simplefilter("ignore")
-            mesh = trimesh.load(str(path), force="mesh")
+            # unprocessed: processing drops the faces of a NaN vertex, which must be refused instead
+            mesh = trimesh.load(str(path), force="mesh", process=False)
     except Exception as exc:  # trimesh raises many kinds
         raise InputError(f"{path}: cannot read mesh ({type(exc).__name__}: {exc})") from None
     if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
@@ -53,6 +54,7 @@ def load_mesh(path: Path, unit_to_m: float = 1.0):
 
     if not np.isfinite(mesh.vertices).all():
         raise InputError(f"{path}: mesh has non-finite vertex coordinates")
+    mesh = trimesh.Trimesh(vertices=mesh.vertices, faces=mesh.faces, process=True)  # merged, as trimesh.load did
     far = float(np.abs(mesh.vertices).max())
     if far > MAX_COORDINATE:
         raise InputError(f"{path}: a vertex lies {far:.3g} m from the origin, beyond {MAX_COORDINATE:g} m "

@@ -33,6 +33,8 @@ REGRESSIONS = {
     "detections_list_id.json": (["validate"], ["component"]),
     "voxelmap_shape_payload.json": (["validate"], ["log_odds"]),
     "asdmap_occupancy.json": (["validate"], ["occupancy"]),
+    "nan_vertex.stl": (["voxelize", "--box", "0,0,0,0.1,0.1,0.1", "--resolution", "0.02", "--unit", "m", "-o", "@out.json",
+                        "--mesh"], ["non-finite vertex"]),
     "voxelmap_clamp_order.json": (["asd", "-o", "@out.json"], ["clamp_min 0.98 must be below clamp_max"]),
     "mpset_deep_nesting.json": (["validate"], ["nested deeper"]),
     "overflow_1e300.atsp": (["sequence", "--time-limit", "1", "-o", "@out.json", "--tsplib"], ["add up"]),
