@@ -39,7 +39,8 @@ def register(app: typer.Typer) -> None:
         seed: Annotated[int, typer.Option("--seed", help="Random seed (recorded; the planner is deterministic).")] = 0,
         fmt: Annotated[
             Optional[str],
-            typer.Option("--format", help="json|yaml|text (default: from the output's extension; text on stdout)."),
+            typer.Option("--format", help="json|yaml|text (default: from the output's extension; on stdout "
+                         "json, the MP set as every stage writes it; text: one primitive a line)."),
         ] = None,
     ) -> None:
         """Plan the manipulation primitives that free TARGET (paper §III.A.1, Eq. 2-5, Table I)."""

@@ -28,4 +28,4 @@ class MpPlanRequest(StageRequest):
     reassemble: bool = False
     fcl: bool = Field(True, description="sweep chosen directions against the meshes with python-fcl")
     seed: int = Field(0, description="recorded; the planner is deterministic")
-    fmt: Optional[str] = Field(None, description="json|yaml|text (default: from the output's extension)")
+    fmt: Optional[str] = Field(None, description="json|yaml|text (default: from the output's extension; json on stdout)")

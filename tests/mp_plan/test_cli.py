@@ -41,6 +41,18 @@ def test_text_to_stdout(tmp_path):
     assert len(res.stdout.splitlines()) == 5
 
 
+def test_bare_call_prints_the_json_artifact_as_help_says(tmp_path):
+    _, rg = relgraph(tmp_path, "screwed_block")
+    res = runner.invoke(app, ["mp-plan", str(rg), "--target", "block", "-q"])
+    assert res.exit_code == 0, res.output
+    doc = json.loads(res.stdout)
+    assert doc["kind"] == "maintplan.mpset"
+    text = runner.invoke(app, ["mp-plan", str(rg), "--target", "block", "--format", "text", "-q"]).stdout
+    assert len(doc["data"]["primitives"]) == len(text.splitlines())  # the same plan, one primitive a line
+    helptext = " ".join(runner.invoke(app, ["mp-plan", "--help"], terminal_width=200).output.split())
+    assert "on stdout json" in helptext and "text on stdout" not in helptext
+
+
 def test_json_artifact_deterministic_and_valid(tmp_path):
     _, rg = relgraph(tmp_path, "valve")
     outs = []
