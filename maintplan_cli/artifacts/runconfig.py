@@ -61,7 +61,7 @@ class RunConfigData(Strict):
     robot: str | None = Field(default=None, description="overrides the scene's robot: sphere:R, ur5, panda, DH/URDF")
     kb: str | None = Field(default=None, description="knowledge base for mp-plan (default: the packaged one)")
     detections: str | None = Field(default=None, description="detection frames; when absent the simulator makes them")
-    seed: int = Field(default=0, description="one seed for the whole run (each stage gets it)")
+    seed: int = Field(default=0, ge=0, description="one seed for the whole run (each stage gets it; >= 0, as numpy takes)")
     stages: StagesConfig = Field(default_factory=StagesConfig, description="per-stage options, keyed by command")
     report: ReportConfig = Field(default_factory=ReportConfig)
 

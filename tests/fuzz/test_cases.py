@@ -35,6 +35,7 @@ REGRESSIONS = {
     "asdmap_occupancy.json": (["validate"], ["occupancy"]),
     "nan_vertex.stl": (["voxelize", "--box", "0,0,0,0.1,0.1,0.1", "--resolution", "0.02", "--unit", "m", "-o", "@out.json",
                         "--mesh"], ["non-finite vertex"]),
+    "run_negative_seed.yaml": (["run", "-o", "@runout", "--stage", "relgraph"], ["data.seed", "greater than or equal to 0"]),
     "voxelmap_clamp_order.json": (["asd", "-o", "@out.json"], ["clamp_min 0.98 must be below clamp_max"]),
     "mpset_deep_nesting.json": (["validate"], ["nested deeper"]),
     "overflow_1e300.atsp": (["sequence", "--time-limit", "1", "-o", "@out.json", "--tsplib"], ["add up"]),
