@@ -150,6 +150,11 @@ class Log:
     def warn(self, msg: str) -> None:
         """Something the user should look at; the stage goes on."""
 
+    def step(self, msg: str, index: int, total: int) -> None:
+        """Item ``index`` (1-based) of ``total`` begins (``planning q3``): a progress line here,
+        a progress bar on a terminal (the command line's log)."""
+        self.info(msg)
+
     def done(self, label: str, msg: str) -> None:
         """The stage's closing line: ``label`` (``ok``, ``fused``, ...) and what it wrote."""
 

@@ -179,13 +179,34 @@ def cli_log():
     from maintplan_cli.runner import Log
 
     class CliLog(Log):
+        bar = None  # the rich progress bar of step(), on a terminal only
+
         def info(self, msg: str) -> None:
             info(escape(msg))
 
         def warn(self, msg: str) -> None:
             warn(escape(msg))
 
+        def step(self, msg: str, index: int, total: int) -> None:
+            if State.quiet:
+                return
+            if not _styled():  # a log file or a pipe: the plain line, as before
+                info(escape(msg))
+                return
+            if self.bar is None:
+                self.bar = progress()
+                self.bar.start()
+                self.task = self.bar.add_task("", total=total)
+            self.bar.update(self.task, description=escape(msg), completed=index - 1, total=total)
+
+        def close(self) -> None:
+            """Take the bar down (before the closing line, or an error)."""
+            if self.bar is not None:
+                self.bar.stop()
+                self.bar = None
+
         def done(self, label: str, msg: str) -> None:
+            self.close()
             info(f"[green]{escape(label)}[/] {escape(msg)}")
 
     return CliLog()
@@ -205,7 +226,11 @@ def call_stage(runner: Any, request: Any, options: dict[str, Any], formats: tupl
         check_format(opts.get("fmt"), formats)
         req = make_request(request, opts)
         req.check_paths()
-        res = runner(req, log=cli_log())
+        log = cli_log()
+        try:
+            res = runner(req, log=log)
+        finally:
+            log.close()
         emit_summary(json_, res.summary, res.output)
 
 

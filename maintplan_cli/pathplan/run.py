@@ -186,8 +186,8 @@ def run_pathplan(req: PathplanRequest, log: Log = SILENT) -> StageResult:
     runs: dict[str, list[dict]] = {}  # --ompl-log: OMPL planner name -> its runs, one per query
     pre = {}  # primitive -> its pre-approach: approach poses touch the part, so legs end before them
     last_end = None  # where the previous primitive's motion ended (retreated until free)
-    for q in qs:
-        progress(f"planning {q.name}")
+    for k, q in enumerate(qs, 1):
+        log.step(f"planning {q.name}", k, len(qs))
         d = None if q.direction is None else np.asarray(q.direction, float)
         if q.kind == "primitive":
             # pre-approach (on the open side +d) -> approach, then approach -> target -> retreat

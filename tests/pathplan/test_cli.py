@@ -218,3 +218,40 @@ def test_png_with_pairwise_is_a_usage_error(tmp_path: Path):
     assert r.exit_code == 2 and "--pairwise" in r.output and not (tmp_path / "c.json").exists()
 
 
+
+
+def _queries(tmp_path: Path, n: int = 3) -> Path:
+    q = tmp_path / "q.json"
+    q.write_text(json.dumps([{"name": f"q{i}", "start": [0.1, 0.3, 0.3 - 0.05 * i], "goal": [0.7, 0.3 - 0.04 * i, 0.3]}
+                             for i in range(n)]))
+    return q
+
+
+def test_queries_off_a_terminal_print_plain_lines_and_the_closing_ok(tmp_path: Path):
+    prob, out = write_problem(tmp_path), tmp_path / "paths.json"
+    r = runner.invoke(app, ["pathplan", str(prob), "--robot", "sphere:0.03", "--queries", str(_queries(tmp_path)),
+                            "--planner", "astar", "-o", str(out)])
+    assert r.exit_code == 0, r.stderr
+    lines = r.stderr.strip().splitlines()
+    assert [ln for ln in lines if ln.startswith("planning ")] == ["planning q0", "planning q1", "planning q2"]
+    assert lines[-1].startswith("ok 3 paths") and lines[-1].endswith(f"-> {out}"), lines[-1]
+    assert "\x1b[" not in r.stderr  # no bar, no colour codes in a pipe
+
+
+def test_queries_on_a_terminal_drive_one_progress_bar(monkeypatch):
+    from maintplan_cli.cli import common
+
+    monkeypatch.setattr(common, "_styled", lambda: True)
+    common.State.quiet = False
+    log = common.cli_log()
+    for k in (1, 2, 3):
+        log.step(f"planning q{k - 1}", k, 3)
+        task = log.bar.tasks[0]
+        assert (task.description, task.completed, task.total) == (f"planning q{k - 1}", k - 1, 3)
+    bar = log.bar
+    log.close()  # call_stage closes it on an error too; done() closes it before its line
+    assert log.bar is None and bar.finished is False and not bar.live.is_started
+    common.State.quiet = True
+    log.step("planning q0", 1, 3)
+    assert log.bar is None  # --quiet: no bar
+    common.State.quiet = False
