@@ -54,11 +54,11 @@ def load_mesh(path: Path, unit_to_m: float = 1.0):
 
     if not np.isfinite(mesh.vertices).all():
         raise InputError(f"{path}: mesh has non-finite vertex coordinates")
-    mesh = trimesh.Trimesh(vertices=mesh.vertices, faces=mesh.faces, process=True)  # merged, as trimesh.load did
     far = float(np.abs(mesh.vertices).max())
     if far > MAX_COORDINATE:
         raise InputError(f"{path}: a vertex lies {far:.3g} m from the origin, beyond {MAX_COORDINATE:g} m "
                          "(wrong unit or a corrupt file?)")
+    mesh = trimesh.Trimesh(vertices=mesh.vertices, faces=mesh.faces, process=True)  # merged, as trimesh.load did
     if not mesh.area > 0.0:
         raise InputError(f"{path}: every triangle has zero area (a degenerate mesh); export it again")
     return mesh
