@@ -2,7 +2,7 @@
 
 The ``sh`` code blocks are extracted and run line by line with bash (variables such as
 ``A=...`` carry over), from a temporary folder holding the repository's
-``sample_assemblies`` (and ``../shared`` beside it when the reference data exists), with
+``sample_assemblies`` and ``tests`` (and ``../shared`` beside it when the reference data exists), with
 ``maintplan`` from this checkout first on PATH. Lines that name ``../shared`` are skipped
 where it is absent, and the test says which. ``make ...`` lines are the Makefile's own
 targets (CI runs ``make test`` itself; ``make demo`` is ``maintplan run`` below), so they are
@@ -57,7 +57,8 @@ def test_readme_make_lines_name_makefile_targets():
 def test_every_readme_example_runs(tmp_path):
     clone = tmp_path / "clone"
     clone.mkdir()
-    os.symlink(REPO / "sample_assemblies", clone / "sample_assemblies")
+    for folder in ("sample_assemblies", "tests"):  # what a clone holds that the examples name
+        os.symlink(REPO / folder, clone / folder)
     have_shared = SHARED_DATA.is_dir()
     if have_shared:
         os.symlink(SHARED_DATA.parent, tmp_path / "shared")
