@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from typing import Annotated, Literal
 
 import numpy as np
@@ -67,7 +68,7 @@ class Pose(Strict):
     def _unit(cls, v: list[float]) -> list[float]:
         if len(v) != 4:
             raise ValueError("quaternion needs 4 numbers [x, y, z, w]")
-        n = float(np.linalg.norm(v))
+        n = math.hypot(*v)  # (no overflow warning for huge entries: the norm is just inf)
         if abs(n - 1.0) > 1e-3:
             raise ValueError(f"quaternion norm is {n:.4g}, not 1 (normalise it)")
         return v

@@ -8,6 +8,7 @@ collision checks, no search), then the next leg from that target.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -33,6 +34,8 @@ def parse_vector(text: str, where: str) -> list[float]:
         raise InputError(f"{where} {text!r}: expected comma-separated numbers, e.g. 0.35,-0.2,0.3") from None
     if not v:
         raise InputError(f"{where}: empty")
+    if not all(math.isfinite(x) for x in v):
+        raise InputError(f"{where} {text}: every coordinate must be a finite number")
     return v
 
 

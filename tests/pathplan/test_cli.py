@@ -52,6 +52,8 @@ def test_start_goal_options_and_bad_ends(tmp_path: Path):
         r = _run(prob, "-o", out, *ends)
         assert r.exit_code == 1 and len(r.output.strip().splitlines()) == 1, r.output
         assert ("--start" if ends[1] == "0.1,0.3" else "--goal") in r.output and "got" in r.output
+    r = _run(prob, "-o", out, "--start", "nan,0.3,0.3", "--goal", "0.7,0.3,0.3")
+    assert r.exit_code == 1 and len(r.output.strip().splitlines()) == 1 and "finite" in r.output, r.output
 
 
 def test_no_path_is_exit_3_with_progress(tmp_path: Path):
