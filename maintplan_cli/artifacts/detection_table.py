@@ -62,7 +62,8 @@ def table_columns(table: DetectionTable, where: str) -> FrameColumns:
         i = int(np.argmax(bad))
         raise ArtifactError(f"{at(i)}: p = {p[i]:g} is outside (0, 1) (write a probability strictly between 0 and 1)")
     has = ~np.isnan(pose).all(axis=1)
-    norm = np.linalg.norm(pose[:, 3:], axis=1)
+    with np.errstate(over="ignore", invalid="ignore"):  # a huge entry: the norm is inf, refused below
+        norm = np.linalg.norm(pose[:, 3:], axis=1)
     bad = has & (~np.isfinite(pose).all(axis=1) | (np.abs(norm - 1.0) > 1e-3))
     if bad.any():
         i = int(np.argmax(bad))

@@ -292,7 +292,8 @@ def parse_frames(doc: Any, where: str) -> FrameColumns:
     except (TypeError, ValueError):
         i = next(i for i in range(len(pos)) if has[i] and _pose_problem({"position": pos[i], "quaternion": quat[i]}))
         raise ArtifactError(f"{at(i)}: {_pose_problem({'position': pos[i], 'quaternion': quat[i]})}") from None
-    bad = ~np.isfinite(X).all(axis=1) | ~np.isfinite(Q).all(axis=1) | (np.abs(np.linalg.norm(Q, axis=1) - 1.0) > 1e-3)
+    with np.errstate(over="ignore", invalid="ignore"):  # a huge entry: the norm is inf, refused here
+        bad = ~np.isfinite(X).all(axis=1) | ~np.isfinite(Q).all(axis=1) | (np.abs(np.linalg.norm(Q, axis=1) - 1.0) > 1e-3)
     if bad.any():
         i = int(np.argmax(bad))
         raise ArtifactError(f"{at(i)}: {_pose_problem({'position': pos[i], 'quaternion': quat[i]})}")
