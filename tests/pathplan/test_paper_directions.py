@@ -2,8 +2,8 @@
 
 The full experiment is ``make paper`` (tests/bench/paper.py); this runs its library code on the
 same scenes (UR5, Cartesian planning with IK at every node, both collision stages, d_T = 3) and
-checks what the paper's tables show: with the adaptive step s_D, Greedy and A* plan faster and
-explore fewer vertices than with s_min in both scenarios, A* by the paper's factor or more in
+checks what the paper's tables show: with the adaptive step s_D, Greedy and A* do less work (state
+checks, counted: tests never assert wall-clock times) and explore fewer vertices than with s_min in both scenarios, A* by the paper's factor or more in
 scenario 1; t_c is measured inside the checker (within t_p, not above it); where a direction goes
 the other way the report says so, with a reason.
 """
@@ -29,10 +29,10 @@ def test_adaptive_step_is_faster_and_explores_less(results, name):
         a, b = c[(p, "adaptive")], c[(p, "min")]
         assert a["success"] == 1 and b["success"] == 1
         assert a["vertices"] < b["vertices"], (p, a["vertices"], b["vertices"])  # deterministic
-        if p == "astar" or name == "scenario1":  # by a factor of 2 or more: robust to a loaded machine
-            assert a["t_p"] < b["t_p"], (p, a["t_p"], b["t_p"])
-        # (Greedy in scenario 2: s_D and s_min differ by about 5 % in time, within the noise of one run;
-        # make paper's five runs measure it)
+        # the work behind t_p, counted rather than timed (tests assert behaviour, never wall-clock
+        # times; make paper times it): s_D makes fewer state checks than s_min
+        ca, cb = a["runs"][0]["checks"], b["runs"][0]["checks"]
+        assert 0 < ca < cb, (p, ca, cb)
         for col in (a, b):
             m = col["runs"][0]
             assert 0 < m["t_c"] <= m["t_p"]  # measured inside the planner's time
@@ -49,7 +49,9 @@ def test_paths_are_of_the_papers_length_class(results):
 
 def test_a_star_ratio_in_scenario_1_reaches_the_papers(results):
     c = results["scenario1"]["cols"]
-    assert c[("astar", "adaptive")]["t_p"] / c[("astar", "min")]["t_p"] <= paper.A_STAR_GOAL["scenario1"]
+    # the ratio of the checks made (deterministic; make paper reports the timed ratio beside the paper's)
+    checks = {s: c[("astar", s)]["runs"][0]["checks"] for s in ("adaptive", "min")}
+    assert checks["adaptive"] / checks["min"] <= paper.A_STAR_GOAL["scenario1"], checks
 
 
 def test_every_direction_is_reported_and_the_other_way_is_explained(results):
