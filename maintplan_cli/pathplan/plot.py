@@ -78,16 +78,7 @@ def robot_figure(arms: list[np.ndarray], paths: list[np.ndarray], obstacles: np.
         if segs:
             ax.add_collection3d(Line3DCollection(segs, colors=[colours(i % 10) for i in range(len(segs))],
                                                  linewidths=2.0))
-        ax.set_xlim(lo[0], hi[0])
-        ax.set_ylim(lo[1], hi[1])
-        ax.set_zlim(lo[2], hi[2])
-        ax.set_box_aspect(tuple(float(v) for v in (hi - lo)))
-        ax.view_init(elev=elev, azim=azim)
-        ax.set_title(title, fontsize=10)
-        ax.set_xlabel("x (m)", fontsize=8)
-        ax.set_ylabel("y (m)", fontsize=8)
-        ax.set_zlabel("z (m)", fontsize=8)
-        _ticks(ax, elev)
+        _dress(ax, lo, hi, elev, azim, title)
     return fig
 
 
@@ -106,6 +97,22 @@ def _ticks(ax, elev: float) -> None:
     elif elev == 0:
         ax.set_yticks([])
         ax.set_ylabel("")
+
+
+def _dress(ax, lo, hi, elev: float, azim: float, title: str) -> None:
+    """One view of a 3D figure: the box [lo, hi] at its true aspect (when given), the camera,
+    the title, the axis labels and the readable ticks."""
+    if lo is not None:
+        ax.set_xlim(lo[0], hi[0])
+        ax.set_ylim(lo[1], hi[1])
+        ax.set_zlim(lo[2], hi[2])
+        ax.set_box_aspect(tuple(float(v) for v in (hi - lo)))
+    ax.view_init(elev=elev, azim=azim)
+    ax.set_title(title, fontsize=10)
+    ax.set_xlabel("x (m)", fontsize=8)
+    ax.set_ylabel("y (m)", fontsize=8)
+    ax.set_zlabel("z (m)", fontsize=8)
+    _ticks(ax, elev)
 
 
 def paths_figure(paths: list[np.ndarray], obstacles: np.ndarray | None, raw: list[np.ndarray] | None = None):
@@ -152,17 +159,7 @@ def paths_figure(paths: list[np.ndarray], obstacles: np.ndarray | None, raw: lis
             last = np.array([q[-1] for q in pts_all])
             ax.scatter(first[:, 0], first[:, 1], first[:, 2], c=cs, s=22, marker="o", depthshade=False)
             ax.scatter(last[:, 0], last[:, 1], last[:, 2], c=cs, s=30, marker="^", depthshade=False)
-        if lo is not None:
-            ax.set_xlim(lo[0], hi[0])
-            ax.set_ylim(lo[1], hi[1])
-            ax.set_zlim(lo[2], hi[2])
-            ax.set_box_aspect(tuple(float(v) for v in (hi - lo)))
-        ax.view_init(elev=elev, azim=azim)
-        ax.set_title(title, fontsize=10)
-        ax.set_xlabel("x (m)", fontsize=8)
-        ax.set_ylabel("y (m)", fontsize=8)
-        ax.set_zlabel("z (m)", fontsize=8)
-        _ticks(ax, elev)
+        _dress(ax, lo, hi, elev, azim, title)
     if pts_all and len(pts_all) <= 12:
         handles = [plt.Line2D([], [], color=colours(i % 10), lw=2, label=f"path {i + 1}") for i in range(len(pts_all))]
         fig.legend(handles=handles, loc="lower center", ncol=min(7, len(handles)), fontsize=8, frameon=False)
